@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.25)
+project(softlab VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SOFTLAB_WERROR "Treat warnings as errors" OFF)
+option(SOFTLAB_NATIVE "Build for this machine's instruction set (-march=native)" ON)
+option(SOFTLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SOFTLAB_BUILD_BENCH "Build the Google Benchmark suites" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(nanoflann REQUIRED)
+find_package(octomap REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+
+# One place for the flags every softlab target shares.
+add_library(softlab_options INTERFACE)
+target_compile_options(softlab_options INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  # Bitwise reproducibility: the same expression must round the same way in every backend and
+  # at every thread count, so no fused multiply-add contraction behind our back.
+  -ffp-contract=off)
+if(SOFTLAB_WERROR)
+  target_compile_options(softlab_options INTERFACE -Werror)
+endif()
+if(SOFTLAB_NATIVE)
+  target_compile_options(softlab_options INTERFACE -march=native)
+endif()
+
+add_subdirectory(neighbors)
+add_subdirectory(solver)
+add_subdirectory(tools/softlab)
+
+if(SOFTLAB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SOFTLAB_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,58 @@
+#include "neighbors/neighbor_search.hpp"
+
+#include "neighbors/brute.hpp"
+
+#include <array>
+#include <cmath>
+
+namespace softlab::neighbors {
+
+namespace {
+constexpr std::array<std::string_view, 1> kNames{"brute"};
+}
+
+template <class Real>
+void NeighborSearch<Real>::build(std::span<const Vec3<Real>> points, Real radius) {
+  if (!(radius > 0) || !std::isfinite(radius))
+    throw InputError(std::string(name()) + ": radius must be positive and finite (got " +
+                     std::to_string(radius) + ")");
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (!points[i].allFinite())
+      throw InputError(std::string(name()) + ": point " + std::to_string(i) +
+                       " has a non-finite coordinate");
+  points_ = points;
+  radius_ = radius;
+  do_build();
+}
+
+template <class Real>
+void NeighborSearch<Real>::query_pairs(Real threshold, std::vector<PointPair>& out) const {
+  if (!(threshold > 0) || !(threshold <= radius_))
+    throw InputError(std::string(name()) + ": pair threshold must be in (0, radius]");
+  Csr lists;
+  query_all(lists);
+  out.clear();
+  const Real t2 = threshold * threshold;
+  for (std::size_t i = 0; i < lists.rows(); ++i)
+    for (Index j : lists.row(i))
+      if (j > i && distance2(points_[i], points_[j]) <= t2) out.push_back({static_cast<Index>(i), j});
+}
+
+std::span<const std::string_view> backend_names() { return kNames; }
+
+template <class Real>
+std::unique_ptr<NeighborSearch<Real>> make_neighbor_search(std::string_view name,
+                                                           const BackendOptions& /*options*/) {
+  if (name == "brute") return std::make_unique<BruteForce<Real>>();
+  std::string names;
+  for (auto n : kNames) names += (names.empty() ? "" : ", ") + std::string(n);
+  throw InputError("unknown neighbour-search backend '" + std::string(name) +
+                   "' (available: " + names + ")");
+}
+
+template class NeighborSearch<float>;
+template class NeighborSearch<double>;
+template std::unique_ptr<NeighborSearch<float>> make_neighbor_search<float>(std::string_view, const BackendOptions&);
+template std::unique_ptr<NeighborSearch<double>> make_neighbor_search<double>(std::string_view, const BackendOptions&);
+
+}  // namespace softlab::neighbors

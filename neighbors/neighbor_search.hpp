@@ -1,0 +1,82 @@
+// One interface for every fixed-radius neighbour-search backend (DESIGN.md, "Neighbour search").
+//
+// Contract
+//  * Points: build() borrows a contiguous array of 3·n reals (a span of Vec3). The caller keeps
+//    it alive and unchanged until the next build(); backends that need their own layout copy it.
+//  * Question: for each point i, every j != i with |p_i − p_j|² <= r² computed in Real as
+//    dx·dx + dy·dy + dz·dz (squared distances, no square root; ties at the radius included).
+//    Every backend answers it bit-for-bit alike, so results are interchangeable.
+//  * Answer: CSR lists (Csr::offsets, Csr::items); each list ascending, no duplicates, no self.
+//    query_pairs() gives the pairs i < j under a threshold <= the build radius, sorted by (i, j).
+//  * Threads: build() and the queries parallelise internally with TBB; the output does not
+//    depend on the number of threads. One object must not be used from two threads at once;
+//    separate objects are independent.
+//  * Cost: one virtual call per build or query, never per point or per neighbour.
+//  * Errors: a radius <= 0 or NaN, or a non-finite point, is refused with InputError.
+#pragma once
+
+#include "solver/types.hpp"
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace softlab::neighbors {
+
+struct PointPair {
+  Index i, j;  // i < j
+  friend bool operator==(const PointPair&, const PointPair&) = default;
+};
+
+// Options a backend may read; unknown ones are ignored by the others.
+struct BackendOptions {
+  int hash_table_size = 0;  // hash: HT per axis; 0 means about ∛n
+};
+
+template <class Real>
+class NeighborSearch {
+ public:
+  virtual ~NeighborSearch() = default;
+
+  [[nodiscard]] virtual std::string_view name() const = 0;
+
+  // Validates the input, then indexes the points for queries of `radius`.
+  void build(std::span<const Vec3<Real>> points, Real radius);
+
+  // All-points fixed-radius query (see the contract above).
+  virtual void query_all(Csr& out) const = 0;
+
+  // Pairs i < j with |p_i − p_j|² <= threshold², threshold in (0, radius]. The default filters
+  // query_all(); backends with a faster way override it.
+  virtual void query_pairs(Real threshold, std::vector<PointPair>& out) const;
+
+  // Bytes held by the index (not counting the caller's points or the output).
+  [[nodiscard]] virtual std::size_t memory_bytes() const = 0;
+
+  [[nodiscard]] Real radius() const { return radius_; }
+  [[nodiscard]] std::span<const Vec3<Real>> points() const { return points_; }
+
+ protected:
+  virtual void do_build() = 0;  // points_ and radius_ are set and valid
+
+  std::span<const Vec3<Real>> points_;
+  Real radius_ = 0;
+};
+
+// The backends' names, in the order `softlab list` shows them.
+[[nodiscard]] std::span<const std::string_view> backend_names();
+
+// Creates a backend by name; throws InputError naming the known ones for an unknown name.
+template <class Real>
+[[nodiscard]] std::unique_ptr<NeighborSearch<Real>> make_neighbor_search(
+    std::string_view name, const BackendOptions& options = {});
+
+// The squared-distance test every backend uses, so ties round identically everywhere.
+template <class Real>
+[[nodiscard]] inline Real distance2(const Vec3<Real>& a, const Vec3<Real>& b) {
+  const Real dx = a.x() - b.x(), dy = a.y() - b.y(), dz = a.z() - b.z();
+  return dx * dx + dy * dy + dz * dz;
+}
+
+}  // namespace softlab::neighbors

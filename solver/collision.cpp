@@ -1,0 +1,62 @@
+#include "solver/collision.hpp"
+
+#include "solver/parallel.hpp"
+
+#include <atomic>
+
+namespace softlab {
+
+template <class Real>
+Collider<Real>::Collider(const ColliderSpec& s)
+    : kind(s.kind),
+      point(s.point.cast<Real>()),
+      normal(s.normal.normalized().cast<Real>()),
+      center(s.center.cast<Real>()),
+      radius(static_cast<Real>(s.radius)),
+      restitution(static_cast<Real>(s.restitution)),
+      friction(static_cast<Real>(s.friction)) {}
+
+template <class Real>
+Real Collider<Real>::distance(const Vec3<Real>& x, Vec3<Real>& n) const {
+  if (kind == ColliderSpec::Kind::plane) {
+    n = normal;
+    return normal.dot(x - point);
+  }
+  const Vec3<Real> d = x - center;
+  const Real len = d.norm();
+  n = len > Real(0) ? Vec3<Real>(d / len) : Vec3<Real>::UnitY();
+  return len - radius;
+}
+
+template <class Real>
+std::size_t resolve_collisions(SoftBody<Real>& body, std::span<const Collider<Real>> colliders) {
+  if (colliders.empty()) return 0;
+  return deterministic_sum(body.size(), std::size_t(0), [&](std::size_t i) -> std::size_t {
+    std::size_t contacts = 0;
+    for (const Collider<Real>& c : colliders) {
+      Vec3<Real> n;
+      const Real s = c.distance(body.x[i], n);
+      if (!(s < Real(0))) continue;
+      ++contacts;
+      body.x[i] -= s * n;  // back onto the surface
+      Vec3<Real>& v = body.v[i];
+      const Real vn = v.dot(n);
+      if (vn < Real(0)) {
+        const Vec3<Real> vt = v - vn * n;
+        const Real vt_len = vt.norm();
+        const Real dvn = (Real(1) + c.restitution) * -vn;
+        const Real keep =
+            vt_len > Real(0) ? std::max(Real(0), Real(1) - c.friction * dvn / vt_len) : Real(0);
+        v = keep * vt - c.restitution * vn * n;
+      }
+    }
+    return contacts;
+  });
+}
+
+template struct Collider<float>;
+template struct Collider<double>;
+template std::size_t resolve_collisions<float>(SoftBody<float>&, std::span<const Collider<float>>);
+template std::size_t resolve_collisions<double>(SoftBody<double>&, std::span<const Collider<double>>);
+
+}  // namespace softlab

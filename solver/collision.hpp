@@ -1,0 +1,31 @@
+// Rigid colliders and the collision response (seed 4.3–4.4 leaves the response open; DESIGN.md
+// "Collision"). A point found inside a collider is moved back to its surface, its approaching
+// normal velocity is reversed and scaled by the restitution e, and its tangential velocity loses
+// at most μ times the normal velocity change (Coulomb friction):
+//   v_n' = −e v_n,   v_t' = v_t · max(0, 1 − μ (1 + e) |v_n| / |v_t|).
+#pragma once
+
+#include "solver/scene/scene.hpp"
+#include "solver/soft_body.hpp"
+
+namespace softlab {
+
+template <class Real>
+struct Collider {
+  ColliderSpec::Kind kind;
+  Vec3<Real> point, normal;  // plane
+  Vec3<Real> center;         // sphere
+  Real radius;
+  Real restitution, friction;
+
+  explicit Collider(const ColliderSpec& s);
+  // Signed distance to the surface (negative inside) and the outward normal at the closest point.
+  [[nodiscard]] Real distance(const Vec3<Real>& x, Vec3<Real>& normal_out) const;
+};
+
+// Resolves every point of the body against every collider (independent per point, parallel).
+// Returns the number of points that were in contact.
+template <class Real>
+std::size_t resolve_collisions(SoftBody<Real>& body, std::span<const Collider<Real>> colliders);
+
+}  // namespace softlab

@@ -1,0 +1,43 @@
+// Time integration behind one interface (seed eqs. 3.59–3.74, DESIGN.md "Integration").
+// Every scheme updates a body's velocities and positions over one step of length dt, asking
+// `eval` for the composite force (3.1) at whatever states it needs.
+#pragma once
+
+#include "solver/scene/scene.hpp"
+#include "solver/soft_body.hpp"
+
+#include <functional>
+#include <memory>
+
+namespace softlab {
+
+template <class Real>
+using ForceEval = std::function<void(std::span<const Vec3<Real>> x, std::span<const Vec3<Real>> v,
+                                     std::span<Vec3<Real>> f)>;
+
+struct IntegratorSettings {
+  double cg_tolerance = 1e-6;  // backward Euler: relative residual of the CG solve
+  int cg_max_iterations = 200;
+};
+
+template <class Real>
+class Integrator {
+ public:
+  virtual ~Integrator() = default;
+  [[nodiscard]] virtual std::string_view name() const = 0;
+  // Advances body.x and body.v by dt; leaves the force at the start of the step in body.f.
+  virtual void advance(SoftBody<Real>& body, Real dt, const ForceEval<Real>& eval) = 0;
+};
+
+template <class Real>
+[[nodiscard]] std::unique_ptr<Integrator<Real>> make_integrator(IntegratorKind kind,
+                                                                const IntegratorSettings& settings = {});
+
+// The effective spring stiffness the implicit schemes use: α·k_s (the spring force is weighted
+// by α in eq. 3.1).
+template <class Real>
+[[nodiscard]] inline Real effective_stiffness(const SoftBody<Real>& body) {
+  return static_cast<Real>(body.spec.weights.alpha * body.spec.ks);
+}
+
+}  // namespace softlab

@@ -1,0 +1,26 @@
+// Procedural meshes with exact, tested counts.
+#pragma once
+
+#include "solver/mesh/mesh.hpp"
+
+namespace softlab {
+
+// UV sphere of `segments` meridians and `rings` latitude bands, y up, outward winding:
+// 2 + segments·(rings − 1) points, 2·segments·(rings − 1) triangles. The seed's soft body is
+// uv_sphere(32, 63): 1,986 points, 3,968 triangles, 5,952 edges.
+[[nodiscard]] Mesh uv_sphere(int segments, int rings, double radius);
+
+// Icosahedron subdivided `subdivisions` times and projected onto the sphere:
+// 10·4^s + 2 points (162 for s = 2, the seed's "space blob").
+[[nodiscard]] Mesh icosphere(int subdivisions, double radius);
+
+// A closed lung-like lobe: a UV sphere reshaped into a tall body with a flattened medial face
+// (−x for a right lobe) and a wider base, height ≈ 2·radius. Star-shaped, so it stays closed,
+// consistently wound and outward. `side` = +1 for a right lobe, −1 for a mirrored left one.
+[[nodiscard]] Mesh lung_lobe(int segments, int rings, double radius, int side = 1);
+
+// A square floor in the y = 0 plane, centred on the origin, divisions × divisions quads split
+// into triangles facing +y. Open.
+[[nodiscard]] Mesh floor_grid(int divisions, double size);
+
+}  // namespace softlab

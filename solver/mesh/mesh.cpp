@@ -1,0 +1,156 @@
+#include "solver/mesh/mesh.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <map>
+#include <string>
+
+namespace softlab {
+
+namespace {
+
+// Builds CSR rows from (row, item) pairs already grouped by insertion order per row.
+Csr make_csr(std::size_t rows, const std::vector<std::pair<Index, Index>>& pairs) {
+  Csr csr;
+  csr.offsets.assign(rows + 1, 0);
+  for (const auto& [r, item] : pairs) ++csr.offsets[r + 1];
+  for (std::size_t r = 0; r < rows; ++r) csr.offsets[r + 1] += csr.offsets[r];
+  csr.items.resize(pairs.size());
+  std::vector<Index> fill(csr.offsets.begin(), csr.offsets.end() - 1);
+  for (const auto& [r, item] : pairs) csr.items[fill[r]++] = item;
+  return csr;
+}
+
+}  // namespace
+
+MeshTopology build_topology(const Mesh& mesh) {
+  const std::size_t n = mesh.points.size();
+  MeshTopology topo;
+
+  // Directed half-edges (a, b, triangle) sorted by the undirected key give unique edges, the
+  // number of triangles on each, and whether the two triangles on an edge traverse it oppositely.
+  struct HalfEdge {
+    Index lo, hi;
+    bool forward;  // a < b in the triangle's winding
+  };
+  std::vector<HalfEdge> half;
+  half.reserve(mesh.triangles.size() * 3);
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const Triangle& tri = mesh.triangles[t];
+    for (int c = 0; c < 3; ++c) {
+      const Index a = tri[c], b = tri[(c + 1) % 3];
+      if (a >= n || b >= n)
+        throw InputError("triangle " + std::to_string(t) + " references point " +
+                         std::to_string(std::max(a, b)) + " but the mesh has " +
+                         std::to_string(n) + " points");
+      if (a == b)
+        throw InputError("triangle " + std::to_string(t) + " repeats point " + std::to_string(a));
+      half.push_back({std::min(a, b), std::max(a, b), a < b});
+    }
+  }
+  std::sort(half.begin(), half.end(), [](const HalfEdge& x, const HalfEdge& y) {
+    return x.lo != y.lo ? x.lo < y.lo : (x.hi != y.hi ? x.hi < y.hi : x.forward < y.forward);
+  });
+  for (std::size_t s = 0; s < half.size();) {
+    std::size_t e = s;
+    std::size_t forward = 0;
+    while (e < half.size() && half[e].lo == half[s].lo && half[e].hi == half[s].hi) {
+      forward += half[e].forward ? 1 : 0;
+      ++e;
+    }
+    const std::size_t uses = e - s;
+    topo.edges.push_back({half[s].lo, half[s].hi});
+    if (uses == 1) ++topo.boundary_edges;
+    if (uses >= 3) ++topo.nonmanifold_edges;
+    if (forward > 1 || uses - forward > 1) topo.consistent_winding = false;
+    s = e;
+  }
+
+  std::vector<std::pair<Index, Index>> pe;
+  pe.reserve(topo.edges.size() * 2);
+  for (std::size_t e = 0; e < topo.edges.size(); ++e) {
+    pe.emplace_back(topo.edges[e][0], static_cast<Index>(e));
+    pe.emplace_back(topo.edges[e][1], static_cast<Index>(e));
+  }
+  std::stable_sort(pe.begin(), pe.end(),
+                   [](const auto& x, const auto& y) { return x.first < y.first; });
+  topo.point_edges = make_csr(n, pe);
+
+  std::vector<std::pair<Index, Index>> pt;
+  pt.reserve(mesh.triangles.size() * 3);
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (Index v : mesh.triangles[t]) pt.emplace_back(v, static_cast<Index>(t));
+  std::stable_sort(pt.begin(), pt.end(),
+                   [](const auto& x, const auto& y) { return x.first < y.first; });
+  topo.point_triangles = make_csr(n, pt);
+  return topo;
+}
+
+double signed_volume(const Mesh& mesh) {
+  double v = 0.0;
+  for (const Triangle& t : mesh.triangles)
+    v += mesh.points[t[0]].dot(mesh.points[t[1]].cross(mesh.points[t[2]]));
+  return v / 6.0;
+}
+
+Aabb bounds(const std::vector<Vec3d>& points) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  Aabb box{Vec3d::Constant(inf), Vec3d::Constant(-inf)};
+  for (const Vec3d& p : points) {
+    box.lo = box.lo.cwiseMin(p);
+    box.hi = box.hi.cwiseMax(p);
+  }
+  return box;
+}
+
+std::vector<std::vector<Index>> boundary_loops(const Mesh& mesh) {
+  // A boundary edge is a directed edge whose reverse no triangle has.
+  std::map<std::pair<Index, Index>, int> directed;
+  for (const Triangle& t : mesh.triangles)
+    for (int c = 0; c < 3; ++c) ++directed[{t[c], t[(c + 1) % 3]}];
+  std::map<Index, Index> next;
+  for (const auto& [e, count] : directed)
+    if (!directed.contains({e.second, e.first})) next[e.first] = e.second;
+  std::vector<std::vector<Index>> loops;
+  while (!next.empty()) {
+    std::vector<Index> loop;
+    Index v = next.begin()->first;
+    while (next.contains(v)) {
+      loop.push_back(v);
+      const Index w = next[v];
+      next.erase(v);
+      v = w;
+    }
+    loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+
+std::size_t remove_unreferenced_points(Mesh& mesh) {
+  constexpr Index unused = std::numeric_limits<Index>::max();
+  std::vector<Index> remap(mesh.points.size(), unused);
+  for (const Triangle& t : mesh.triangles)
+    for (Index v : t) remap[v] = 0;
+  Index next = 0;
+  std::vector<Vec3d> kept;
+  for (std::size_t i = 0; i < mesh.points.size(); ++i)
+    if (remap[i] != unused) {
+      remap[i] = next++;
+      kept.push_back(mesh.points[i]);
+    }
+  const std::size_t removed = mesh.points.size() - kept.size();
+  mesh.points = std::move(kept);
+  for (Triangle& t : mesh.triangles)
+    for (Index& v : t) v = remap[v];
+  return removed;
+}
+
+void translate(Mesh& mesh, const Vec3d& offset) {
+  for (Vec3d& p : mesh.points) p += offset;
+}
+
+void scale(Mesh& mesh, double factor) {
+  for (Vec3d& p : mesh.points) p *= factor;
+}
+
+}  // namespace softlab

@@ -1,0 +1,38 @@
+// The two parallel patterns the solver uses. Both give results that do not depend on the number
+// of threads: per-point loops write only to their own point (gather, never scatter), and sums
+// are reduced over a fixed split of the range.
+#pragma once
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
+#include <cstddef>
+
+namespace softlab {
+
+// About 4 blocks per worker for the body sizes we run (1,986 points: 4 blocks of 512).
+inline constexpr std::size_t kPointGrain = 512;
+
+template <class Body>
+void parallel_for_points(std::size_t n, Body&& body) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kPointGrain),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t i = r.begin(); i != r.end(); ++i) body(i);
+                    });
+}
+
+// Σ term(i) over [0, n), bitwise reproducible for any thread count
+// (tbb::parallel_deterministic_reduce splits the range the same way every time).
+template <class T, class Term>
+T deterministic_sum(std::size_t n, T zero, Term&& term) {
+  return tbb::parallel_deterministic_reduce(
+      tbb::blocked_range<std::size_t>(0, n, 1024), zero,
+      [&](const tbb::blocked_range<std::size_t>& r, T acc) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i) acc += term(i);
+        return acc;
+      },
+      [](T a, const T& b) { return T(a + b); });
+}
+
+}  // namespace softlab

@@ -1,0 +1,34 @@
+// Volume control: internal ideal-gas pressure, eq. 3.57.
+//
+//   P = N / V,      F_v,i = Σ_{triangles t at i} c · P · a_t · n̂_t
+//
+// N is proportional to the number of molecules (nRT, in joules). V is the body's enclosed volume
+// by the divergence theorem (default, consistent) or, as in the seed, the volume B of its
+// axis-aligned bounding box this frame. c = 1/3 gives each corner a third of the triangle's
+// force, which makes F the exact gradient of N ln V when V is the enclosed volume (Matyka &
+// Ollila's pressure model); c = 1 is the seed's whole area on every corner.
+#pragma once
+
+#include "solver/soft_body.hpp"
+
+namespace softlab {
+
+// Volume enclosed by the triangles, Σ p0·(p1 × p2) / 6 (bitwise reproducible sum).
+template <class Real>
+[[nodiscard]] Real enclosed_volume(std::span<const Vec3<Real>> x, std::span<const Triangle> tris);
+
+// Volume of the axis-aligned bounding box of x.
+template <class Real>
+[[nodiscard]] Real bounding_box_volume(std::span<const Vec3<Real>> x);
+
+// The volume the body's pressure uses (its spec chooses enclosed or bounding box).
+template <class Real>
+[[nodiscard]] Real pressure_volume(const SoftBody<Real>& body, std::span<const Vec3<Real>> x);
+
+// f[i] += weight · F_v,i. Throws SimulationError when V <= 0 (a flat or inside-out body: P = N/V
+// is undefined).
+template <class Real>
+void accumulate_pressure_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>> x,
+                                Real weight, std::span<Vec3<Real>> f);
+
+}  // namespace softlab

@@ -1,0 +1,127 @@
+#include "solver/runner.hpp"
+
+#include "solver/mesh/mesh_io.hpp"
+#include "solver/simulation_error.hpp"
+#include "solver/world.hpp"
+
+#include <tbb/global_control.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iomanip>
+#include <memory>
+#include <optional>
+#include <ostream>
+#include <unistd.h>
+
+namespace softlab {
+
+namespace {
+
+struct FileCloser {
+  void operator()(std::FILE* f) const { std::fclose(f); }
+};
+
+void write_row(std::FILE* f, long long frame, const FrameStats& s, const PhaseTimes& t) {
+  std::fprintf(f,
+               "%lld,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%zu,%.4f,%.4f,%.4f,%.4f,%.4f,"
+               "%.4f,%.4f,%.4f\n",
+               frame, s.time, s.kinetic_energy, s.spring_energy, s.enclosed_volume, s.bbox_volume,
+               s.center_of_mass.x(), s.center_of_mass.y(), s.center_of_mass.z(), s.lowest,
+               s.contacts, 1e3 * t.neighbors, 1e3 * t.spring, 1e3 * t.sph, 1e3 * t.pressure,
+               1e3 * t.gravity, 1e3 * t.integrate, 1e3 * t.collide, 1e3 * t.total);
+  std::fflush(f);  // a stopped run keeps every finished row
+}
+
+template <class Real>
+void write_frames(const World<Real>& world, const RunOptions& o, long long frame) {
+  for (std::size_t k = 0; k < world.bodies().size(); ++k) {
+    const auto& b = world.bodies()[k];
+    std::vector<Vec3d> pts(b.size());
+    for (std::size_t i = 0; i < b.size(); ++i) pts[i] = b.x[i].template cast<double>();
+    char name[64];
+    std::snprintf(name, sizeof name, "frame_%06lld_body%zu.", frame, k);
+    const auto path = o.frames_dir / (std::string(name) + o.frame_format);
+    if (o.frame_format == "ply") write_ply(path, pts, b.triangles);
+    else write_obj(path, pts, b.triangles);
+  }
+}
+
+template <class Real>
+RunResult run(const Scene& scene, const RunOptions& o, std::ostream& log) {
+  RunResult result;
+  std::optional<tbb::global_control> limit;
+  if (o.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(o.threads));
+  const int frames = o.frames >= 0 ? o.frames : scene.frames;
+
+  World<Real> world(scene);
+  std::unique_ptr<std::FILE, FileCloser> csv;
+  if (!o.csv.empty()) {
+    if (o.csv.has_parent_path()) std::filesystem::create_directories(o.csv.parent_path());
+    csv.reset(std::fopen(o.csv.string().c_str(), "w"));
+    if (!csv) throw InputError(o.csv.string() + ": cannot be opened for writing");
+    std::fprintf(csv.get(), "%s\n", csv_header().c_str());
+    write_row(csv.get(), 0, world.stats(), {});
+  }
+  if (!o.frames_dir.empty()) {
+    std::filesystem::create_directories(o.frames_dir);
+    write_frames(world, o, 0);
+  }
+  std::size_t points = 0;
+  for (const auto& b : world.bodies()) points += b.size();
+  log << "softlab: scene '" << scene.name << "': " << world.bodies().size() << " body(ies), "
+      << points << " points, " << frames << " frames of " << scene.substeps << " x " << scene.dt
+      << " s, integrator " << to_string(scene.integrator) << ", backend " << scene.backend << ", "
+      << (o.single_precision ? "float" : "double") << "\n";
+
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  const auto start = std::chrono::steady_clock::now();
+  auto last_report = start;
+  int next_decile = 1;
+  for (int frame = 1; frame <= frames; ++frame) {
+    try {
+      world.advance_frame();
+    } catch (const SimulationError& e) {
+      result.failed = true;
+      result.error = e.what();
+      break;
+    }
+    result.frames_done = frame;
+    const FrameStats s = world.stats();
+    if (csv) write_row(csv.get(), frame, s, world.frame_times());
+    if (!o.frames_dir.empty() && o.every > 0 && frame % o.every == 0) write_frames(world, o, frame);
+    const auto now = std::chrono::steady_clock::now();
+    const double elapsed = std::chrono::duration<double>(now - start).count();
+    const bool decile = frame * 10 >= next_decile * frames;
+    if (o.progress && ((tty && now - last_report > std::chrono::milliseconds(200)) ||
+                       (!tty && decile) || frame == frames)) {
+      last_report = now;
+      while (frame * 10 >= next_decile * frames && next_decile <= 10) ++next_decile;
+      const double eta = elapsed / frame * (frames - frame);
+      log << (tty ? "\r" : "") << "frame " << frame << "/" << frames << " (" << (100 * frame / frames)
+          << "%)  t=" << std::setprecision(4) << s.time << " s  KE=" << s.kinetic_energy
+          << " J  V=" << s.enclosed_volume << " m^3  low=" << s.lowest << " m  "
+          << std::setprecision(3) << 1e3 * elapsed / frame << " ms/frame  ETA "
+          << std::setprecision(2) << eta << " s" << (tty ? "   " : "\n") << std::flush;
+    }
+  }
+  if (o.progress && tty) log << "\n";
+  result.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.state_hash = world.state_hash();
+  return result;
+}
+
+}  // namespace
+
+std::string csv_header() {
+  return "frame,time,kinetic_energy,spring_energy,enclosed_volume,bbox_volume,com_x,com_y,com_z,"
+         "lowest_y,contacts,ms_neighbors,ms_spring,ms_sph,ms_pressure,ms_gravity,ms_integrate,"
+         "ms_collide,ms_step";
+}
+
+RunResult run_scene(const Scene& scene, const RunOptions& options, std::ostream& log) {
+  return options.single_precision ? run<float>(scene, options, log) : run<double>(scene, options, log);
+}
+
+}  // namespace softlab

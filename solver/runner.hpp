@@ -1,0 +1,38 @@
+// Runs a scene frame by frame: progress, a per-frame CSV flushed row by row, optional mesh
+// frames, and a clean stop with every row kept when the simulation blows up.
+#pragma once
+
+#include "solver/scene/scene.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+
+namespace softlab {
+
+struct RunOptions {
+  int frames = -1;   // -1: the scene's frame count
+  int threads = 0;   // 0: all cores
+  bool single_precision = false;
+  std::filesystem::path csv;         // empty: no CSV
+  std::filesystem::path frames_dir;  // empty: no mesh frames
+  int every = 1;                     // write a mesh frame every K frames
+  std::string frame_format = "obj";  // obj | ply
+  bool progress = true;
+};
+
+struct RunResult {
+  int frames_done = 0;
+  bool failed = false;
+  std::string error;          // the blow-up message when failed
+  double wall_seconds = 0;
+  std::uint64_t state_hash = 0;
+};
+
+// The CSV header the runner writes (one row per frame, frame 0 = the initial state).
+[[nodiscard]] std::string csv_header();
+
+RunResult run_scene(const Scene& scene, const RunOptions& options, std::ostream& log);
+
+}  // namespace softlab

@@ -1,0 +1,117 @@
+// A scene: soft bodies, rigid colliders and the simulation settings, as read from a TOML file
+// (see solver/scenes/*.toml for commented examples). All values are SI units; y is up.
+#pragma once
+
+#include "solver/types.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace softlab {
+
+// The seed's variant switches (DESIGN.md). Defaults are the consistent forms.
+enum class DampingForm { axial, isotropic };            // eq. 2.4 along the spring | eq. 3.51
+enum class SphPressureForm { symmetric, seed_difference };  // Müller (L_i+L_j)/2ρ_j | eq. 3.54 as printed
+enum class VolumeMode { enclosed, bounding_box };       // divergence theorem | eq. 3.57's B
+enum class AreaMode { third, full };                    // area/3 per corner | whole area per corner
+enum class IntegratorKind {
+  forward_euler,
+  symplectic_euler,
+  kang_desbrun,         // eq. 3.70
+  simplified_implicit,  // eq. 3.74
+  backward_euler,       // linearised (Baraff–Witkin), Eigen conjugate gradient
+  rk4,                  // classical Runge–Kutta, the accuracy reference
+};
+
+[[nodiscard]] std::string_view to_string(IntegratorKind k);
+[[nodiscard]] std::optional<IntegratorKind> integrator_from_string(std::string_view s);
+[[nodiscard]] std::span<const IntegratorKind> all_integrators();
+
+// Where a body's or collider's mesh comes from: a file, or a generator with its parameters.
+struct MeshSource {
+  std::string generator;       // "uv_sphere", "icosphere", "lung", "floor"; empty for a file
+  std::filesystem::path file;  // resolved against the scene file's folder, then the mesh folder
+  int segments = 32;
+  int rings = 63;
+  int subdivisions = 2;
+  int side = 1;
+  int divisions = 10;
+  double radius = 0.5;
+  double size = 1.0;
+};
+
+struct Weights {  // eq. 3.1
+  double alpha = 1.0;  // body control (mass-spring), α > 0
+  double beta = 0.0;   // fluidity control (SPH), β ≥ 0
+  double gamma = 0.0;  // volume control (internal gas pressure), γ ≥ 0
+  double delta = 1.0;  // gravity, δ ≥ 0
+};
+
+struct BodySpec {
+  std::string name = "body";
+  MeshSource mesh;
+  Vec3d translate = Vec3d::Zero();
+  double scale = 1.0;
+  Vec3d velocity = Vec3d::Zero();  // initial velocity of every point
+  double mass = 1.0;               // total mass in kg, shared equally by the points
+  Weights weights;
+  // Mass-spring (3.49–3.51): stiffness in N/m per spring, damping in N·s/m.
+  double ks = 100.0;
+  double kd = 0.1;
+  DampingForm damping = DampingForm::axial;
+  // SPH on the surface points (3.52–3.56).
+  double sph_h = 0.1;                 // support radius h_w in m
+  double sph_k = 1.0;                 // gas constant k of eq. 3.53
+  std::optional<double> sph_rho0;     // rest density; omitted: each point's initial density
+  double sph_mu = 0.0;                // viscosity μ
+  SphPressureForm sph_form = SphPressureForm::symmetric;
+  // Internal gas pressure (3.57): P = N / V.
+  double pressure_n = 0.0;  // N = nRT in J (N·m)
+  VolumeMode volume = VolumeMode::enclosed;
+  AreaMode area = AreaMode::third;
+};
+
+struct ColliderSpec {
+  enum class Kind { plane, sphere };
+  Kind kind = Kind::plane;
+  std::string name = "collider";
+  Vec3d point = Vec3d::Zero();   // plane: a point on it
+  Vec3d normal = Vec3d::UnitY();  // plane: the side bodies stay on
+  Vec3d center = Vec3d::Zero();   // sphere
+  double radius = 1.0;            // sphere
+  double restitution = 0.0;       // fraction of the approaching normal speed returned
+  double friction = 0.5;          // Coulomb coefficient on the tangential speed
+};
+
+struct Scene {
+  std::string name = "scene";
+  std::string description;
+  double dt = 1e-3;          // time step in s
+  int frames = 1000;         // frames to run
+  int substeps = 1;          // time steps per frame
+  IntegratorKind integrator = IntegratorKind::symplectic_euler;
+  std::string backend = "brute";  // neighbour search for SPH
+  Vec3d gravity{0.0, -9.81, 0.0};
+  double max_speed = 1e3;    // a point faster than this (m/s) stops the run as a blow-up
+  double cg_tolerance = 1e-6;
+  int cg_max_iterations = 200;
+  std::vector<BodySpec> bodies;
+  std::vector<ColliderSpec> colliders;
+  std::filesystem::path source;  // the file it came from (empty for a built-in text)
+};
+
+// Parses and validates a scene. `name` is used in messages ("FILE:LINE: field: problem");
+// `base_dir` resolves relative mesh paths. Throws InputError naming the field.
+[[nodiscard]] Scene parse_scene(std::string_view toml_text, std::string_view name,
+                                const std::filesystem::path& base_dir);
+
+// Reads a scene file, or a built-in scene by name ("default", ...).
+[[nodiscard]] Scene load_scene(std::string_view file_or_builtin);
+
+// The folder holding the repository's meshes (used to resolve mesh files of built-in scenes).
+[[nodiscard]] std::filesystem::path mesh_dir();
+
+}  // namespace softlab

@@ -1,0 +1,85 @@
+#include "solver/soft_body.hpp"
+
+#include "solver/mesh/generators.hpp"
+#include "solver/mesh/mesh_io.hpp"
+#include "solver/pressure_force.hpp"
+#include "solver/sph_force.hpp"
+
+#include <cmath>
+
+namespace softlab {
+
+Mesh build_mesh(const MeshSource& s, double scale_factor, const Vec3d& offset) {
+  Mesh m;
+  if (s.generator == "uv_sphere") m = uv_sphere(s.segments, s.rings, s.radius);
+  else if (s.generator == "icosphere") m = icosphere(s.subdivisions, s.radius);
+  else if (s.generator == "lung") m = lung_lobe(s.segments, s.rings, s.radius, s.side);
+  else if (s.generator == "floor") m = floor_grid(s.divisions, s.size);
+  else if (!s.generator.empty()) throw InputError("unknown mesh generator '" + s.generator + "'");
+  else m = read_mesh(s.file);
+  scale(m, scale_factor);
+  translate(m, offset);
+  return m;
+}
+
+template <class Real>
+SoftBody<Real> make_soft_body(const BodySpec& spec, std::string_view backend,
+                              const neighbors::BackendOptions& options) {
+  return make_soft_body<Real>(spec, build_mesh(spec.mesh, spec.scale, spec.translate), backend,
+                              options);
+}
+
+template <class Real>
+SoftBody<Real> make_soft_body(const BodySpec& spec, const Mesh& mesh_in, std::string_view backend,
+                              const neighbors::BackendOptions& options) {
+  Mesh mesh = mesh_in;
+  const std::string who = "body '" + spec.name + "'";
+  if (mesh.points.empty()) throw InputError(who + ": the mesh has no points (empty body)");
+  // Points no triangle uses would be free particles without springs; they are dropped.
+  remove_unreferenced_points(mesh);
+  if (mesh.points.empty()) throw InputError(who + ": the mesh has no triangles (empty body)");
+
+  SoftBody<Real> b;
+  b.spec = spec;
+  b.triangles = mesh.triangles;
+  b.topology = build_topology(mesh);
+  if (!b.topology.consistent_winding)
+    throw InputError(who + ": triangles are not consistently wound (normals would point both ways)");
+  if (spec.weights.gamma > 0 && spec.pressure_n > 0 && b.topology.closed() &&
+      signed_volume(mesh) <= 0)
+    throw InputError(who + ": the closed mesh is wound inward (negative volume); flip its faces");
+
+  const std::size_t n = mesh.points.size();
+  b.x.resize(n);
+  for (std::size_t i = 0; i < n; ++i) b.x[i] = mesh.points[i].cast<Real>();
+  b.v.assign(n, spec.velocity.cast<Real>());
+  b.f.assign(n, Vec3<Real>::Zero());
+  b.dv_prev.assign(n, Vec3<Real>::Zero());
+  b.point_mass = static_cast<Real>(spec.mass / static_cast<double>(n));
+  b.rest_length.resize(b.topology.edges.size());
+  for (std::size_t e = 0; e < b.topology.edges.size(); ++e) {
+    const auto [i, j] = b.topology.edges[e];
+    b.rest_length[e] = (b.x[j] - b.x[i]).norm();
+  }
+  b.rest_volume = enclosed_volume<Real>(b.x, b.triangles);
+
+  if (spec.weights.beta > 0) {
+    b.search = neighbors::make_neighbor_search<Real>(backend, options);
+    if (spec.sph_rho0) {
+      b.rest_density.assign(n, static_cast<Real>(*spec.sph_rho0));
+    } else {
+      b.rest_density.assign(n, Real(0));
+      find_sph_neighbors<Real>(b, b.x);
+      compute_sph_density<Real>(b, b.x);
+      b.rest_density = b.density;
+    }
+  }
+  return b;
+}
+
+template SoftBody<float> make_soft_body<float>(const BodySpec&, std::string_view, const neighbors::BackendOptions&);
+template SoftBody<double> make_soft_body<double>(const BodySpec&, std::string_view, const neighbors::BackendOptions&);
+template SoftBody<float> make_soft_body<float>(const BodySpec&, const Mesh&, std::string_view, const neighbors::BackendOptions&);
+template SoftBody<double> make_soft_body<double>(const BodySpec&, const Mesh&, std::string_view, const neighbors::BackendOptions&);
+
+}  // namespace softlab

@@ -1,0 +1,61 @@
+// One soft body: its surface mesh (shared topology), its parameters, and its per-point state.
+// Hot per-point arrays are contiguous Vec3 arrays (structure of arrays by quantity).
+#pragma once
+
+#include "neighbors/neighbor_search.hpp"
+#include "solver/mesh/mesh.hpp"
+#include "solver/scene/scene.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace softlab {
+
+// Builds the mesh a MeshSource names (generator or file), then applies scale and translation.
+[[nodiscard]] Mesh build_mesh(const MeshSource& source, double scale, const Vec3d& translate);
+
+template <class Real>
+struct SoftBody {
+  using V3 = Vec3<Real>;
+
+  // Topology and rest state (set once).
+  BodySpec spec;
+  std::vector<Triangle> triangles;
+  MeshTopology topology;
+  std::vector<Real> rest_length;  // per edge, l0_ij of eq. 3.50
+  Real point_mass = 0;            // m_i: spec.mass shared equally
+  std::vector<Real> rest_density;  // ρ0 of eq. 3.53, per point (see make_soft_body)
+  Real rest_volume = 0;           // enclosed volume at rest
+
+  // State.
+  std::vector<V3> x, v;  // positions, velocities
+  std::vector<V3> f;     // forces of the latest evaluation
+  std::vector<V3> dv_prev;  // previous step's Δv (Kang/Desbrun 3.70, simplified implicit 3.74)
+
+  // SPH scratch (filled when β > 0).
+  std::unique_ptr<neighbors::NeighborSearch<Real>> search;
+  Csr neighbors;
+  std::vector<Real> density, pressure;
+
+  [[nodiscard]] std::size_t size() const { return x.size(); }
+  // Springs at point i (n_i of eqs. 3.70 and 3.74).
+  [[nodiscard]] std::size_t springs_at(std::size_t i) const { return topology.point_edges.row_size(i); }
+};
+
+// Creates a body from its spec: builds the mesh, checks it, sets masses and rest lengths, and
+// the rest density ρ0 of eq. 3.53. The seed calls ρ0 "the initial density"; when the scene gives
+// no number we read that per point: ρ0_i is point i's own SPH density in the rest shape, so a
+// body at rest feels no SPH pressure however unevenly its mesh samples the surface (a UV
+// sphere's points crowd at the poles). A number in the scene is used for every point.
+template <class Real>
+[[nodiscard]] SoftBody<Real> make_soft_body(const BodySpec& spec, std::string_view backend,
+                                            const neighbors::BackendOptions& options = {});
+
+// Same, from a mesh already at hand (tests and tools).
+template <class Real>
+[[nodiscard]] SoftBody<Real> make_soft_body(const BodySpec& spec, const Mesh& mesh,
+                                            std::string_view backend,
+                                            const neighbors::BackendOptions& options = {});
+
+}  // namespace softlab

@@ -1,0 +1,161 @@
+#include "solver/world.hpp"
+
+#include "solver/gravity_force.hpp"
+#include "solver/parallel.hpp"
+#include "solver/pressure_force.hpp"
+#include "solver/simulation_error.hpp"
+#include "solver/sph_force.hpp"
+#include "solver/spring_force.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <sstream>
+
+namespace softlab {
+
+template <class Real>
+World<Real>::World(const Scene& scene)
+    : scene_(scene),
+      integrator_(make_integrator<Real>(
+          scene.integrator, {scene.cg_tolerance, scene.cg_max_iterations})),
+      gravity_(scene.gravity.cast<Real>()) {
+  for (const BodySpec& spec : scene.bodies) bodies_.push_back(make_soft_body<Real>(spec, scene.backend));
+  for (const ColliderSpec& c : scene.colliders) colliders_.emplace_back(c);
+}
+
+template <class Real>
+void World<Real>::compute_forces(SoftBody<Real>& body, std::span<const Vec3<Real>> x,
+                                 std::span<const Vec3<Real>> v, std::span<Vec3<Real>> f) {
+  const Weights& w = body.spec.weights;
+  std::fill(f.begin(), f.end(), Vec3<Real>::Zero());
+  // F_i = α F_body + β F_fluid + γ F_volume + δ F_gravity                        (3.1)
+  {
+    ScopedTimer t(step_times_.spring);
+    accumulate_spring_forces<Real>(body, x, v, static_cast<Real>(w.alpha),
+                                   static_cast<Real>(scene_.dt), f);
+  }
+  if (w.beta > 0) {
+    {
+      ScopedTimer t(step_times_.neighbors);
+      find_sph_neighbors(body, x);
+    }
+    ScopedTimer t(step_times_.sph);
+    compute_sph_density(body, x);
+    accumulate_sph_forces<Real>(body, x, v, static_cast<Real>(w.beta), f);
+  }
+  if (w.gamma > 0 && body.spec.pressure_n > 0) {
+    ScopedTimer t(step_times_.pressure);
+    accumulate_pressure_forces<Real>(body, x, static_cast<Real>(w.gamma), f);
+  }
+  if (w.delta > 0) {
+    ScopedTimer t(step_times_.gravity);
+    accumulate_gravity_forces<Real>(body, gravity_, static_cast<Real>(w.delta), f);
+  }
+}
+
+template <class Real>
+void World<Real>::step() {
+  step_times_ = {};
+  const auto start = std::chrono::steady_clock::now();
+  const Real dt = static_cast<Real>(scene_.dt);
+  for (SoftBody<Real>& body : bodies_) {
+    const ForceEval<Real> eval = [&](std::span<const Vec3<Real>> x, std::span<const Vec3<Real>> v,
+                                     std::span<Vec3<Real>> f) { compute_forces(body, x, v, f); };
+    const double forces_before = step_times_.forces();
+    const auto t0 = std::chrono::steady_clock::now();
+    integrator_->advance(body, dt, eval);
+    const double advance = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    step_times_.integrate += advance - (step_times_.forces() - forces_before);
+  }
+  {
+    ScopedTimer t(step_times_.collide);
+    contacts_ = 0;
+    for (SoftBody<Real>& body : bodies_)
+      contacts_ += resolve_collisions<Real>(body, std::span<const Collider<Real>>(colliders_));
+  }
+  ++steps_;
+  time_ = static_cast<double>(steps_) * scene_.dt;
+  step_times_.total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  frame_times_ += step_times_;
+  check_state();
+}
+
+template <class Real>
+void World<Real>::advance_frame() {
+  frame_times_ = {};
+  for (int s = 0; s < scene_.substeps; ++s) step();
+  ++frames_;
+}
+
+template <class Real>
+void World<Real>::check_state() const {
+  const Real max_v2 = static_cast<Real>(scene_.max_speed * scene_.max_speed);
+  for (const SoftBody<Real>& b : bodies_) {
+    // The lowest offending index, whatever the thread count.
+    const std::size_t none = std::numeric_limits<std::size_t>::max();
+    const std::size_t bad = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, b.size(), kPointGrain), none,
+        [&](const tbb::blocked_range<std::size_t>& r, std::size_t found) {
+          for (std::size_t i = r.begin(); i != r.end() && i < found; ++i)
+            if (!b.x[i].allFinite() || !b.v[i].allFinite() || !(b.v[i].squaredNorm() <= max_v2))
+              return i;
+          return found;
+        },
+        [](std::size_t a, std::size_t c) { return std::min(a, c); });
+    if (bad == none) continue;
+    std::ostringstream msg;
+    msg << "blow-up at frame " << frames_ + 1 << " (step " << steps_ << ", t = " << time_
+        << " s): body '" << b.spec.name << "' point " << bad << ": ";
+    if (!b.x[bad].allFinite()) msg << "position is not finite (" << b.x[bad].transpose() << ")";
+    else if (!b.v[bad].allFinite()) msg << "velocity is not finite (" << b.v[bad].transpose() << ")";
+    else
+      msg << "speed " << b.v[bad].norm() << " m/s exceeds max_speed " << scene_.max_speed
+          << " m/s (reduce dt or stiffness, or raise simulation.max_speed)";
+    throw SimulationError(msg.str());
+  }
+}
+
+template <class Real>
+FrameStats World<Real>::stats() const {
+  FrameStats s;
+  s.time = time_;
+  s.lowest = std::numeric_limits<double>::infinity();
+  double mass = 0;
+  for (const SoftBody<Real>& b : bodies_) {
+    const double m = b.point_mass;
+    s.kinetic_energy += 0.5 * m * deterministic_sum(b.size(), 0.0, [&](std::size_t i) {
+      return static_cast<double>(b.v[i].squaredNorm());
+    });
+    s.spring_energy += spring_energy<Real>(b, b.x);
+    s.enclosed_volume += static_cast<double>(enclosed_volume<Real>(b.x, b.triangles));
+    s.bbox_volume += static_cast<double>(bounding_box_volume<Real>(b.x));
+    s.center_of_mass += m * deterministic_sum(b.size(), Vec3d(Vec3d::Zero()), [&](std::size_t i) {
+      return Vec3d(b.x[i].template cast<double>());
+    });
+    mass += m * static_cast<double>(b.size());
+    for (const auto& p : b.x) s.lowest = std::min(s.lowest, static_cast<double>(p.y()));
+  }
+  if (mass > 0) s.center_of_mass /= mass;
+  s.contacts = contacts_;
+  return s;
+}
+
+template <class Real>
+std::uint64_t World<Real>::state_hash() const {
+  std::uint64_t h = 1469598103934665603ULL;
+  const auto mix = [&h](const void* data, std::size_t bytes) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < bytes; ++k) h = (h ^ p[k]) * 1099511628211ULL;
+  };
+  for (const SoftBody<Real>& b : bodies_) {
+    mix(b.x.data(), b.x.size() * sizeof(Vec3<Real>));
+    mix(b.v.data(), b.v.size() * sizeof(Vec3<Real>));
+  }
+  return h;
+}
+
+template class World<float>;
+template class World<double>;
+
+}  // namespace softlab

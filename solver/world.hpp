@@ -1,0 +1,72 @@
+// The simulation: soft bodies, rigid colliders, an integrator, and the step of seed Fig. 4-20.
+#pragma once
+
+#include "solver/collision.hpp"
+#include "solver/integrator.hpp"
+#include "solver/phase_times.hpp"
+#include "solver/scene/scene.hpp"
+#include "solver/soft_body.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace softlab {
+
+// Whole-scene measures of one instant (sums over bodies).
+struct FrameStats {
+  double time = 0;
+  double kinetic_energy = 0;   // Σ ½ m v²
+  double spring_energy = 0;    // Σ ½ k_s (l − l0)²
+  double enclosed_volume = 0;  // Σ over bodies of the divergence-theorem volume
+  double bbox_volume = 0;      // Σ over bodies of the bounding-box volume
+  Vec3d center_of_mass = Vec3d::Zero();
+  double lowest = 0;           // smallest y of any point
+  std::size_t contacts = 0;    // points in contact with a collider during the last step
+};
+
+template <class Real>
+class World {
+ public:
+  explicit World(const Scene& scene);
+
+  // One time step (Fig. 4-20): for each body, the integrator evaluates the composite force 3.1
+  // (neighbours, springs, SPH, pressure, gravity, each term only when its weight is non-zero),
+  // updates velocities and positions; then collisions are resolved and the state is checked.
+  // Throws SimulationError on a blow-up (NaN/Inf or a speed above scene.max_speed).
+  void step();
+
+  // scene.substeps steps; frame_times() then holds their summed phase times.
+  void advance_frame();
+
+  [[nodiscard]] FrameStats stats() const;
+  [[nodiscard]] const PhaseTimes& frame_times() const { return frame_times_; }
+  [[nodiscard]] double time() const { return time_; }
+  [[nodiscard]] long long steps() const { return steps_; }
+  [[nodiscard]] long long frames() const { return frames_; }
+  [[nodiscard]] const Scene& scene() const { return scene_; }
+  [[nodiscard]] std::vector<SoftBody<Real>>& bodies() { return bodies_; }
+  [[nodiscard]] const std::vector<SoftBody<Real>>& bodies() const { return bodies_; }
+
+  // The composite force of eq. 3.1 on `body` at state (x, v), written to f.
+  void compute_forces(SoftBody<Real>& body, std::span<const Vec3<Real>> x,
+                      std::span<const Vec3<Real>> v, std::span<Vec3<Real>> f);
+
+  // FNV-1a over every body's positions and velocities: equal hashes mean bitwise-equal states.
+  [[nodiscard]] std::uint64_t state_hash() const;
+
+ private:
+  void check_state() const;
+
+  Scene scene_;
+  std::vector<SoftBody<Real>> bodies_;
+  std::vector<Collider<Real>> colliders_;
+  std::unique_ptr<Integrator<Real>> integrator_;
+  Vec3<Real> gravity_;
+  PhaseTimes step_times_, frame_times_;
+  std::size_t contacts_ = 0;
+  double time_ = 0;
+  long long steps_ = 0, frames_ = 0;
+};
+
+}  // namespace softlab
