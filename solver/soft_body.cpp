@@ -29,29 +29,16 @@ SoftBody<Real> make_soft_body(const BodySpec& spec, std::string_view backend,
                               options);
 }
 
+namespace {
+
+// State, masses, rest lengths and rest densities of a body whose topology is set.
 template <class Real>
-SoftBody<Real> make_soft_body(const BodySpec& spec, const Mesh& mesh_in, std::string_view backend,
-                              const neighbors::BackendOptions& options) {
-  Mesh mesh = mesh_in;
-  const std::string who = "body '" + spec.name + "'";
-  if (mesh.points.empty()) throw InputError(who + ": the mesh has no points (empty body)");
-  // Points no triangle uses would be free particles without springs; they are dropped.
-  remove_unreferenced_points(mesh);
-  if (mesh.points.empty()) throw InputError(who + ": the mesh has no triangles (empty body)");
-
-  SoftBody<Real> b;
-  b.spec = spec;
-  b.triangles = mesh.triangles;
-  b.topology = build_topology(mesh);
-  if (!b.topology.consistent_winding)
-    throw InputError(who + ": triangles are not consistently wound (normals would point both ways)");
-  if (spec.weights.gamma > 0 && spec.pressure_n > 0 && b.topology.closed() &&
-      signed_volume(mesh) <= 0)
-    throw InputError(who + ": the closed mesh is wound inward (negative volume); flip its faces");
-
-  const std::size_t n = mesh.points.size();
+void init_body(SoftBody<Real>& b, const std::vector<Vec3d>& points, std::string_view backend,
+               const neighbors::BackendOptions& options) {
+  const BodySpec& spec = b.spec;
+  const std::size_t n = points.size();
   b.x.resize(n);
-  for (std::size_t i = 0; i < n; ++i) b.x[i] = mesh.points[i].cast<Real>();
+  for (std::size_t i = 0; i < n; ++i) b.x[i] = points[i].cast<Real>();
   b.v.assign(n, spec.velocity.cast<Real>());
   b.f.assign(n, Vec3<Real>::Zero());
   b.dv_prev.assign(n, Vec3<Real>::Zero());
@@ -74,9 +61,47 @@ SoftBody<Real> make_soft_body(const BodySpec& spec, const Mesh& mesh_in, std::st
       b.rest_density = b.density;
     }
   }
+}
+
+}  // namespace
+
+template <class Real>
+SoftBody<Real> make_soft_body(const BodySpec& spec, const Mesh& mesh_in, std::string_view backend,
+                              const neighbors::BackendOptions& options) {
+  Mesh mesh = mesh_in;
+  const std::string who = "body '" + spec.name + "'";
+  if (mesh.points.empty()) throw InputError(who + ": the mesh has no points (empty body)");
+  // Points no triangle uses would be free particles without springs; they are dropped.
+  remove_unreferenced_points(mesh);
+  if (mesh.points.empty()) throw InputError(who + ": the mesh has no triangles (empty body)");
+
+  SoftBody<Real> b;
+  b.spec = spec;
+  b.triangles = mesh.triangles;
+  b.topology = build_topology(mesh);
+  if (!b.topology.consistent_winding)
+    throw InputError(who + ": triangles are not consistently wound (normals would point both ways)");
+  if (spec.weights.gamma > 0 && spec.pressure_n > 0 && b.topology.closed() &&
+      signed_volume(mesh) <= 0)
+    throw InputError(who + ": the closed mesh is wound inward (negative volume); flip its faces");
+  init_body(b, mesh.points, backend, options);
   return b;
 }
 
+template <class Real>
+SoftBody<Real> make_spring_body(const BodySpec& spec, const std::vector<Vec3d>& points,
+                                std::vector<Edge> springs, std::string_view backend,
+                                const neighbors::BackendOptions& options) {
+  if (points.empty()) throw InputError("body '" + spec.name + "': no points (empty body)");
+  SoftBody<Real> b;
+  b.spec = spec;
+  b.topology = spring_topology(points.size(), std::move(springs));
+  init_body(b, points, backend, options);
+  return b;
+}
+
+template SoftBody<float> make_spring_body<float>(const BodySpec&, const std::vector<Vec3d>&, std::vector<Edge>, std::string_view, const neighbors::BackendOptions&);
+template SoftBody<double> make_spring_body<double>(const BodySpec&, const std::vector<Vec3d>&, std::vector<Edge>, std::string_view, const neighbors::BackendOptions&);
 template SoftBody<float> make_soft_body<float>(const BodySpec&, std::string_view, const neighbors::BackendOptions&);
 template SoftBody<double> make_soft_body<double>(const BodySpec&, std::string_view, const neighbors::BackendOptions&);
 template SoftBody<float> make_soft_body<float>(const BodySpec&, const Mesh&, std::string_view, const neighbors::BackendOptions&);

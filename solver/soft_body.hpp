@@ -58,4 +58,10 @@ template <class Real>
                                             std::string_view backend,
                                             const neighbors::BackendOptions& options = {});
 
+// A body of points and springs without triangles (a chain, a pair): no gas pressure.
+template <class Real>
+[[nodiscard]] SoftBody<Real> make_spring_body(const BodySpec& spec, const std::vector<Vec3d>& points,
+                                              std::vector<Edge> springs, std::string_view backend,
+                                              const neighbors::BackendOptions& options = {});
+
 }  // namespace softlab

@@ -57,7 +57,7 @@ void accumulate_sph_forces(const SoftBody<Real>& body, std::span<const Vec3<Real
       }
       fv += mu * m / rho[j] * kern.visc_lap * q * (v[j] - v[i]);        // 3.55
     }
-    f[i] += weight * (fp + fv);  // 3.56, weighted by β (3.1)
+    f[i] += weight * (m / rho[i]) * (fp + fv);  // 3.56 as a force (m_i f_i / ρ_i), weighted by β (3.1)
   });
 }
 

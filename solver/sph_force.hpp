@@ -15,7 +15,14 @@
 // Including j = i in the density keeps an isolated point's ρ at m W(0) > 0, so no division by
 // zero. The printed difference form gives no force between two isolated points (their densities
 // are equal) and pushes towards higher pressure; DESIGN.md explains why the symmetric form is
-// the default. As in the seed, these are applied as forces on the surface points.
+// the default.
+//
+// Force, not force density: in Müller et al. the sums above are force densities f_i, and a
+// particle accelerates by a_i = f_i / ρ_i. We apply F_i = m_i f_i / ρ_i to surface point i (the
+// seed adds the sums as forces, which for unequal densities breaks Newton's third law). With
+// equal masses the pair terms are then exactly opposite in exact arithmetic,
+//   F_ij = −m² (L_i + L_j) / (2 ρ_i ρ_j) ∇W(r_i − r_j) = −F_ji,
+// so SPH conserves momentum like the springs and the pressure do.
 #pragma once
 
 #include "solver/soft_body.hpp"
@@ -40,7 +47,7 @@ void find_sph_neighbors(SoftBody<Real>& body, std::span<const Vec3<Real>> x);
 template <class Real>
 void compute_sph_density(SoftBody<Real>& body, std::span<const Vec3<Real>> x);
 
-// f[i] += weight · (F_p,i + F_v,i), from the density and pressure already computed.
+// f[i] += weight · m_i/ρ_i · (F_p,i + F_v,i), from the density and pressure already computed.
 template <class Real>
 void accumulate_sph_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>> x,
                            std::span<const Vec3<Real>> v, Real weight, std::span<Vec3<Real>> f);

@@ -86,6 +86,30 @@ MeshTopology build_topology(const Mesh& mesh) {
   return topo;
 }
 
+MeshTopology spring_topology(std::size_t n, std::vector<Edge> edges) {
+  for (Edge& e : edges) {
+    if (e[0] >= n || e[1] >= n || e[0] == e[1])
+      throw InputError("spring (" + std::to_string(e[0]) + ", " + std::to_string(e[1]) +
+                       ") is not between two distinct points of " + std::to_string(n));
+    if (e[0] > e[1]) std::swap(e[0], e[1]);
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  MeshTopology topo;
+  topo.edges = std::move(edges);
+  std::vector<std::pair<Index, Index>> pe;
+  for (std::size_t e = 0; e < topo.edges.size(); ++e) {
+    pe.emplace_back(topo.edges[e][0], static_cast<Index>(e));
+    pe.emplace_back(topo.edges[e][1], static_cast<Index>(e));
+  }
+  std::stable_sort(pe.begin(), pe.end(),
+                   [](const auto& x, const auto& y) { return x.first < y.first; });
+  topo.point_edges = make_csr(n, pe);
+  topo.point_triangles = make_csr(n, {});
+  topo.boundary_edges = topo.edges.size();  // no triangles: not a closed surface
+  return topo;
+}
+
 double signed_volume(const Mesh& mesh) {
   double v = 0.0;
   for (const Triangle& t : mesh.triangles)

@@ -34,6 +34,10 @@ struct MeshTopology {
 // Throws InputError when a triangle references a missing point or repeats a corner.
 [[nodiscard]] MeshTopology build_topology(const Mesh& mesh);
 
+// Topology of a spring network without triangles (chains, pairs, lattices): `edges` are made
+// unique with lower index first. Throws InputError for an out-of-range or self edge.
+[[nodiscard]] MeshTopology spring_topology(std::size_t points, std::vector<Edge> edges);
+
 // Signed volume by the divergence theorem: positive when a closed mesh's winding is outward.
 [[nodiscard]] double signed_volume(const Mesh& mesh);
 

@@ -1,0 +1,33 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test binary per source folder it mirrors; all share the helpers in test_util.hpp.
+function(softlab_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE softlab_solver GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    SOFTLAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    SOFTLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+softlab_test(mesh_tests mesh/mesh_test.cpp mesh/mesh_io_test.cpp)
+softlab_test(scene_tests scene/scene_test.cpp)
+softlab_test(solver_tests
+  solver/forces_test.cpp
+  solver/analytic_test.cpp
+  solver/integrator_test.cpp
+  solver/world_test.cpp)
+
+# The command-line tool, end to end: the README's main job in miniature.
+add_test(NAME cli.list COMMAND softlab list)
+set_tests_properties(cli.list PROPERTIES PASS_REGULAR_EXPRESSION "default.*symplectic_euler.*brute")
+add_test(NAME cli.run_default COMMAND softlab run default --frames 20 --csv ${CMAKE_CURRENT_BINARY_DIR}/cli_default.csv)
+set_tests_properties(cli.run_default PROPERTIES PASS_REGULAR_EXPRESSION "state hash: [0-9a-f]+")
+add_test(NAME cli.bad_scene COMMAND softlab run ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_alpha.toml)
+set_tests_properties(cli.bad_scene PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.bad_scene_message COMMAND softlab run ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_alpha.toml)
+set_tests_properties(cli.bad_scene_message PROPERTIES PASS_REGULAR_EXPRESSION "bad_alpha.toml:[0-9]+: body\\[0\\]\\.weights\\.alpha: must be > 0")
+add_test(NAME cli.help COMMAND softlab run --help)
+set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "--frames.*--threads.*--csv")

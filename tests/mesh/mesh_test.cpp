@@ -1,0 +1,160 @@
+#include "solver/mesh/generators.hpp"
+#include "solver/mesh/mesh.hpp"
+#include "solver/mesh/mesh_io.hpp"
+#include "test_util.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace softlab {
+namespace {
+
+void expect_closed_outward(const Mesh& m) {
+  const MeshTopology t = build_topology(m);
+  EXPECT_TRUE(t.closed());
+  EXPECT_TRUE(t.consistent_winding);
+  EXPECT_GT(signed_volume(m), 0.0);
+  // Euler characteristic of a sphere: V − E + F = 2.
+  EXPECT_EQ(static_cast<long>(m.points.size()) - static_cast<long>(t.edges.size()) +
+                static_cast<long>(m.triangles.size()),
+            2);
+}
+
+TEST(Generators, UvSphereHasTheSeedsCounts) {
+  const Mesh m = uv_sphere(32, 63, 0.5);
+  EXPECT_EQ(m.points.size(), 1986u);
+  EXPECT_EQ(m.triangles.size(), 3968u);
+  EXPECT_EQ(build_topology(m).edges.size(), 5952u);
+  expect_closed_outward(m);
+  for (const Vec3d& p : m.points) EXPECT_NEAR(p.norm(), 0.5, 1e-12);
+}
+
+TEST(Generators, IcosphereOfTwoSubdivisionsHas162Points) {
+  const Mesh m = icosphere(2, 1.0);
+  EXPECT_EQ(m.points.size(), 162u);
+  EXPECT_EQ(m.triangles.size(), 320u);
+  EXPECT_EQ(build_topology(m).edges.size(), 480u);
+  expect_closed_outward(m);
+  EXPECT_EQ(icosphere(0, 1.0).points.size(), 12u);
+  EXPECT_EQ(icosphere(1, 1.0).points.size(), 42u);
+  // Volume approaches the ball's from below as the sphere is refined.
+  EXPECT_LT(signed_volume(m), 4.0 / 3.0 * std::numbers::pi);
+  EXPECT_GT(signed_volume(icosphere(4, 1.0)), 0.99 * 4.0 / 3.0 * std::numbers::pi);
+}
+
+TEST(Generators, LungLobesAreClosedAndOutwardOnBothSides) {
+  for (int side : {1, -1}) {
+    const Mesh m = lung_lobe(24, 24, 0.1, side);
+    EXPECT_EQ(m.points.size(), 2u + 24u * 23u);
+    expect_closed_outward(m);
+    const Aabb box = bounds(m.points);
+    EXPECT_GT(box.hi.y() - box.lo.y(), 1.5 * (box.hi.x() - box.lo.x()));  // taller than wide
+  }
+}
+
+TEST(Generators, FloorIsOpenAndFacesUp) {
+  const Mesh m = floor_grid(4, 2.0);
+  EXPECT_EQ(m.points.size(), 25u);
+  EXPECT_EQ(m.triangles.size(), 32u);
+  const MeshTopology t = build_topology(m);
+  EXPECT_FALSE(t.closed());
+  EXPECT_EQ(t.boundary_edges, 16u);
+  for (const Triangle& tri : m.triangles) {
+    const Vec3d n = (m.points[tri[1]] - m.points[tri[0]]).cross(m.points[tri[2]] - m.points[tri[0]]);
+    EXPECT_GT(n.y(), 0.0);
+  }
+  ASSERT_EQ(boundary_loops(m).size(), 1u);
+  EXPECT_EQ(boundary_loops(m)[0].size(), 16u);
+}
+
+TEST(Generators, RefuseBadParameters) {
+  test::expect_input_error([] { (void)uv_sphere(2, 10, 1.0); }, {"segments"});
+  test::expect_input_error([] { (void)uv_sphere(8, 8, -1.0); }, {"radius"});
+  test::expect_input_error([] { (void)icosphere(-1, 1.0); }, {"subdivisions"});
+}
+
+TEST(Topology, CsrIncidenceListsEveryEdgeAndTriangleOfAPoint) {
+  const Mesh m = icosphere(1, 1.0);
+  const MeshTopology t = build_topology(m);
+  std::size_t edge_refs = 0, tri_refs = 0;
+  for (std::size_t i = 0; i < m.points.size(); ++i) {
+    for (Index e : t.point_edges.row(i))
+      EXPECT_TRUE(t.edges[e][0] == i || t.edges[e][1] == i);
+    for (Index tri : t.point_triangles.row(i)) {
+      const Triangle& tr = m.triangles[tri];
+      EXPECT_TRUE(tr[0] == i || tr[1] == i || tr[2] == i);
+    }
+    edge_refs += t.point_edges.row_size(i);
+    tri_refs += t.point_triangles.row_size(i);
+  }
+  EXPECT_EQ(edge_refs, 2 * t.edges.size());
+  EXPECT_EQ(tri_refs, 3 * m.triangles.size());
+  for (std::size_t e = 1; e < t.edges.size(); ++e) EXPECT_LT(t.edges[e - 1], t.edges[e]);
+}
+
+TEST(Topology, DetectsInconsistentWindingAndOpenMeshes) {
+  Mesh m = icosphere(1, 1.0);
+  std::swap(m.triangles[3][1], m.triangles[3][2]);
+  EXPECT_FALSE(build_topology(m).consistent_winding);
+  Mesh open = icosphere(1, 1.0);
+  open.triangles.pop_back();
+  const MeshTopology t = build_topology(open);
+  EXPECT_FALSE(t.closed());
+  EXPECT_EQ(t.boundary_edges, 3u);
+  EXPECT_TRUE(t.consistent_winding);
+}
+
+TEST(Topology, RefusesOutOfRangeAndRepeatedCorners) {
+  Mesh m = icosphere(0, 1.0);
+  m.triangles.push_back({0, 1, 99});
+  test::expect_input_error([&] { (void)build_topology(m); }, {"triangle 20", "point 99"});
+  Mesh r = icosphere(0, 1.0);
+  r.triangles.push_back({0, 1, 1});
+  test::expect_input_error([&] { (void)build_topology(r); }, {"repeats point 1"});
+}
+
+TEST(Topology, RemovesUnreferencedPoints) {
+  Mesh m;
+  m.points = {{0, 0, 0}, {9, 9, 9}, {1, 0, 0}, {0, 1, 0}};
+  m.triangles = {{0, 2, 3}};
+  EXPECT_EQ(remove_unreferenced_points(m), 1u);
+  ASSERT_EQ(m.points.size(), 3u);
+  EXPECT_EQ(m.triangles[0], (Triangle{0, 1, 2}));
+}
+
+// The real meshes shipped for the seed's experiments load through the same reader.
+struct RealMesh {
+  const char* file;
+  std::size_t points, triangles;
+  bool closed;
+};
+
+class RealMeshes : public ::testing::TestWithParam<RealMesh> {};
+
+TEST_P(RealMeshes, LoadWithTheirDocumentedCounts) {
+  const RealMesh& r = GetParam();
+  Mesh m = read_mesh(std::filesystem::path(SOFTLAB_SOURCE_DIR) / "solver/meshes" / r.file);
+  remove_unreferenced_points(m);
+  EXPECT_EQ(m.points.size(), r.points);
+  EXPECT_EQ(m.triangles.size(), r.triangles);
+  const MeshTopology t = build_topology(m);
+  EXPECT_TRUE(t.consistent_winding);
+  EXPECT_EQ(t.closed(), r.closed);
+  if (r.closed) {
+    EXPECT_GT(signed_volume(m), 0.0);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, RealMeshes,
+                         ::testing::Values(RealMesh{"mannequin_head_4700.obj", 4700, 9346, false},
+                                           RealMesh{"goblet.obj", 290, 576, true},
+                                           RealMesh{"bunny_npm.obj", 1839, 3674, true},
+                                           RealMesh{"head_cgal_sqrt3.obj", 4405, 8754, false}));
+
+TEST(RealMeshesTopology, TheHeadHasOneBoundaryLoopAtTheNeck) {
+  const Mesh m = read_mesh(std::filesystem::path(SOFTLAB_SOURCE_DIR) / "solver/meshes/mannequin_head_4700.obj");
+  EXPECT_EQ(boundary_loops(m).size(), 1u);
+}
+
+}  // namespace
+}  // namespace softlab

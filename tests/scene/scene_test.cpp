@@ -1,0 +1,157 @@
+#include "solver/scene/builtin_scenes.hpp"
+#include "solver/scene/scene.hpp"
+#include "test_util.hpp"
+
+namespace softlab {
+namespace {
+
+using test::expect_input_error;
+
+const std::string kBody = R"(
+[[body]]
+mesh = { generator = "icosphere", subdivisions = 1, radius = 0.1 }
+)";
+
+Scene parse(const std::string& text) { return parse_scene(text, "s.toml", "."); }
+
+TEST(Scene, TheDefaultSceneIsBuiltInAndHasEveryForceOn) {
+  const Scene s = load_scene("default");
+  ASSERT_EQ(s.bodies.size(), 1u);
+  const BodySpec& b = s.bodies[0];
+  EXPECT_EQ(b.mesh.generator, "uv_sphere");
+  EXPECT_EQ(b.mesh.segments, 32);
+  EXPECT_EQ(b.mesh.rings, 63);
+  EXPECT_GT(b.weights.alpha, 0);
+  EXPECT_GT(b.weights.beta, 0);
+  EXPECT_GT(b.weights.gamma, 0);
+  EXPECT_GT(b.weights.delta, 0);
+  EXPECT_GT(b.pressure_n, 0);
+  ASSERT_EQ(s.colliders.size(), 1u);
+  EXPECT_EQ(s.colliders[0].kind, ColliderSpec::Kind::plane);
+}
+
+TEST(Scene, EveryBuiltInSceneParses) {
+  for (const BuiltinScene& b : builtin_scenes()) EXPECT_NO_THROW((void)load_scene(b.name)) << b.name;
+}
+
+TEST(Scene, ReadsEveryField) {
+  const Scene s = parse(R"(
+name = "all"
+[simulation]
+dt = 0.002
+frames = 7
+substeps = 3
+integrator = "kang_desbrun"
+backend = "brute"
+gravity = [0, 0, -1]
+max_speed = 9
+[[body]]
+name = "b"
+mesh = { generator = "uv_sphere", segments = 8, rings = 6, radius = 0.2 }
+translate = [1, 2, 3]
+scale = 2
+velocity = [0, 1, 0]
+mass = 3
+weights = { alpha = 2, beta = 0.5, gamma = 0.25, delta = 0 }
+spring = { ks = 10, kd = 1, damping = "isotropic" }
+sph = { h = 0.3, k = 4, rho0 = 5, mu = 6, pressure_form = "seed_difference" }
+pressure = { N = 7, volume = "bounding_box", area = "full" }
+[[collider]]
+type = "sphere"
+center = [0, -1, 0]
+radius = 0.5
+restitution = 0.5
+friction = 0.1
+)");
+  EXPECT_EQ(s.name, "all");
+  EXPECT_EQ(s.dt, 0.002);
+  EXPECT_EQ(s.frames, 7);
+  EXPECT_EQ(s.substeps, 3);
+  EXPECT_EQ(s.integrator, IntegratorKind::kang_desbrun);
+  EXPECT_EQ(s.gravity, Vec3d(0, 0, -1));
+  const BodySpec& b = s.bodies.at(0);
+  EXPECT_EQ(b.translate, Vec3d(1, 2, 3));
+  EXPECT_EQ(b.scale, 2);
+  EXPECT_EQ(b.mass, 3);
+  EXPECT_EQ(b.weights.alpha, 2);
+  EXPECT_EQ(b.weights.delta, 0);
+  EXPECT_EQ(b.damping, DampingForm::isotropic);
+  EXPECT_EQ(b.sph_h, 0.3);
+  EXPECT_EQ(b.sph_rho0.value(), 5);
+  EXPECT_EQ(b.sph_form, SphPressureForm::seed_difference);
+  EXPECT_EQ(b.pressure_n, 7);
+  EXPECT_EQ(b.volume, VolumeMode::bounding_box);
+  EXPECT_EQ(b.area, AreaMode::full);
+  EXPECT_EQ(s.colliders.at(0).kind, ColliderSpec::Kind::sphere);
+  EXPECT_EQ(s.colliders.at(0).radius, 0.5);
+}
+
+TEST(SceneValidation, AlphaMustBePositive) {
+  expect_input_error([] { (void)parse(kBody + "weights = { alpha = 0 }\n"); },
+                     {"s.toml:4:", "body[0].weights.alpha", "must be > 0"});
+  expect_input_error([] { (void)parse(kBody + "weights = { alpha = -1 }\n"); },
+                     {"body[0].weights.alpha", "(got -1)"});
+}
+
+TEST(SceneValidation, NegativeBetaGammaDeltaAreRefused) {
+  for (const char* w : {"beta", "gamma", "delta"})
+    expect_input_error([&] { (void)parse(kBody + "weights = { " + w + " = -0.5 }\n"); },
+                       {std::string("body[0].weights.") + w, "must be >= 0"});
+}
+
+TEST(SceneValidation, NaNAndInfAreRefusedByName) {
+  expect_input_error([] { (void)parse(kBody + "mass = nan\n"); }, {"s.toml:4:", "body[0].mass", "finite"});
+  expect_input_error([] { (void)parse("[simulation]\ndt = inf\n" + kBody); }, {"s.toml:2:", "simulation.dt", "finite"});
+  expect_input_error([] { (void)parse(kBody + "translate = [0, nan, 0]\n"); }, {"body[0].translate", "not finite"});
+}
+
+TEST(SceneValidation, NonPositiveMassAndSupportRadiusAreRefused) {
+  expect_input_error([] { (void)parse(kBody + "mass = 0\n"); }, {"body[0].mass", "must be > 0"});
+  expect_input_error([] { (void)parse(kBody + "sph = { h = -0.1 }\n"); }, {"body[0].sph.h", "must be > 0"});
+  expect_input_error([] { (void)parse("[simulation]\ndt = 0\n" + kBody); }, {"simulation.dt", "must be > 0"});
+}
+
+TEST(SceneValidation, UnknownKeysAreRefusedWithTheirLine) {
+  expect_input_error([] { (void)parse(kBody + "spring = { ks = 1, kss = 2 }\n"); },
+                     {"s.toml:4:", "body[0].spring.kss", "unknown key"});
+  expect_input_error([] { (void)parse("colour = 1\n" + kBody); }, {"s.toml:1:", "colour", "unknown key"});
+  expect_input_error([] { (void)parse("[simulation]\nstep = 1\n" + kBody); }, {"simulation.step", "unknown key"});
+}
+
+TEST(SceneValidation, MissingMeshFileIsNamed) {
+  expect_input_error([] { (void)parse("[[body]]\nmesh = { file = \"no_such_mesh.obj\" }\n"); },
+                     {"s.toml:2:", "body[0].mesh.file", "no_such_mesh.obj", "not found"});
+}
+
+TEST(SceneValidation, BadChoicesAndTypesAreExplained) {
+  expect_input_error([] { (void)parse("[simulation]\nintegrator = \"verlet\"\n" + kBody); },
+                     {"simulation.integrator", "verlet", "symplectic_euler"});
+  expect_input_error([] { (void)parse(kBody + "spring = { damping = \"viscous\" }\n"); },
+                     {"body[0].spring.damping", "axial, isotropic"});
+  expect_input_error([] { (void)parse(kBody + "mass = \"heavy\"\n"); }, {"body[0].mass", "must be a number"});
+  expect_input_error([] { (void)parse("[simulation]\nframes = 1.5\n" + kBody); }, {"simulation.frames", "integer"});
+  expect_input_error([] { (void)parse("[[body]]\nmesh = { generator = \"cube\" }\n"); }, {"unknown generator 'cube'"});
+  expect_input_error([] { (void)parse("[[body]]\nmass = 1\n"); }, {"body[0].mesh", "missing"});
+  expect_input_error([] { (void)parse("name = \"x\"\n"); }, {"no [[body]]"});
+  expect_input_error([] { (void)parse(kBody + "[[collider]]\ntype = \"plane\"\nnormal = [0, 0, 0]\n"); },
+                     {"collider[0].normal", "must not be zero"});
+  expect_input_error([] { (void)parse(kBody + "[[collider]]\ntype = \"plane\"\nrestitution = 2\n"); },
+                     {"collider[0].restitution", "[0, 1]"});
+}
+
+TEST(SceneValidation, TomlSyntaxErrorsNameTheLine) {
+  expect_input_error([] { (void)parse("[simulation]\ndt = = 1\n"); }, {"s.toml:2:"});
+}
+
+TEST(SceneFiles, MeshFilesResolveBesideTheSceneThenInTheMeshFolder) {
+  test::TempDir dir;
+  (void)dir.file("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  const auto scene = dir.file("s.toml", "[[body]]\nmesh = { file = \"tri.obj\" }\n");
+  EXPECT_EQ(load_scene(scene.string()).bodies[0].mesh.file, dir.path() / "tri.obj");
+  const auto glass = dir.file("g.toml", "[[body]]\nmesh = { file = \"goblet.obj\" }\n");
+  EXPECT_EQ(load_scene(glass.string()).bodies[0].mesh.file.filename(), "goblet.obj");
+  expect_input_error([] { (void)load_scene("no_such_scene"); }, {"no_such_scene", "built-in: default"});
+}
+
+}  // namespace
+}  // namespace softlab

@@ -1,0 +1,163 @@
+// Each integrator reproduces its formula on a two-point, one-spring system, for two steps
+// (the second step exercises the schemes that remember the previous Δv).
+#include "solver/integrator.hpp"
+#include "solver/solver_test_util.hpp"
+#include "solver/spring_force.hpp"
+#include "test_util.hpp"
+
+#include <Eigen/Dense>
+
+namespace softlab {
+namespace {
+
+constexpr double kKs = 40.0, kKd = 0.7, kM = 0.5, kDt = 0.01;
+
+using State = std::array<Vec3d, 4>;  // x0, x1, v0, v1
+
+// The spring force of eqs. 3.50 and 2.4 written out for two points.
+std::array<Vec3d, 2> force(const State& s) {
+  const Vec3d d = s[1] - s[0];
+  const double l = d.norm();
+  const Vec3d u = d / l;
+  const Vec3d f0 = kKs * (l - 1.0) * u + kKd * (s[3] - s[2]).dot(u) * u;
+  return {f0, -f0};
+}
+
+State initial() { return {Vec3d(0, 0, 0), Vec3d(1.3, 0.2, 0), Vec3d(0.1, 0, 0.2), Vec3d(-0.3, 0.5, 0)}; }
+
+SoftBody<double> pair_body(const State& s) {
+  SoftBody<double> b = make_spring_body<double>(test::springs_only(kKs, kKd, 2 * kM),
+                                                {{0, 0, 0}, {1, 0, 0}}, {{0, 1}}, "brute");
+  b.x = {s[0], s[1]};
+  b.v = {s[2], s[3]};
+  return b;
+}
+
+// Runs the library's integrator for two steps.
+State run(IntegratorKind kind, int steps) {
+  SoftBody<double> b = pair_body(initial());
+  auto integ = make_integrator<double>(kind, {1e-14, 1000});
+  const ForceEval<double> eval = [&b](std::span<const Vec3d> x, std::span<const Vec3d> v, std::span<Vec3d> f) {
+    std::fill(f.begin(), f.end(), Vec3d::Zero());
+    accumulate_spring_forces<double>(b, x, v, 1.0, kDt, f);
+  };
+  for (int n = 0; n < steps; ++n) integ->advance(b, kDt, eval);
+  return {b.x[0], b.x[1], b.v[0], b.v[1]};
+}
+
+void expect_near(const State& a, const State& b, double tol) {
+  for (int k = 0; k < 4; ++k)
+    EXPECT_LT((a[k] - b[k]).norm(), tol) << "component " << k << ": " << a[k].transpose()
+                                         << " vs " << b[k].transpose();
+}
+
+TEST(Integrators, ForwardEuler) {
+  State s = initial();
+  for (int n = 0; n < 2; ++n) {
+    const auto f = force(s);
+    s = {s[0] + kDt * s[2], s[1] + kDt * s[3], s[2] + kDt * f[0] / kM, s[3] + kDt * f[1] / kM};
+  }
+  expect_near(run(IntegratorKind::forward_euler, 2), s, 1e-14);
+}
+
+TEST(Integrators, SymplecticEuler) {
+  State s = initial();
+  for (int n = 0; n < 2; ++n) {
+    const auto f = force(s);
+    const Vec3d v0 = s[2] + kDt * f[0] / kM, v1 = s[3] + kDt * f[1] / kM;
+    s = {s[0] + kDt * v0, s[1] + kDt * v1, v0, v1};
+  }
+  expect_near(run(IntegratorKind::symplectic_euler, 2), s, 1e-14);
+}
+
+TEST(Integrators, KangDesbrunEq370) {
+  // Δv_i = (F_i h + k h² Σ_j Δv_j^prev) / (m + k h² n_i), n_i = 1 spring each.
+  State s = initial();
+  Vec3d prev0 = Vec3d::Zero(), prev1 = Vec3d::Zero();
+  const double kh2 = kKs * kDt * kDt;
+  for (int n = 0; n < 2; ++n) {
+    const auto f = force(s);
+    const Vec3d dv0 = (f[0] * kDt + kh2 * prev1) / (kM + kh2);
+    const Vec3d dv1 = (f[1] * kDt + kh2 * prev0) / (kM + kh2);
+    const Vec3d v0 = s[2] + dv0, v1 = s[3] + dv1;
+    s = {s[0] + kDt * v0, s[1] + kDt * v1, v0, v1};
+    prev0 = dv0;
+    prev1 = dv1;
+  }
+  expect_near(run(IntegratorKind::kang_desbrun, 2), s, 1e-14);
+}
+
+TEST(Integrators, SimplifiedImplicitEq374) {
+  // Δv_i = F_i h (|F_i| + k h n_i |Δv_i^prev|) / (|F_i| (m + k h² n_i)).
+  State s = initial();
+  Vec3d prev[2] = {Vec3d::Zero(), Vec3d::Zero()};
+  for (int n = 0; n < 2; ++n) {
+    const auto f = force(s);
+    Vec3d dv[2];
+    for (int i = 0; i < 2; ++i) {
+      const double fn = f[i].norm();
+      dv[i] = f[i] * kDt * (fn + kKs * kDt * prev[i].norm()) / (fn * (kM + kKs * kDt * kDt));
+    }
+    const Vec3d v0 = s[2] + dv[0], v1 = s[3] + dv[1];
+    s = {s[0] + kDt * v0, s[1] + kDt * v1, v0, v1};
+    prev[0] = dv[0];
+    prev[1] = dv[1];
+  }
+  expect_near(run(IntegratorKind::simplified_implicit, 2), s, 1e-14);
+}
+
+TEST(Integrators, BackwardEulerSolvesTheLinearisedSystem) {
+  // (M − h D − h² K) Δv = h (F + h K v), dense, with K and D of the one spring.
+  State s = initial();
+  for (int n = 0; n < 2; ++n) {
+    const Vec3d d = s[1] - s[0];
+    const double l = d.norm();
+    const Vec3d u = d / l;
+    const Eigen::Matrix3d uu = u * u.transpose();
+    const Eigen::Matrix3d ke = kKs * (uu + std::max(0.0, 1 - 1.0 / l) * (Eigen::Matrix3d::Identity() - uu));
+    const Eigen::Matrix3d de = kKd * uu;
+    Eigen::Matrix<double, 6, 6> K, D;
+    K << -ke, ke, ke, -ke;
+    D << -de, de, de, -de;
+    const Eigen::Matrix<double, 6, 6> A =
+        kM * Eigen::Matrix<double, 6, 6>::Identity() - kDt * D - kDt * kDt * K;
+    const auto f = force(s);
+    Eigen::Matrix<double, 6, 1> F, V;
+    F << f[0], f[1];
+    V << s[2], s[3];
+    const Eigen::Matrix<double, 6, 1> dv = A.ldlt().solve(kDt * (F + kDt * K * V));
+    const Vec3d v0 = s[2] + dv.head<3>(), v1 = s[3] + dv.tail<3>();
+    s = {s[0] + kDt * v0, s[1] + kDt * v1, v0, v1};
+  }
+  expect_near(run(IntegratorKind::backward_euler, 2), s, 1e-11);
+}
+
+TEST(Integrators, Rk4) {
+  const auto deriv = [](const State& s) -> State {
+    const auto f = force(s);
+    return {s[2], s[3], f[0] / kM, f[1] / kM};
+  };
+  const auto add = [](const State& s, double c, const State& k) {
+    State r;
+    for (int i = 0; i < 4; ++i) r[i] = s[i] + c * k[i];
+    return r;
+  };
+  State s = initial();
+  for (int n = 0; n < 2; ++n) {
+    const State k1 = deriv(s), k2 = deriv(add(s, kDt / 2, k1)), k3 = deriv(add(s, kDt / 2, k2)),
+                k4 = deriv(add(s, kDt, k3));
+    for (int i = 0; i < 4; ++i) s[i] += kDt / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+  }
+  expect_near(run(IntegratorKind::rk4, 2), s, 1e-13);
+}
+
+TEST(Integrators, AllAreListedAndConstructible) {
+  for (IntegratorKind k : all_integrators()) {
+    const auto integ = make_integrator<float>(k);
+    EXPECT_EQ(integ->name(), to_string(k));
+    EXPECT_EQ(integrator_from_string(to_string(k)), k);
+  }
+}
+
+}  // namespace
+}  // namespace softlab

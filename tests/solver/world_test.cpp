@@ -1,0 +1,145 @@
+#include "solver/runner.hpp"
+#include "solver/simulation_error.hpp"
+#include "solver/solver_test_util.hpp"
+#include "solver/world.hpp"
+#include "test_util.hpp"
+
+#include <tbb/global_control.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace softlab {
+namespace {
+
+template <class Real>
+std::uint64_t hash_after(const Scene& scene, int frames, int threads) {
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  World<Real> w(scene);
+  for (int f = 0; f < frames; ++f) w.advance_frame();
+  return w.state_hash();
+}
+
+TEST(Determinism, OneAndTwoThreadsGiveIdenticalBits) {
+  Scene scene = load_scene("default");
+  for (IntegratorKind kind : all_integrators()) {
+    scene.integrator = kind;
+    const int frames = kind == IntegratorKind::rk4 || kind == IntegratorKind::backward_euler ? 8 : 25;
+    EXPECT_EQ(hash_after<double>(scene, frames, 1), hash_after<double>(scene, frames, 2)) << to_string(kind);
+  }
+  scene.integrator = IntegratorKind::symplectic_euler;
+  EXPECT_EQ(hash_after<float>(scene, 25, 1), hash_after<float>(scene, 25, 2));
+  // And the same run twice gives the same bits.
+  EXPECT_EQ(hash_after<double>(scene, 25, 2), hash_after<double>(scene, 25, 2));
+}
+
+TEST(Determinism, DifferentRunsDiffer) {
+  Scene scene = load_scene("default");
+  const auto a = hash_after<double>(scene, 5, 2);
+  scene.bodies[0].ks *= 1.01;
+  EXPECT_NE(a, hash_after<double>(scene, 5, 2));  // the hash sees the state
+}
+
+Scene exploding_scene() {
+  BodySpec spec = test::springs_only(1e7, 0.0, 0.01);
+  spec.name = "stiff";
+  spec.weights.delta = 1.0;
+  spec.velocity = {0, -1, 0};
+  Scene scene = test::icosphere_scene(2, 0.1, spec);
+  scene.dt = 0.01;  // far beyond the explicit stability limit for k_s = 1e7
+  scene.frames = 100;
+  scene.integrator = IntegratorKind::forward_euler;
+  ColliderSpec floor;
+  floor.point = {0, -0.1, 0};
+  scene.colliders.push_back(floor);
+  return scene;
+}
+
+TEST(BlowUp, StopsNamingFramePointAndQuantity) {
+  World<double> w(exploding_scene());
+  try {
+    for (int f = 0; f < 100; ++f) w.advance_frame();
+    ADD_FAILURE() << "expected a blow-up";
+  } catch (const SimulationError& e) {
+    const std::string msg = e.what();
+    for (const char* part : {"blow-up at frame", "body 'stiff'", "point ", "max_speed"})
+      EXPECT_NE(msg.find(part), std::string::npos) << msg;
+  }
+}
+
+TEST(BlowUp, NaNIsReportedAsNotFinite) {
+  BodySpec spec = test::springs_only(1.0, 0.0, 1.0);
+  World<double> w(test::icosphere_scene(1, 0.1, spec));
+  w.bodies()[0].v[3].x() = std::numeric_limits<double>::quiet_NaN();
+  try {
+    w.step();
+    ADD_FAILURE() << "expected a blow-up";
+  } catch (const SimulationError& e) {
+    EXPECT_NE(std::string(e.what()).find("not finite"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Runner, ABlownUpRunKeepsEveryRowWrittenSoFar) {
+  test::TempDir dir;
+  RunOptions o;
+  o.csv = dir.path() / "run.csv";
+  o.progress = false;
+  std::ostringstream log;
+  const RunResult r = run_scene(exploding_scene(), o, log);
+  ASSERT_TRUE(r.failed);
+  EXPECT_NE(r.error.find("blow-up"), std::string::npos);
+  std::ifstream in(o.csv);
+  std::string line;
+  std::vector<std::string> rows;
+  while (std::getline(in, line)) rows.push_back(line);
+  ASSERT_EQ(rows.size(), static_cast<std::size_t>(r.frames_done) + 2);  // header + frame 0 + done
+  EXPECT_EQ(rows[0], csv_header());
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    EXPECT_EQ(rows[k].find("nan"), std::string::npos) << rows[k];
+    EXPECT_EQ(rows[k].rfind(std::to_string(k - 1) + ",", 0), 0u) << rows[k];
+  }
+}
+
+TEST(Runner, WritesOneRowPerFrameAndMeshFrames) {
+  test::TempDir dir;
+  Scene scene = load_scene("default");
+  RunOptions o;
+  o.frames = 6;
+  o.csv = dir.path() / "d.csv";
+  o.frames_dir = dir.path() / "frames";
+  o.every = 3;
+  o.progress = false;
+  std::ostringstream log;
+  const RunResult r = run_scene(scene, o, log);
+  EXPECT_FALSE(r.failed) << r.error;
+  EXPECT_EQ(r.frames_done, 6);
+  std::ifstream in(o.csv);
+  std::string line;
+  int rows = 0;
+  std::getline(in, line);
+  const auto columns = std::count(line.begin(), line.end(), ',') + 1;
+  while (std::getline(in, line)) {
+    ++rows;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ',') + 1, columns);
+  }
+  EXPECT_EQ(rows, 7);
+  for (const char* f : {"frame_000000_body0.obj", "frame_000003_body0.obj", "frame_000006_body0.obj"})
+    EXPECT_TRUE(std::filesystem::exists(o.frames_dir / f)) << f;
+  EXPECT_FALSE(std::filesystem::exists(o.frames_dir / "frame_000001_body0.obj"));
+}
+
+TEST(Collision, TheFallingSphereRestsOnTheFloor) {
+  Scene scene = load_scene("default");
+  World<double> w(scene);
+  double lowest = 1e9;
+  for (int f = 0; f < 900; ++f) {
+    w.advance_frame();
+    lowest = std::min(lowest, w.stats().lowest);
+  }
+  EXPECT_GE(lowest, -1e-12);  // never below the plane after collision handling
+  EXPECT_LT(lowest, 1e-6);    // and it did reach it
+  EXPECT_GT(w.stats().contacts, 0u);
+}
+
+}  // namespace
+}  // namespace softlab
