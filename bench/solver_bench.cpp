@@ -22,7 +22,7 @@ void step_scene(benchmark::State& state, const Scene& scene, int threads) {
   PhaseTimes sum;
   for (auto _ : state) {
     world.step();
-    sum += world.frame_times();
+    sum += world.step_times();
   }
   const double n = static_cast<double>(state.iterations());
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(points));
@@ -35,7 +35,7 @@ void step_scene(benchmark::State& state, const Scene& scene, int threads) {
   state.counters["ms_collide"] = 1e3 * sum.collide / n;
 }
 
-int register_solver_benchmarks() {
+void register_solver_benchmarks() {
   for (const BuiltinScene& b : builtin_scenes()) {
     for (std::string_view backend : neighbors::backend_names()) {
       auto scene = std::make_shared<Scene>(load_scene(b.name));
@@ -49,11 +49,16 @@ int register_solver_benchmarks() {
       }
     }
   }
-  return 0;
 }
-
-const int registered = register_solver_benchmarks();
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// Registration happens in main, after every static object exists.
+int main(int argc, char** argv) {
+  register_solver_benchmarks();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

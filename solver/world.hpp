@@ -41,6 +41,7 @@ class World {
 
   [[nodiscard]] FrameStats stats() const;
   [[nodiscard]] const PhaseTimes& frame_times() const { return frame_times_; }
+  [[nodiscard]] const PhaseTimes& step_times() const { return step_times_; }  // the latest step
   [[nodiscard]] double time() const { return time_; }
   [[nodiscard]] long long steps() const { return steps_; }
   [[nodiscard]] long long frames() const { return frames_; }
