@@ -1,6 +1,12 @@
 #include "neighbors/neighbor_search.hpp"
 
 #include "neighbors/brute.hpp"
+#include "neighbors/compact_grid.hpp"
+#include "neighbors/dynamic_grid.hpp"
+#include "neighbors/kdtree.hpp"
+#include "neighbors/octomap_search.hpp"
+#include "neighbors/octree.hpp"
+#include "neighbors/spatial_hash.hpp"
 
 #include <array>
 #include <cmath>
@@ -8,7 +14,8 @@
 namespace softlab::neighbors {
 
 namespace {
-constexpr std::array<std::string_view, 1> kNames{"brute"};
+constexpr std::array<std::string_view, 7> kNames{"brute", "octree", "octomap", "hash",
+                                                 "grid",  "kdtree", "dynamic_grid"};
 }
 
 template <class Real>
@@ -42,8 +49,14 @@ std::span<const std::string_view> backend_names() { return kNames; }
 
 template <class Real>
 std::unique_ptr<NeighborSearch<Real>> make_neighbor_search(std::string_view name,
-                                                           const BackendOptions& /*options*/) {
+                                                           const BackendOptions& options) {
   if (name == "brute") return std::make_unique<BruteForce<Real>>();
+  if (name == "octree") return std::make_unique<Octree<Real>>();
+  if (name == "octomap") return std::make_unique<OctomapSearch<Real>>();
+  if (name == "hash") return std::make_unique<SpatialHash<Real>>(options.hash_table_size);
+  if (name == "grid") return std::make_unique<CompactGrid<Real>>();
+  if (name == "kdtree") return std::make_unique<KdTree<Real>>(options.kdtree_leaf_size);
+  if (name == "dynamic_grid") return std::make_unique<DynamicGrid<Real>>(options.dynamic_cell_size);
   std::string names;
   for (auto n : kNames) names += (names.empty() ? "" : ", ") + std::string(n);
   throw InputError("unknown neighbour-search backend '" + std::string(name) +

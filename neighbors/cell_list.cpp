@@ -1,0 +1,181 @@
+#include "neighbors/cell_list.hpp"
+
+#include "neighbors/distance_kernels.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+
+namespace softlab::neighbors {
+
+template <class Real>
+void CellList<Real>::build(std::span<const Vec3<Real>> pts, const Vec3d& origin, const Vec3d& cell,
+                           std::size_t max_cells) {
+  const std::size_t n = pts.size();
+  Vec3d inv;
+  double total = 1;
+  const Box<Real> box = n ? bounds_of(pts) : Box<Real>{Vec3<Real>::Zero(), Vec3<Real>::Zero()};
+  for (int a = 0; a < 3; ++a) {
+    inv[a] = 1.0 / cell[a];
+    const double hi = static_cast<double>(box.hi[a]);
+    dims_[a] = n ? static_cast<std::int64_t>(std::floor((hi - origin[a]) * inv[a])) + 1 : 1;
+    dims_[a] = std::max<std::int64_t>(dims_[a], 1);
+    total *= static_cast<double>(dims_[a]);
+  }
+  if (total > static_cast<double>(max_cells))
+    throw InputError("cell grid of " + std::to_string(dims_[0]) + " x " + std::to_string(dims_[1]) +
+                     " x " + std::to_string(dims_[2]) + " cells is too large (limit " +
+                     std::to_string(max_cells) + "); use larger cells");
+  const std::size_t cells = static_cast<std::size_t>(total);
+
+  std::vector<Index> cell_of_point(n);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8192), [&](const auto& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) {
+      std::int64_t c[3];
+      for (int a = 0; a < 3; ++a)
+        c[a] = std::clamp<std::int64_t>(cell_coord(pts[i][a], origin[a], inv[a]), 0, dims_[a] - 1);
+      cell_of_point[i] = static_cast<Index>((c[2] * dims_[1] + c[1]) * dims_[0] + c[0]);
+    }
+  });
+  // Stable counting sort by cell.
+  cell_start_.assign(cells + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell_of_point[i] + 1];
+  occupied_ = 0;
+  for (std::size_t c = 0; c < cells; ++c) {
+    occupied_ += cell_start_[c + 1] != 0;
+    cell_start_[c + 1] += cell_start_[c];
+  }
+  ids_.resize(n);
+  {
+    std::vector<Index> fill(cell_start_.begin(), cell_start_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) ids_[fill[cell_of_point[i]]++] = static_cast<Index>(i);
+  }
+  xs_.resize(n);
+  ys_.resize(n);
+  zs_.resize(n);
+  cell_of_.resize(n);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8192), [&](const auto& r) {
+    for (std::size_t s = r.begin(); s != r.end(); ++s) {
+      const Vec3<Real>& p = pts[ids_[s]];
+      xs_[s] = p.x();
+      ys_[s] = p.y();
+      zs_[s] = p.z();
+      cell_of_[s] = cell_of_point[ids_[s]];
+    }
+  });
+}
+
+// Calls emit(sorted position, first, last) with each point's sorted neighbour list, in
+// parallel over blocks of sorted points (block b is processed by one task, in order).
+template <class Real>
+template <class Emit>
+void CellList<Real>::for_each_point_list(Real radius, const std::array<int, 3>& reach, Emit&& emit) const {
+  const std::size_t n = ids_.size();
+  const Real r2 = radius * radius;
+  const SoaView<Real> soa{xs_.data(), ys_.data(), zs_.data(), ids_.data()};
+  constexpr std::size_t kBlock = 512;
+  const std::size_t blocks = (n + kBlock - 1) / kBlock;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks), [&](const auto& r) {
+    std::vector<Index> scratch;
+    std::vector<std::pair<std::size_t, std::size_t>> runs;
+    for (std::size_t b = r.begin(); b != r.end(); ++b) {
+      const std::size_t lo = b * kBlock, hi = std::min(n, lo + kBlock);
+      Index current = std::numeric_limits<Index>::max();
+      for (std::size_t s = lo; s < hi; ++s) {
+        if (cell_of_[s] != current) {  // the stencil's runs, once per cell
+          current = cell_of_[s];
+          const std::int64_t cx = current % dims_[0];
+          const std::int64_t cy = (current / dims_[0]) % dims_[1];
+          const std::int64_t cz = current / (dims_[0] * dims_[1]);
+          const std::int64_t x0 = std::max<std::int64_t>(cx - reach[0], 0);
+          const std::int64_t x1 = std::min<std::int64_t>(cx + reach[0], dims_[0] - 1);
+          runs.clear();
+          std::size_t candidates = 0;
+          for (std::int64_t z = std::max<std::int64_t>(cz - reach[2], 0);
+               z <= std::min<std::int64_t>(cz + reach[2], dims_[2] - 1); ++z)
+            for (std::int64_t y = std::max<std::int64_t>(cy - reach[1], 0);
+                 y <= std::min<std::int64_t>(cy + reach[1], dims_[1] - 1); ++y) {
+              const std::int64_t row = (z * dims_[1] + y) * dims_[0];
+              const std::size_t begin = cell_start_[static_cast<std::size_t>(row + x0)];
+              const std::size_t end = cell_start_[static_cast<std::size_t>(row + x1 + 1)];
+              if (end > begin) runs.emplace_back(begin, end);
+              candidates += end - begin;
+            }
+          scratch.resize(candidates + 16);
+        }
+        const Vec3<Real> q(xs_[s], ys_[s], zs_[s]);
+        Index* first = scratch.data();
+        Index* last = first;
+        for (const auto& [begin, end] : runs)
+          last = gather_candidates(soa, begin, end, q, r2, ids_[s], last);
+        sort_list(first, last);
+        emit(b, s, first, last);
+      }
+    }
+  });
+}
+
+template <class Real>
+void CellList<Real>::query_all(Real radius, const std::array<int, 3>& reach, Csr& out) const {
+  const std::size_t n = ids_.size();
+  constexpr std::size_t kBlock = 512;
+  std::vector<std::vector<Index>> buffers((n + kBlock - 1) / kBlock);
+  std::vector<Index> count(n), where(n);  // per caller's index: list length, offset in its block
+  for_each_point_list(radius, reach, [&](std::size_t b, std::size_t s, const Index* first, const Index* last) {
+    std::vector<Index>& buf = buffers[b];
+    const Index id = ids_[s];
+    count[id] = static_cast<Index>(last - first);
+    where[id] = static_cast<Index>(buf.size());
+    buf.insert(buf.end(), first, last);
+  });
+  // Offsets in the caller's order, then each list copied to its place.
+  out.offsets.resize(n + 1);
+  out.offsets[0] = 0;
+  std::size_t total = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    total += count[i];
+    if (total > std::numeric_limits<Index>::max())
+      throw InputError("neighbour lists hold more than 2^32 entries; use a smaller radius");
+    out.offsets[i + 1] = static_cast<Index>(total);
+  }
+  out.items.resize(total);
+  std::vector<Index> block_of(n);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8192), [&](const auto& r) {
+    for (std::size_t s = r.begin(); s != r.end(); ++s) block_of[ids_[s]] = static_cast<Index>(s / kBlock);
+  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) {
+      const Index* src = buffers[block_of[i]].data() + where[i];
+      std::copy(src, src + count[i], out.items.data() + out.offsets[i]);
+    }
+  });
+}
+
+template <class Real>
+void CellList<Real>::query_pairs(Real threshold, const std::array<int, 3>& reach,
+                                 std::vector<PointPair>& out) const {
+  const std::size_t n = ids_.size();
+  constexpr std::size_t kBlock = 512;
+  std::vector<std::vector<PointPair>> buffers((n + kBlock - 1) / kBlock);
+  for_each_point_list(threshold, reach, [&](std::size_t b, std::size_t s, const Index* first, const Index* last) {
+    const Index i = ids_[s];
+    for (const Index* j = std::upper_bound(first, last, i); j < last; ++j) buffers[b].push_back({i, *j});
+  });
+  out.clear();
+  for (const auto& buf : buffers) out.insert(out.end(), buf.begin(), buf.end());
+  std::sort(out.begin(), out.end(), [](const PointPair& a, const PointPair& b) {
+    return a.i != b.i ? a.i < b.i : a.j < b.j;
+  });
+}
+
+template <class Real>
+std::size_t CellList<Real>::memory_bytes() const {
+  return (cell_start_.capacity() + cell_of_.capacity() + ids_.capacity()) * sizeof(Index) +
+         (xs_.capacity() + ys_.capacity() + zs_.capacity()) * sizeof(Real);
+}
+
+template class CellList<float>;
+template class CellList<double>;
+
+}  // namespace softlab::neighbors

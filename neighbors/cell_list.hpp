@@ -1,0 +1,48 @@
+// The cell-list machinery shared by `grid` and `dynamic_grid`: points counting-sorted by cell
+// (cells numbered x-fastest) into structure-of-arrays copies, and an all-points query that scans
+// a (2k+1)³ stencil as (2k+1)² contiguous runs with the branch-free SIMD distance kernel.
+//
+// Exactness: the caller chooses cell sizes and a reach k per axis such that any two points
+// passing the radius test are at most k cells apart (see safe_cell_size()).
+#pragma once
+
+#include "neighbors/common.hpp"
+#include "neighbors/neighbor_search.hpp"
+
+#include <array>
+#include <vector>
+
+namespace softlab::neighbors {
+
+template <class Real>
+class CellList {
+ public:
+  // Sorts `pts` into cells of the given edge per axis, counted from `origin`. Throws when the
+  // grid would need more than `max_cells` cells.
+  void build(std::span<const Vec3<Real>> pts, const Vec3d& origin, const Vec3d& cell,
+             std::size_t max_cells);
+
+  // Every point's neighbours within `radius`, stencil reach k per axis; CSR in caller's order.
+  void query_all(Real radius, const std::array<int, 3>& reach, Csr& out) const;
+
+  // Pairs i < j within `threshold`, sorted; same stencil.
+  void query_pairs(Real threshold, const std::array<int, 3>& reach, std::vector<PointPair>& out) const;
+
+  [[nodiscard]] std::size_t memory_bytes() const;
+  [[nodiscard]] const std::array<std::int64_t, 3>& dims() const { return dims_; }
+  [[nodiscard]] std::size_t cells() const { return cell_start_.empty() ? 0 : cell_start_.size() - 1; }
+  [[nodiscard]] std::size_t occupied_cells() const { return occupied_; }
+
+ private:
+  template <class Emit>
+  void for_each_point_list(Real radius, const std::array<int, 3>& reach, Emit&& emit) const;
+
+  std::array<std::int64_t, 3> dims_{1, 1, 1};
+  std::vector<Index> cell_start_;  // cells + 1 entries
+  std::vector<Index> cell_of_;     // cell of each sorted point
+  std::vector<Real> xs_, ys_, zs_;  // sorted positions
+  std::vector<Index> ids_;          // sorted position → caller's index
+  std::size_t occupied_ = 0;
+};
+
+}  // namespace softlab::neighbors

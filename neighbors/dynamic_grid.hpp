@@ -1,0 +1,36 @@
+// `dynamic_grid` — the seed's collision grid (4.3, eqs. 4.5–4.8): one axis-aligned box over all
+// points (bodies and environment) rebuilt every frame, NP = ∛Nn cells per axis so that a cell
+// holds about one point, cell edge = extent / NP per axis. Pairs closer than a threshold are
+// found by scanning the cells within reach k = ⌈threshold / cell⌉ on each axis (the seed's 27
+// when the cells are at least the threshold). A fixed cell edge can be set instead of ∛Nn, for
+// the seed's Table 4-1 sweep.
+#pragma once
+
+#include "neighbors/cell_list.hpp"
+
+namespace softlab::neighbors {
+
+template <class Real>
+class DynamicGrid final : public NeighborSearch<Real> {
+ public:
+  explicit DynamicGrid(double cell_size = 0) : fixed_cell_(cell_size) {}
+  [[nodiscard]] std::string_view name() const override { return "dynamic_grid"; }
+  void query_all(Csr& out) const override { cells_.query_all(this->radius_, reach(this->radius_), out); }
+  void query_pairs(Real threshold, std::vector<PointPair>& out) const override;
+  [[nodiscard]] std::size_t memory_bytes() const override { return cells_.memory_bytes(); }
+  [[nodiscard]] const CellList<Real>& cells() const { return cells_; }
+  [[nodiscard]] const Vec3d& cell_size() const { return cell_; }
+
+ protected:
+  void do_build() override;
+
+ private:
+  [[nodiscard]] std::array<int, 3> reach(Real threshold) const;
+
+  double fixed_cell_;
+  Vec3d cell_ = Vec3d::Ones();
+  double margin_ = 0;
+  CellList<Real> cells_;
+};
+
+}  // namespace softlab::neighbors

@@ -1,0 +1,86 @@
+#include "neighbors/kdtree.hpp"
+
+#include "neighbors/common.hpp"
+#include "neighbors/csr_builder.hpp"
+
+#include <nanoflann.hpp>
+
+#include <limits>
+
+namespace softlab::neighbors {
+
+namespace {
+
+// nanoflann's dataset adaptor over a span of Vec3.
+template <class Real>
+struct PointsAdaptor {
+  std::span<const Vec3<Real>> pts;
+  [[nodiscard]] std::size_t kdtree_get_point_count() const { return pts.size(); }
+  [[nodiscard]] Real kdtree_get_pt(std::size_t i, std::size_t dim) const { return pts[i][static_cast<Eigen::Index>(dim)]; }
+  template <class Bbox>
+  bool kdtree_get_bbox(Bbox&) const { return false; }
+};
+
+// Collects the indices that pass the project's exact test; nanoflann prunes with `widened`.
+template <class Real>
+struct ExactRadiusSet {
+  std::span<const Vec3<Real>> pts;
+  Vec3<Real> q;
+  Index self;
+  Real r2, widened;
+  std::vector<Index>* out;
+  [[nodiscard]] std::size_t size() const { return out->size(); }
+  [[nodiscard]] bool full() const { return true; }
+  [[nodiscard]] Real worstDist() const { return widened; }
+  bool addPoint(Real, Index j) {
+    if (j != self && distance2(q, pts[j]) <= r2) out->push_back(j);
+    return true;
+  }
+};
+
+}  // namespace
+
+template <class Real>
+struct KdTree<Real>::Impl {
+  using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<Real, PointsAdaptor<Real>>,
+                                                   PointsAdaptor<Real>, 3, Index>;
+  PointsAdaptor<Real> adaptor;
+  std::unique_ptr<Tree> tree;
+};
+
+template <class Real>
+KdTree<Real>::KdTree(std::size_t leaf_size) : leaf_size_(leaf_size), impl_(std::make_unique<Impl>()) {}
+
+template <class Real>
+KdTree<Real>::~KdTree() = default;
+
+template <class Real>
+void KdTree<Real>::do_build() {
+  impl_->adaptor.pts = this->points_;
+  impl_->tree = std::make_unique<typename Impl::Tree>(
+      3, impl_->adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(leaf_size_));
+}
+
+template <class Real>
+void KdTree<Real>::query_all(Csr& out) const {
+  const auto pts = this->points_;
+  const Real r2 = this->radius_ * this->radius_;
+  const Real widened = r2 * (Real(1) + Real(64) * std::numeric_limits<Real>::epsilon()) +
+                       std::numeric_limits<Real>::min();
+  build_csr_parallel(pts.size(), out, [&](std::size_t i, std::vector<Index>& list) {
+    const std::size_t start = list.size();
+    ExactRadiusSet<Real> set{pts, pts[i], static_cast<Index>(i), r2, widened, &list};
+    impl_->tree->findNeighbors(set, pts[i].data(), nanoflann::SearchParams(32, 0, false));
+    sort_list(list.data() + start, list.data() + list.size());
+  });
+}
+
+template <class Real>
+std::size_t KdTree<Real>::memory_bytes() const {
+  return impl_->tree ? impl_->tree->usedMemory(*impl_->tree) : 0;
+}
+
+template class KdTree<float>;
+template class KdTree<double>;
+
+}  // namespace softlab::neighbors

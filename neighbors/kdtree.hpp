@@ -1,0 +1,34 @@
+// `kdtree` — nanoflann's KD-tree (1.4.3) over the caller's points, one radius search per point.
+// nanoflann's radius test is strict (d² < r²) and sums the squares in its own order, so the
+// search runs with r² widened by a few ulps and every hit is re-tested with distance2(): the
+// lists are then exactly those of every other backend.
+#pragma once
+
+#include "neighbors/neighbor_search.hpp"
+
+#include <memory>
+
+namespace softlab::neighbors {
+
+template <class Real>
+class KdTree final : public NeighborSearch<Real> {
+ public:
+  // Leaf size chosen by measurement (bench/neighbors_bench.cpp, kdtree_leaf series).
+  static constexpr std::size_t kDefaultLeafSize = 10;
+
+  explicit KdTree(std::size_t leaf_size = kDefaultLeafSize);
+  ~KdTree() override;
+  [[nodiscard]] std::string_view name() const override { return "kdtree"; }
+  void query_all(Csr& out) const override;
+  [[nodiscard]] std::size_t memory_bytes() const override;
+
+ protected:
+  void do_build() override;
+
+ private:
+  struct Impl;
+  std::size_t leaf_size_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace softlab::neighbors
