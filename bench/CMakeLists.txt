@@ -1,10 +1,17 @@
-# Google Benchmark suites. Names follow one pattern: suite/what/param:value/... (see README).
-add_executable(softlab_bench solver_bench.cpp)
+# Google Benchmark suites, one binary. Names follow suite/what/param:value/... (see README).
+add_executable(softlab_bench main.cpp neighbors_bench.cpp solver_bench.cpp)
+target_include_directories(softlab_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(softlab_bench PRIVATE softlab_solver benchmark::benchmark)
+execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE softlab_sha OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" softlab_build_type)
+target_compile_definitions(softlab_bench PRIVATE
+  SOFTLAB_GIT_SHA="${softlab_sha}"
+  SOFTLAB_CXX_FLAGS="${CMAKE_CXX_FLAGS_${softlab_build_type}} $<IF:$<BOOL:${SOFTLAB_NATIVE}>,-march=native,>")
 
 # Every suite is smoke-run under ctest with a tiny minimum time (as Google Benchmark's own tests
 # do), so a broken benchmark fails CI; timing itself is never asserted in tests.
 if(SOFTLAB_BUILD_TESTS)
-  add_test(NAME bench.smoke COMMAND softlab_bench --benchmark_min_time=0.001
-                                    --benchmark_filter=solver/default/.*/threads:1)
+  add_test(NAME bench.smoke COMMAND softlab_bench --benchmark_min_time=0.0001
+           --benchmark_filter=points:500/|solver/default/brute/threads:1|leaf:10/)
 endif()

@@ -1,4 +1,5 @@
 // Solver step time per scene and thread count: solver/SCENE/BACKEND/threads:T.
+#include "bench/bench_registry.hpp"
 #include "neighbors/neighbor_search.hpp"
 #include "solver/scene/builtin_scenes.hpp"
 #include "solver/scene/scene.hpp"
@@ -51,14 +52,6 @@ void register_solver_benchmarks() {
   }
 }
 
-}  // namespace
+const softlab::bench::Registrar registrar(register_solver_benchmarks);
 
-// Registration happens in main, after every static object exists.
-int main(int argc, char** argv) {
-  register_solver_benchmarks();
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
+}  // namespace

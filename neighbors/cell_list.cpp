@@ -120,8 +120,15 @@ template <class Real>
 void CellList<Real>::query_all(Real radius, const std::array<int, 3>& reach, Csr& out) const {
   const std::size_t n = ids_.size();
   constexpr std::size_t kBlock = 512;
-  std::vector<std::vector<Index>> buffers((n + kBlock - 1) / kBlock);
-  std::vector<Index> count(n), where(n);  // per caller's index: list length, offset in its block
+  auto& buffers = buffers_;
+  auto& count = count_;  // per caller's index: list length
+  auto& where = where_;  // per caller's index: offset in its block's buffer
+  auto& block_of = block_of_;
+  buffers.resize((n + kBlock - 1) / kBlock);
+  for (auto& b : buffers) b.clear();
+  count.resize(n);
+  where.resize(n);
+  block_of.resize(n);
   for_each_point_list(radius, reach, [&](std::size_t b, std::size_t s, const Index* first, const Index* last) {
     std::vector<Index>& buf = buffers[b];
     const Index id = ids_[s];
@@ -140,7 +147,6 @@ void CellList<Real>::query_all(Real radius, const std::array<int, 3>& reach, Csr
     out.offsets[i + 1] = static_cast<Index>(total);
   }
   out.items.resize(total);
-  std::vector<Index> block_of(n);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8192), [&](const auto& r) {
     for (std::size_t s = r.begin(); s != r.end(); ++s) block_of[ids_[s]] = static_cast<Index>(s / kBlock);
   });
@@ -171,8 +177,10 @@ void CellList<Real>::query_pairs(Real threshold, const std::array<int, 3>& reach
 
 template <class Real>
 std::size_t CellList<Real>::memory_bytes() const {
+  std::size_t scratch = (count_.capacity() + where_.capacity() + block_of_.capacity()) * sizeof(Index);
+  for (const auto& b : buffers_) scratch += b.capacity() * sizeof(Index);
   return (cell_start_.capacity() + cell_of_.capacity() + ids_.capacity()) * sizeof(Index) +
-         (xs_.capacity() + ys_.capacity() + zs_.capacity()) * sizeof(Real);
+         (xs_.capacity() + ys_.capacity() + zs_.capacity()) * sizeof(Real) + scratch;
 }
 
 template class CellList<float>;

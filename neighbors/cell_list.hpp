@@ -43,6 +43,11 @@ class CellList {
   std::vector<Real> xs_, ys_, zs_;  // sorted positions
   std::vector<Index> ids_;          // sorted position → caller's index
   std::size_t occupied_ = 0;
+
+  // Query scratch kept between calls (large buffers would otherwise be page-faulted in anew
+  // every frame). This is why one object must not run two queries at once.
+  mutable std::vector<std::vector<Index>> buffers_;
+  mutable std::vector<Index> count_, where_, block_of_;
 };
 
 }  // namespace softlab::neighbors

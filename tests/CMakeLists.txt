@@ -30,5 +30,17 @@ add_test(NAME cli.bad_scene COMMAND softlab run ${CMAKE_CURRENT_SOURCE_DIR}/data
 set_tests_properties(cli.bad_scene PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.bad_scene_message COMMAND softlab run ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_alpha.toml)
 set_tests_properties(cli.bad_scene_message PROPERTIES PASS_REGULAR_EXPRESSION "bad_alpha.toml:[0-9]+: body\\[0\\]\\.weights\\.alpha: must be > 0")
+add_test(NAME cli.neighbors_all COMMAND softlab neighbors ${CMAKE_CURRENT_SOURCE_DIR}/data/points.csv
+         --radius 0.3 --backend all --pairs ${CMAKE_CURRENT_BINARY_DIR}/cli_pairs.csv)
+set_tests_properties(cli.neighbors_all PROPERTIES
+  PASS_REGULAR_EXPRESSION "grid +[0-9.]+ +[0-9]+ +[0-9]+ yes"
+  FAIL_REGULAR_EXPRESSION " NO")
+add_test(NAME cli.neighbors_pairs_file COMMAND ${CMAKE_COMMAND}
+         -DPAIRS=${CMAKE_CURRENT_BINARY_DIR}/cli_pairs.csv -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_pairs.cmake)
+set_tests_properties(cli.neighbors_pairs_file PROPERTIES DEPENDS cli.neighbors_all)
+add_test(NAME cli.neighbors_bad_file COMMAND softlab neighbors ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_points.csv --radius 0.3)
+set_tests_properties(cli.neighbors_bad_file PROPERTIES PASS_REGULAR_EXPRESSION "bad_points.csv:3: bad number")
+add_test(NAME cli.neighbors_bad_radius COMMAND softlab neighbors ${CMAKE_CURRENT_SOURCE_DIR}/data/points.csv --radius -1)
+set_tests_properties(cli.neighbors_bad_radius PROPERTIES PASS_REGULAR_EXPRESSION "radius must be positive")
 add_test(NAME cli.help COMMAND softlab run --help)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "--frames.*--threads.*--csv")

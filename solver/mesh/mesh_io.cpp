@@ -442,6 +442,44 @@ Mesh read_mesh(const std::filesystem::path& file, const MeshReadOptions& options
                    "' (expected .obj or .ply)");
 }
 
+std::vector<Vec3d> parse_point_csv(std::string_view text, std::string_view name) {
+  std::vector<Vec3d> points;
+  LineReader lines(text);
+  std::string_view line;
+  std::vector<std::string_view> tok;
+  std::string buffer;
+  while (lines.next(line)) {
+    line = trim(line);
+    if (line.empty() || line.front() == '#') continue;
+    if (line.find('\0') != std::string_view::npos)
+      fail(name, lines.number(), "binary data (NUL byte) in a text point file");
+    buffer.assign(line);
+    for (char& c : buffer)
+      if (c == ',' || c == ';') c = ' ';
+    split(buffer, tok);
+    if (tok.size() != 3)
+      fail(name, lines.number(), "expected 3 values (x,y,z), found " + std::to_string(tok.size()));
+    Vec3d p;
+    bool numeric = true;
+    for (int c = 0; c < 3; ++c) numeric = numeric && parse_double(tok[c], p[c]);
+    if (!numeric) {
+      if (points.empty() && lines.number() == 1) continue;  // a header line such as x,y,z
+      fail(name, lines.number(), "bad number in " + show(line));
+    }
+    if (!p.allFinite()) fail(name, lines.number(), "non-finite coordinate in " + show(line));
+    points.push_back(p);
+  }
+  if (points.empty()) fail(name, "no points");
+  return points;
+}
+
+std::vector<Vec3d> read_point_set(const std::filesystem::path& file) {
+  MeshReadOptions o;
+  o.require_triangles = false;
+  if (iequals_ext(file, ".obj") || iequals_ext(file, ".ply")) return read_mesh(file, o).points;
+  return parse_point_csv(read_file_bytes(file), file.string());
+}
+
 void write_file_atomic(const std::filesystem::path& file, std::string_view contents) {
   const std::filesystem::path tmp = file.string() + ".tmp";
   {

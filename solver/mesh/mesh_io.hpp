@@ -36,6 +36,11 @@ struct MeshReadReport {
 [[nodiscard]] Mesh parse_ply(std::string_view bytes, std::string_view name,
                              const MeshReadOptions& options = {}, MeshReadReport* report = nullptr);
 
+// A point set for `softlab neighbors`: CSV (x,y,z per line; an optional header line; commas,
+// semicolons or blanks between values), or the vertices of a PLY or OBJ file.
+[[nodiscard]] std::vector<Vec3d> read_point_set(const std::filesystem::path& file);
+[[nodiscard]] std::vector<Vec3d> parse_point_csv(std::string_view text, std::string_view name);
+
 // Reads a whole regular file, refusing directories and unreadable paths with a clear message.
 [[nodiscard]] std::string read_file_bytes(const std::filesystem::path& file);
 

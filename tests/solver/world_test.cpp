@@ -1,3 +1,4 @@
+#include "neighbors/neighbor_search.hpp"
 #include "solver/runner.hpp"
 #include "solver/simulation_error.hpp"
 #include "solver/solver_test_util.hpp"
@@ -139,6 +140,37 @@ TEST(Collision, TheFallingSphereRestsOnTheFloor) {
   EXPECT_GE(lowest, -1e-12);  // never below the plane after collision handling
   EXPECT_LT(lowest, 1e-6);    // and it did reach it
   EXPECT_GT(w.stats().contacts, 0u);
+}
+
+}  // namespace
+}  // namespace softlab
+
+namespace softlab {
+namespace {
+
+TEST(Backends, TheSolverFollowsTheSameTrajectoryWithEveryBackend) {
+  // β > 0: SPH runs on the chosen backend. Sorted, identical lists make the trajectories
+  // bitwise identical.
+  Scene scene = load_scene("default");
+  scene.bodies[0].mesh.segments = 16;
+  scene.bodies[0].mesh.rings = 15;
+  scene.bodies[0].sph_h = 0.15;
+  ASSERT_GT(scene.bodies[0].weights.beta, 0);
+  std::uint64_t reference = 0;
+  std::size_t neighbours = 0;
+  for (std::string_view backend : neighbors::backend_names()) {
+    scene.backend = std::string(backend);
+    World<double> w(scene);
+    for (int f = 0; f < 40; ++f) w.advance_frame();
+    if (backend == "brute") {
+      reference = w.state_hash();
+      neighbours = w.bodies()[0].neighbors.items.size();
+      EXPECT_GT(neighbours, 0u);
+    } else {
+      EXPECT_EQ(w.state_hash(), reference) << backend;
+      EXPECT_EQ(w.bodies()[0].neighbors.items.size(), neighbours) << backend;
+    }
+  }
 }
 
 }  // namespace

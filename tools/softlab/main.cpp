@@ -1,14 +1,18 @@
 // softlab — the command-line front end: run scenes, list what is built in.
 #include "neighbors/neighbor_search.hpp"
+#include "solver/mesh/mesh_io.hpp"
 #include "solver/runner.hpp"
 #include "solver/scene/builtin_scenes.hpp"
 #include "solver/scene/scene.hpp"
 #include "solver/simulation_error.hpp"
 
 #include <CLI/CLI.hpp>
+#include <tbb/global_control.h>
 
+#include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 namespace {
 
@@ -80,11 +84,110 @@ int cmd_run(const RunArgs& a) {
   return 0;
 }
 
+struct NeighborArgs {
+  std::string file;
+  std::string backend = "grid";
+  double radius = 0;
+  std::string pairs;
+  int threads = 0;
+  int repeat = 3;
+  std::string precision = "double";
+};
+
+struct BackendRun {
+  std::string name;
+  Csr lists;
+  double best_ms = 0;  // build + query_all, best of the repeats
+  std::size_t memory = 0;
+};
+
+template <class Real>
+BackendRun run_backend(std::string_view name, const std::vector<Vec3<Real>>& pts, Real radius, int repeat) {
+  BackendRun r;
+  r.name = std::string(name);
+  auto search = neighbors::make_neighbor_search<Real>(name);
+  r.best_ms = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < repeat; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    search->build(pts, radius);
+    search->query_all(r.lists);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    r.best_ms = std::min(r.best_ms, ms);
+  }
+  r.memory = search->memory_bytes();
+  return r;
+}
+
+std::size_t pair_count(const Csr& lists) { return lists.items.size() / 2; }
+
+void write_pairs(const std::filesystem::path& file, const Csr& lists) {
+  std::string out = "i,j\n";
+  char buf[32];
+  for (std::size_t i = 0; i < lists.rows(); ++i)
+    for (Index j : lists.row(i))
+      if (j > i) {
+        const int len = std::snprintf(buf, sizeof buf, "%zu,%u\n", i, j);
+        out.append(buf, static_cast<std::size_t>(len));
+      }
+  write_file_atomic(file, out);
+}
+
+template <class Real>
+int neighbors_with(const NeighborArgs& a) {
+  const std::vector<Vec3d> input = read_point_set(a.file);
+  std::vector<Vec3<Real>> pts(input.size());
+  for (std::size_t i = 0; i < input.size(); ++i) pts[i] = input[i].cast<Real>();
+  const Real radius = static_cast<Real>(a.radius);
+  std::printf("%zu points from %s, radius %g, %s\n", pts.size(), a.file.c_str(), a.radius,
+              sizeof(Real) == 4 ? "float" : "double");
+  if (a.backend != "all") {
+    const BackendRun r = run_backend<Real>(a.backend, pts, radius, a.repeat);
+    std::printf("backend %s: %zu pairs, %.2f neighbours per point, %.3f ms (build + query, best of %d), %zu bytes\n",
+                r.name.c_str(), pair_count(r.lists),
+                pts.empty() ? 0.0 : double(r.lists.items.size()) / double(pts.size()), r.best_ms, a.repeat,
+                r.memory);
+    if (!a.pairs.empty()) {
+      write_pairs(a.pairs, r.lists);
+      std::printf("pairs: %s\n", a.pairs.c_str());
+    }
+    return 0;
+  }
+  const BackendRun reference = run_backend<Real>("brute", pts, radius, a.repeat);
+  std::printf("%-14s %12s %14s %12s %s\n", "backend", "ms", "memory_bytes", "pairs", "agrees_with_brute");
+  int disagreements = 0;
+  for (std::string_view name : neighbors::backend_names()) {
+    const BackendRun r = name == "brute" ? reference : run_backend<Real>(name, pts, radius, a.repeat);
+    const bool same = r.lists.offsets == reference.lists.offsets && r.lists.items == reference.lists.items;
+    disagreements += same ? 0 : 1;
+    std::printf("%-14s %12.3f %14zu %12zu %s\n", r.name.c_str(), r.best_ms, r.memory, pair_count(r.lists),
+                same ? "yes" : "NO");
+  }
+  if (!a.pairs.empty()) {
+    write_pairs(a.pairs, reference.lists);
+    std::printf("pairs: %s\n", a.pairs.c_str());
+  }
+  if (disagreements) {
+    std::fprintf(stderr, "softlab: %d backend(s) disagree with brute\n", disagreements);
+    return 4;
+  }
+  return 0;
+}
+
+int cmd_neighbors(const NeighborArgs& a) {
+  if (!(a.radius > 0) || !std::isfinite(a.radius))
+    throw InputError("--radius must be positive and finite (got " + std::to_string(a.radius) + ")");
+  if (a.backend != "all") (void)neighbors::make_neighbor_search<double>(a.backend);  // name check
+  std::optional<tbb::global_control> limit;
+  if (a.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(a.threads));
+  return a.precision == "float" ? neighbors_with<float>(a) : neighbors_with<double>(a);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"softlab — a performance lab for the general soft body model.\n"
-               "Exit status: 0 ok, 1 bad input, 2 bad usage, 3 the simulation blew up."};
+               "Exit status: 0 ok, 1 bad input, 2 bad usage, 3 the simulation blew up,\n"
+               "4 a backend disagreed with brute (neighbors --backend all)."};
   app.require_subcommand(1);
 
   CLI::App* list = app.add_subcommand("list", "List built-in scenes, integrators and neighbour-search backends");
@@ -108,9 +211,24 @@ int main(int argc, char** argv) {
   run->add_option("--precision", run_args.precision, "Floating-point type of the solver")
       ->capture_default_str()->check(CLI::IsMember({"float", "double"}));
 
+  NeighborArgs nb;
+  CLI::App* nbr = app.add_subcommand(
+      "neighbors", "Find all point pairs within a radius in your own point set, with one or every backend");
+  nbr->add_option("file", nb.file, "Points: CSV (x,y,z per line), PLY or OBJ (vertices)")->required();
+  nbr->add_option("--radius", nb.radius, "Search radius (|p_i - p_j| <= radius)")->required();
+  nbr->add_option("--backend", nb.backend, "Backend name, or 'all' to compare every backend with brute")
+      ->capture_default_str();
+  nbr->add_option("--pairs", nb.pairs, "Write the pairs i,j (i < j, sorted) to this CSV");
+  nbr->add_option("--threads", nb.threads, "Worker threads (0 = all cores)")->check(CLI::NonNegativeNumber);
+  nbr->add_option("--repeat", nb.repeat, "Timed repetitions (the best is reported)")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  nbr->add_option("--precision", nb.precision, "Floating-point type")
+      ->capture_default_str()->check(CLI::IsMember({"float", "double"}));
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*list) return cmd_list();
+    if (*nbr) return cmd_neighbors(nb);
     if (*run) return cmd_run(run_args);
   } catch (const InputError& e) {
     std::fprintf(stderr, "softlab: error: %s\n", e.what());
