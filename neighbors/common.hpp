@@ -50,20 +50,25 @@ inline std::int64_t cell_coord(Real x, double origin, double inv_cell) {
   return static_cast<std::int64_t>(std::floor((static_cast<double>(x) - origin) * inv_cell));
 }
 
-// Sorts one neighbour list; insertion sort for the short lists SPH produces.
+// Sorts one neighbour list (distinct indices). Short lists, the usual case, use a branch-free
+// rank sort: each entry's place is the number of entries smaller than it, an O(k²) count that
+// compiles to vector compares; it avoids the mispredicted branches that made insertion sort
+// most of the cell list's query time. Long lists use std::sort.
 inline void sort_list(Index* first, Index* last) {
-  if (last - first > 48) {
+  constexpr std::ptrdiff_t kRankSortMax = 64;
+  const std::ptrdiff_t k = last - first;
+  if (k < 2) return;
+  if (k > kRankSortMax) {
     std::sort(first, last);
     return;
   }
-  for (Index* i = first + 1; i < last; ++i) {
-    const Index v = *i;
-    Index* j = i;
-    while (j > first && *(j - 1) > v) {
-      *j = *(j - 1);
-      --j;
-    }
-    *j = v;
+  Index copy[kRankSortMax];
+  std::copy(first, last, copy);
+  for (std::ptrdiff_t i = 0; i < k; ++i) {
+    const Index v = copy[i];
+    Index rank = 0;
+    for (std::ptrdiff_t j = 0; j < k; ++j) rank += copy[j] < v;
+    first[rank] = v;
   }
 }
 

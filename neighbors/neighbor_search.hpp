@@ -32,7 +32,7 @@ struct PointPair {
 // Options a backend may read; unknown ones are ignored by the others.
 struct BackendOptions {
   int hash_table_size = 0;          // hash: HT per axis; 0 means about ∛n
-  std::size_t kdtree_leaf_size = 10;  // kdtree: nanoflann's maximum leaf size
+  std::size_t kdtree_leaf_size = 32;  // kdtree: nanoflann's maximum leaf size (measured best)
   double dynamic_cell_size = 0;     // dynamic_grid: fixed cell edge; 0 means extent / ∛n
 };
 
