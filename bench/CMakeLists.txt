@@ -1,7 +1,18 @@
 # Google Benchmark suites, one binary. Names follow suite/what/param:value/... (see README).
-add_executable(softlab_bench main.cpp neighbors_bench.cpp solver_bench.cpp)
+add_executable(softlab_bench main.cpp neighbors_bench.cpp collision_bench.cpp solver_bench.cpp)
 target_include_directories(softlab_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(softlab_bench PRIVATE softlab_solver benchmark::benchmark)
+
+# The Bullet peer series, when Bullet 3 (Debian libbullet-dev) is installed.
+find_package(Bullet CONFIG QUIET)
+if(BULLET_FOUND)
+  message(STATUS "Bullet ${BULLET_VERSION_STRING} found: peer benchmark series enabled")
+  target_sources(softlab_bench PRIVATE bullet_peer_bench.cpp)
+  target_include_directories(softlab_bench SYSTEM PRIVATE ${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR})
+  target_link_libraries(softlab_bench PRIVATE BulletSoftBody BulletDynamics BulletCollision LinearMath)
+else()
+  message(STATUS "Bullet not found: no peer benchmark series (apt-get install libbullet-dev)")
+endif()
 execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                 OUTPUT_VARIABLE softlab_sha OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" softlab_build_type)

@@ -51,10 +51,16 @@ inline std::vector<std::vector<Vec3d>> moving_box_points(std::size_t n, double s
   std::vector<Vec3d> p(n);
   for (auto& x : p) x = {u(rng), u(rng), u(rng)};
   std::vector<std::vector<Vec3d>> frames;
+  const double top = std::nextafter(side, 0.0);  // stay inside [0, side): the seed's (200/C)³ cells
   for (int f = 0; f < frame_count; ++f) {
     frames.push_back(p);
     for (auto& x : p)
-      for (int a = 0; a < 3; ++a) x[a] = std::clamp(x[a] + jitter(rng), 0.0, side);
+      for (int a = 0; a < 3; ++a) {
+        double v = x[a] + jitter(rng);
+        if (v < 0) v = -v;
+        if (v > top) v = 2 * top - v;
+        x[a] = v;
+      }
   }
   return frames;
 }

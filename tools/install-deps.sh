@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libtbb-dev libbenchmark-dev libbenchmark-tools
   liboctomap-dev libnanoflann-dev libgtest-dev libgmock-dev
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
-  gnuplot-nox python3 python3-scipy
+  gnuplot-nox python3 python3-scipy libbullet-dev linux-perf
 )
 
 missing=()
