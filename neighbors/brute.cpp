@@ -5,7 +5,7 @@
 namespace softlab::neighbors {
 
 template <class Real>
-void BruteForce<Real>::query_all(Csr& out) const {
+void BruteForce<Real>::do_query_all(Csr& out) const {
   const auto pts = this->points_;
   const Real r2 = this->radius_ * this->radius_;
   build_csr_parallel(pts.size(), out, [&](std::size_t i, std::vector<Index>& list) {

@@ -10,7 +10,7 @@ template <class Real>
 class BruteForce final : public NeighborSearch<Real> {
  public:
   [[nodiscard]] std::string_view name() const override { return "brute"; }
-  void query_all(Csr& out) const override;
+  void do_query_all(Csr& out) const override;
   [[nodiscard]] std::size_t memory_bytes() const override { return 0; }
 
  protected:

@@ -17,7 +17,7 @@ template <class Real>
 class CompactGrid final : public NeighborSearch<Real> {
  public:
   [[nodiscard]] std::string_view name() const override { return "grid"; }
-  void query_all(Csr& out) const override { cells_.query_all(this->radius_, {1, 1, 1}, out); }
+  void do_query_all(Csr& out) const override { cells_.query_all(this->radius_, {1, 1, 1}, out); }
   void query_pairs(Real threshold, std::vector<PointPair>& out) const override;
   [[nodiscard]] std::size_t memory_bytes() const override { return cells_.memory_bytes(); }
   [[nodiscard]] const CellList<Real>& cells() const { return cells_; }

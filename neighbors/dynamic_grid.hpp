@@ -15,7 +15,7 @@ class DynamicGrid final : public NeighborSearch<Real> {
  public:
   explicit DynamicGrid(double cell_size = 0) : fixed_cell_(cell_size) {}
   [[nodiscard]] std::string_view name() const override { return "dynamic_grid"; }
-  void query_all(Csr& out) const override { cells_.query_all(this->radius_, reach(this->radius_), out); }
+  void do_query_all(Csr& out) const override { cells_.query_all(this->radius_, reach(this->radius_), out); }
   void query_pairs(Real threshold, std::vector<PointPair>& out) const override;
   [[nodiscard]] std::size_t memory_bytes() const override { return cells_.memory_bytes(); }
   [[nodiscard]] const CellList<Real>& cells() const { return cells_; }

@@ -62,7 +62,7 @@ void KdTree<Real>::do_build() {
 }
 
 template <class Real>
-void KdTree<Real>::query_all(Csr& out) const {
+void KdTree<Real>::do_query_all(Csr& out) const {
   const auto pts = this->points_;
   const Real r2 = this->radius_ * this->radius_;
   const Real widened = r2 * (Real(1) + Real(64) * std::numeric_limits<Real>::epsilon()) +

@@ -20,7 +20,7 @@ class KdTree final : public NeighborSearch<Real> {
   explicit KdTree(std::size_t leaf_size = kDefaultLeafSize);
   ~KdTree() override;
   [[nodiscard]] std::string_view name() const override { return "kdtree"; }
-  void query_all(Csr& out) const override;
+  void do_query_all(Csr& out) const override;
   [[nodiscard]] std::size_t memory_bytes() const override;
 
  protected:

@@ -33,6 +33,41 @@ void NeighborSearch<Real>::build(std::span<const Vec3<Real>> points, Real radius
 }
 
 template <class Real>
+double NeighborSearch<Real>::estimated_entries() const {
+  const std::size_t n = points_.size();
+  const double all = static_cast<double>(n) * static_cast<double>(n > 0 ? n - 1 : 0);
+  if (all <= kMaxEntries) return all;  // cannot exceed the limit whatever the radius
+  // Neighbours of up to 64 evenly spaced points among up to 4,096 evenly spaced others,
+  // scaled to the whole set: about 260,000 distance tests.
+  const Real r2 = radius_ * radius_;
+  const std::size_t queries = std::min<std::size_t>(64, n), others = std::min<std::size_t>(4096, n);
+  double hits = 0;
+  for (std::size_t q = 0; q < queries; ++q) {
+    const Vec3<Real>& p = points_[q * n / queries];
+    for (std::size_t k = 0; k < others; ++k) hits += distance2(p, points_[k * n / others]) <= r2;
+  }
+  return hits / static_cast<double>(queries) * static_cast<double>(n) / static_cast<double>(others) *
+         static_cast<double>(n);
+}
+
+template <class Real>
+void NeighborSearch<Real>::query_all(Csr& out) const {
+  check_answer_size();
+  do_query_all(out);
+}
+
+template <class Real>
+void NeighborSearch<Real>::check_answer_size() const {
+  const double estimate = estimated_entries();
+  if (estimate > kMaxEntries)
+    throw InputError(std::string(name()) + ": radius " + std::to_string(radius_) + " over " +
+                     std::to_string(points_.size()) + " points would give about " +
+                     std::to_string(static_cast<long long>(estimate)) + " neighbour entries (" +
+                     std::to_string(static_cast<long long>(estimate * 4 / 1e9)) +
+                     " GB), more than the limit of 2^31; use a smaller radius");
+}
+
+template <class Real>
 void NeighborSearch<Real>::query_pairs(Real threshold, std::vector<PointPair>& out) const {
   if (!(threshold > 0) || !(threshold <= radius_))
     throw InputError(std::string(name()) + ": pair threshold must be in (0, radius]");

@@ -46,8 +46,16 @@ class NeighborSearch {
   // Validates the input, then indexes the points for queries of `radius`.
   void build(std::span<const Vec3<Real>> points, Real radius);
 
-  // All-points fixed-radius query (see the contract above).
-  virtual void query_all(Csr& out) const = 0;
+  // All-points fixed-radius query (see the contract above). A query whose answer cannot fit
+  // in memory (estimated from a sample before anything large is allocated) is refused with
+  // InputError giving the estimate.
+  void query_all(Csr& out) const;
+
+  // The most neighbour entries (Σ list lengths) a query may return: 2^31, 8 GiB of indices.
+  static constexpr double kMaxEntries = 2147483648.0;
+
+  // An estimate of Σ list lengths for this build (exact for small inputs).
+  [[nodiscard]] double estimated_entries() const;
 
   // Pairs i < j with |p_i − p_j|² <= threshold², threshold in (0, radius]. The default filters
   // query_all(); backends with a faster way override it.
@@ -61,6 +69,8 @@ class NeighborSearch {
 
  protected:
   virtual void do_build() = 0;  // points_ and radius_ are set and valid
+  virtual void do_query_all(Csr& out) const = 0;
+  void check_answer_size() const;  // throws when estimated_entries() exceeds kMaxEntries
 
   std::span<const Vec3<Real>> points_;
   Real radius_ = 0;

@@ -67,7 +67,7 @@ void OctomapSearch<Real>::do_build() {
 }
 
 template <class Real>
-void OctomapSearch<Real>::query_all(Csr& out) const {
+void OctomapSearch<Real>::do_query_all(Csr& out) const {
   const Impl& m = *impl_;
   const auto pts = this->points_;
   const Real r2 = this->radius_ * this->radius_;

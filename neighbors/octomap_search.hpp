@@ -17,7 +17,7 @@ class OctomapSearch final : public NeighborSearch<Real> {
   OctomapSearch();
   ~OctomapSearch() override;
   [[nodiscard]] std::string_view name() const override { return "octomap"; }
-  void query_all(Csr& out) const override;
+  void do_query_all(Csr& out) const override;
   [[nodiscard]] std::size_t memory_bytes() const override;
 
  protected:

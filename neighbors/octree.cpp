@@ -59,7 +59,7 @@ Index Octree<Real>::split(Index node, int depth) {
 }
 
 template <class Real>
-void Octree<Real>::query_all(Csr& out) const {
+void Octree<Real>::do_query_all(Csr& out) const {
   const auto pts = this->points_;
   const Real r = this->radius_, r2 = r * r;
   build_csr_parallel(pts.size(), out, [&](std::size_t i, std::vector<Index>& list) {

@@ -15,7 +15,7 @@ class Octree final : public NeighborSearch<Real> {
   static constexpr int kMaxDepth = 21;  // coincident points stop splitting here
 
   [[nodiscard]] std::string_view name() const override { return "octree"; }
-  void query_all(Csr& out) const override;
+  void do_query_all(Csr& out) const override;
   [[nodiscard]] std::size_t memory_bytes() const override;
 
  protected:

@@ -59,7 +59,7 @@ void SpatialHash<Real>::do_build() {
 }
 
 template <class Real>
-void SpatialHash<Real>::query_all(Csr& out) const {
+void SpatialHash<Real>::do_query_all(Csr& out) const {
   const auto pts = this->points_;
   const Real r2 = this->radius_ * this->radius_;
   build_csr_parallel(pts.size(), out, [&](std::size_t i, std::vector<Index>& list) {

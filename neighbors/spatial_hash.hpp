@@ -18,7 +18,7 @@ class SpatialHash final : public NeighborSearch<Real> {
  public:
   explicit SpatialHash(int table_size = 0) : requested_ht_(table_size) {}
   [[nodiscard]] std::string_view name() const override { return "hash"; }
-  void query_all(Csr& out) const override;
+  void do_query_all(Csr& out) const override;
   [[nodiscard]] std::size_t memory_bytes() const override;
   [[nodiscard]] std::int64_t table_size() const { return ht_; }
 

@@ -31,6 +31,7 @@ add_library(softlab_solver
   collision.cpp
   world.cpp
   runner.cpp
+  stop_signal.cpp
 )
 target_include_directories(softlab_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(softlab_solver PRIVATE

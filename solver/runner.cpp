@@ -2,6 +2,7 @@
 
 #include "solver/mesh/mesh_io.hpp"
 #include "solver/simulation_error.hpp"
+#include "solver/stop_signal.hpp"
 #include "solver/world.hpp"
 
 #include <tbb/global_control.h>
@@ -47,14 +48,48 @@ void write_frames(const World<Real>& world, const RunOptions& o, long long frame
   }
 }
 
+std::string json_escape(std::string_view s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+      continue;
+    }
+    out += c;
+  }
+  return out;
+}
+
+void write_summary(const std::filesystem::path& file, const Scene& scene, const RunResult& r,
+                   std::string_view status) {
+  char hash[32];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(r.state_hash));
+  std::string s = "{\n";
+  s += "  \"scene\": \"" + json_escape(scene.name) + "\",\n";
+  s += "  \"status\": \"" + std::string(status) + "\",\n";
+  s += "  \"frames_done\": " + std::to_string(r.frames_done) + ",\n";
+  s += "  \"frames_requested\": " + std::to_string(r.frames_requested) + ",\n";
+  s += "  \"interrupted_by_signal\": " + std::to_string(r.interrupted_by) + ",\n";
+  s += "  \"wall_seconds\": " + std::to_string(r.wall_seconds) + ",\n";
+  s += "  \"state_hash\": \"" + std::string(hash) + "\",\n";
+  s += "  \"error\": \"" + json_escape(r.error) + "\"\n}\n";
+  write_file_atomic(file, s);
+}
+
 template <class Real>
 RunResult run(const Scene& scene, const RunOptions& o, std::ostream& log) {
   RunResult result;
+  if (o.stop_on_signal) install_stop_handlers();
   std::optional<tbb::global_control> limit;
   if (o.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(o.threads));
   const int frames = o.frames >= 0 ? o.frames : scene.frames;
+  result.frames_requested = frames;
 
   World<Real> world(scene);
+  if (!o.summary.empty()) write_summary(o.summary, scene, result, "running");
   std::unique_ptr<std::FILE, FileCloser> csv;
   if (!o.csv.empty()) {
     if (o.csv.has_parent_path()) std::filesystem::create_directories(o.csv.parent_path());
@@ -79,6 +114,10 @@ RunResult run(const Scene& scene, const RunOptions& o, std::ostream& log) {
   auto last_report = start;
   int next_decile = 1;
   for (int frame = 1; frame <= frames; ++frame) {
+    if (o.stop_on_signal && stop_requested()) {  // checked between frames: the last one is whole
+      result.interrupted_by = stop_requested();
+      break;
+    }
     try {
       world.advance_frame();
     } catch (const SimulationError& e) {
@@ -109,10 +148,22 @@ RunResult run(const Scene& scene, const RunOptions& o, std::ostream& log) {
   result.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.state_hash = world.state_hash();
+  if (csv) {
+    if (std::fflush(csv.get()) != 0 || std::ferror(csv.get()))
+      throw InputError(o.csv.string() + ": write failed (disk full?)");
+    csv.reset();  // closed before the summary says the run is over
+  }
+  if (!o.summary.empty()) write_summary(o.summary, scene, result, run_status(result));
   return result;
 }
 
 }  // namespace
+
+std::string_view run_status(const RunResult& r) {
+  if (r.failed) return "blew_up";
+  if (r.interrupted_by) return "interrupted";
+  return "completed";
+}
 
 std::string csv_header() {
   return "frame,time,kinetic_energy,spring_energy,enclosed_volume,bbox_volume,com_x,com_y,com_z,"

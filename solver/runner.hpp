@@ -19,12 +19,16 @@ struct RunOptions {
   std::filesystem::path frames_dir;  // empty: no mesh frames
   int every = 1;                     // write a mesh frame every K frames
   std::string frame_format = "obj";  // obj | ply
+  std::filesystem::path summary;     // empty: none. A JSON status file, rewritten atomically
   bool progress = true;
+  bool stop_on_signal = true;        // SIGINT/SIGTERM end the run after the current frame
 };
 
 struct RunResult {
   int frames_done = 0;
-  bool failed = false;
+  int frames_requested = 0;
+  bool failed = false;        // the simulation blew up
+  int interrupted_by = 0;     // the signal that stopped the run, or 0
   std::string error;          // the blow-up message when failed
   double wall_seconds = 0;
   std::uint64_t state_hash = 0;
@@ -32,6 +36,9 @@ struct RunResult {
 
 // The CSV header the runner writes (one row per frame, frame 0 = the initial state).
 [[nodiscard]] std::string csv_header();
+
+// "completed", "interrupted" or "blew_up".
+[[nodiscard]] std::string_view run_status(const RunResult& r);
 
 RunResult run_scene(const Scene& scene, const RunOptions& options, std::ostream& log);
 

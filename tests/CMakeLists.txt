@@ -44,3 +44,8 @@ add_test(NAME cli.neighbors_bad_radius COMMAND softlab neighbors ${CMAKE_CURRENT
 set_tests_properties(cli.neighbors_bad_radius PROPERTIES PASS_REGULAR_EXPRESSION "radius must be positive")
 add_test(NAME cli.help COMMAND softlab run --help)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "--frames.*--threads.*--csv")
+
+# Tests that drive the softlab binary as a child process.
+softlab_test(tools_tests tools/signal_test.cpp)
+target_compile_definitions(tools_tests PRIVATE SOFTLAB_BINARY="$<TARGET_FILE:softlab>")
+add_dependencies(tools_tests softlab)

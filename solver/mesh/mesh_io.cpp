@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -123,12 +124,17 @@ std::string read_file_bytes(const std::filesystem::path& file) {
     throw InputError(file.string() + ": no such file");
   if (std::filesystem::is_directory(status))
     throw InputError(file.string() + ": is a directory, not a file");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string() + ": cannot be opened for reading");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw InputError(file.string() + ": read error");
-  return std::move(buffer).str();
+  std::FILE* f = std::fopen(file.c_str(), "rb");
+  if (!f) throw InputError(file.string() + ": cannot be opened for reading (" + std::strerror(errno) + ")");
+  std::string bytes;
+  char buf[65536];
+  std::size_t got = 0;
+  while ((got = std::fread(buf, 1, sizeof buf, f)) > 0) bytes.append(buf, got);
+  const bool failed = std::ferror(f) != 0;
+  const int err = errno;
+  std::fclose(f);
+  if (failed) throw InputError(file.string() + ": read error (" + std::strerror(err) + ")");
+  return bytes;
 }
 
 Mesh parse_obj(std::string_view text, std::string_view name, const MeshReadOptions& options,

@@ -248,3 +248,33 @@ TEST(DistanceKernels, ScalarAndSimdAgree) {
 
 }  // namespace
 }  // namespace softlab::neighbors
+
+namespace softlab::neighbors {
+namespace {
+
+TEST(HugeAnswers, AreRefusedUpFrontWithTheEstimate) {
+  // A million points inside one radius: 10¹² entries. Refused before anything large is made.
+  const std::vector<Vec3<float>> pts(1000000, Vec3<float>(1, 2, 3));
+  for (std::string_view backend : {"brute", "grid", "dynamic_grid"}) {
+    auto s = make_neighbor_search<float>(backend);
+    s->build(pts, 1.0f);
+    EXPECT_GT(s->estimated_entries(), 0.9e12);
+    Csr out;
+    test::expect_input_error([&] { s->query_all(out); }, {std::string(backend), "neighbour entries", "smaller radius"});
+    EXPECT_TRUE(out.items.empty());
+    std::vector<PointPair> pairs;
+    test::expect_input_error([&] { s->query_pairs(1.0f, pairs); }, {"neighbour entries"});
+  }
+}
+
+TEST(HugeAnswers, OrdinaryLargeQueriesAreNotRefused) {
+  const auto pts = cast<double>(uniform(200000, 1.0, 16));
+  auto s = make_neighbor_search<double>("grid");
+  s->build(pts, 0.02);
+  EXPECT_LT(s->estimated_entries(), NeighborSearch<double>::kMaxEntries);
+  Csr out;
+  EXPECT_NO_THROW(s->query_all(out));
+}
+
+}  // namespace
+}  // namespace softlab::neighbors

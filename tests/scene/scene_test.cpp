@@ -2,6 +2,8 @@
 #include "solver/scene/scene.hpp"
 #include "test_util.hpp"
 
+#include <fstream>
+
 namespace softlab {
 namespace {
 
@@ -151,6 +153,45 @@ TEST(SceneFiles, MeshFilesResolveBesideTheSceneThenInTheMeshFolder) {
   const auto glass = dir.file("g.toml", "[[body]]\nmesh = { file = \"goblet.obj\" }\n");
   EXPECT_EQ(load_scene(glass.string()).bodies[0].mesh.file.filename(), "goblet.obj");
   expect_input_error([] { (void)load_scene("no_such_scene"); }, {"no_such_scene", "built-in: default"});
+}
+
+}  // namespace
+}  // namespace softlab
+
+namespace softlab {
+namespace {
+
+TEST(HostileScenes, DeepNestingHugeValuesAndBadBytesAreRefused) {
+  std::string deep = "x = ";
+  for (int i = 0; i < 5000; ++i) deep += "[";
+  expect_input_error([&] { (void)parse(deep); }, {"s.toml:1:"});
+  expect_input_error([] { (void)parse("[simulation]\nframes = 99999999999999\n" + kBody); },
+                     {"simulation.frames", "out of range"});
+  expect_input_error([] { (void)parse(kBody + "mass = 1e400\n"); }, {"s.toml:4:"});
+  expect_input_error([] { (void)parse(std::string("name = \"\xff\xfe\"\n") + kBody); }, {"s.toml:1:"});
+  expect_input_error([] { (void)parse(kBody + "name = \"" + std::string(100000, 'a') + "\"\nname = 2\n"); },
+                     {"s.toml:"});
+}
+
+TEST(HostileScenes, CrlfLineEndsAreAccepted) {
+  const Scene s = parse("[simulation]\r\ndt = 0.002\r\n[[body]]\r\nmesh = { generator = \"icosphere\" }\r\n");
+  EXPECT_EQ(s.dt, 0.002);
+}
+
+TEST(HostileScenes, DirectoriesAreRefused) {
+  test::TempDir dir;
+  std::filesystem::create_directories(dir.path() / "scene.toml");
+  expect_input_error([&] { (void)load_scene((dir.path() / "scene.toml").string()); }, {"scene.toml", "is a directory"});
+}
+
+TEST(HostileScenes, UnreadableFilesAreRefused) {
+  // /proc/self/mem opens but every read at offset 0 fails, even for root.
+  expect_input_error([] { (void)load_scene("/proc/self/mem"); }, {"/proc/self/mem", "read"});
+  test::TempDir dir;
+  const auto locked = dir.file("locked.toml", kBody);
+  std::filesystem::permissions(locked, std::filesystem::perms::none);
+  if (!std::ifstream(locked).good())  // permissions bind only when not running as root
+    expect_input_error([&] { (void)load_scene(locked.string()); }, {"locked.toml", "cannot be opened"});
 }
 
 }  // namespace

@@ -4,7 +4,7 @@
 # to each series' best cell size, to compare where the optimum lies.
 #   gnuplot -e "dir='results/baseline'" tools/plots/table4-1.gp   ->  DIR/table4-1.png
 if (!exists("dir")) dir = "results/baseline"
-set terminal pngcairo size 1400,600 font "sans,11"
+set terminal pngcairo size 1400,600 font "sans,11" noenhanced
 set output dir."/table4-1.png"
 set datafile separator ","
 ours(n, rule) = sprintf("< grep -v '^#' %s/table4-1.csv | awk -F, '$1==%d && $2==\"%s\"'", dir, n, rule)

@@ -48,6 +48,7 @@ struct RunArgs {
   std::string backend;
   std::string integrator;
   std::string precision = "double";
+  std::string summary;
 };
 
 int cmd_run(const RunArgs& a) {
@@ -66,6 +67,8 @@ int cmd_run(const RunArgs& a) {
   o.threads = a.threads;
   o.single_precision = a.precision == "float";
   if (!a.no_csv) o.csv = a.csv.empty() ? scene.name + ".csv" : a.csv;
+  if (!a.summary.empty()) o.summary = a.summary;
+  else if (!o.csv.empty()) o.summary = o.csv.parent_path() / (o.csv.stem().string() + ".summary.json");
   o.frames_dir = a.frames_out;
   o.every = a.every;
   o.frame_format = a.format;
@@ -74,6 +77,12 @@ int cmd_run(const RunArgs& a) {
               r.wall_seconds, r.frames_done ? 1e3 * r.wall_seconds / r.frames_done : 0.0,
               static_cast<unsigned long long>(r.state_hash));
   if (!o.csv.empty()) std::printf("csv: %s\n", o.csv.string().c_str());
+  if (!o.summary.empty()) std::printf("summary: %s (%s)\n", o.summary.string().c_str(), std::string(run_status(r)).c_str());
+  if (r.interrupted_by) {
+    std::fprintf(stderr, "softlab: interrupted by signal %d after frame %d; the CSV holds every finished frame\n",
+                 r.interrupted_by, r.frames_done);
+    return 128 + r.interrupted_by;
+  }
   if (r.failed) {
     std::fprintf(stderr, "softlab: simulation stopped: %s\n", r.error.c_str());
     if (!o.csv.empty())
@@ -187,7 +196,8 @@ int cmd_neighbors(const NeighborArgs& a) {
 int main(int argc, char** argv) {
   CLI::App app{"softlab — a performance lab for the general soft body model.\n"
                "Exit status: 0 ok, 1 bad input, 2 bad usage, 3 the simulation blew up,\n"
-               "4 a backend disagreed with brute (neighbors --backend all)."};
+               "4 a backend disagreed with brute (neighbors --backend all),\n"
+               "128+N stopped by signal N (Ctrl-C: 130, SIGTERM: 143) after a whole frame."};
   app.require_subcommand(1);
 
   CLI::App* list = app.add_subcommand("list", "List built-in scenes, integrators and neighbour-search backends");
@@ -210,6 +220,8 @@ int main(int argc, char** argv) {
   run->add_option("--integrator", run_args.integrator, "Integrator (overrides the scene)");
   run->add_option("--precision", run_args.precision, "Floating-point type of the solver")
       ->capture_default_str()->check(CLI::IsMember({"float", "double"}));
+  run->add_option("--summary", run_args.summary,
+                  "Run status JSON (default: beside the CSV, CSV_STEM.summary.json)");
 
   NeighborArgs nb;
   CLI::App* nbr = app.add_subcommand(

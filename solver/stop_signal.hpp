@@ -1,0 +1,17 @@
+// Ctrl-C and SIGTERM ask a run to stop: the handler only sets a flag, the runner finishes its
+// current frame, flushes and closes its files, marks the run as interrupted, and exits with
+// 128 + the signal number.
+#pragma once
+
+namespace softlab {
+
+// Installs handlers for SIGINT and SIGTERM (idempotent).
+void install_stop_handlers();
+
+// The signal number received since the handlers were installed, or 0.
+[[nodiscard]] int stop_requested();
+
+// Clears the flag (tests).
+void clear_stop_request();
+
+}  // namespace softlab

@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (clang-14, ASan + UBSan), seeds each with a corpus made from the
+# repository's test data, meshes and scenes, and runs each for SECONDS (default 600).
+#   tools/fuzz.sh [SECONDS] [TARGET...]      e.g.  tools/fuzz.sh 30    (what CI runs)
+# A crash, hang or sanitizer report stops that target, leaves the input in
+# build/fuzz/artifacts/TARGET/, and makes the script exit non-zero.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-600}
+shift || true
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_obj fuzz_ply fuzz_scene fuzz_points)
+
+cmake --preset fuzz >/dev/null
+cmake --build --preset fuzz --target "${targets[@]}"
+
+corpus_from() {  # target, then source files
+  local dir=build/fuzz/corpus/$1
+  shift
+  mkdir -p "$dir"
+  for f in "$@"; do
+    [ -f "$f" ] || continue
+    # Seeds above 64 KiB are cut: libFuzzer's -max_len below.
+    head -c 65536 "$f" > "$dir/$(basename "$f")"
+  done
+}
+corpus_from fuzz_obj tests/data/*.obj tests/fuzz/seeds/*.obj solver/meshes/goblet.obj
+corpus_from fuzz_ply tests/data/*.ply tests/fuzz/seeds/*.ply
+corpus_from fuzz_scene solver/scenes/*.toml tests/data/*.toml tests/fuzz/seeds/*.toml
+corpus_from fuzz_points tests/data/*.csv tests/fuzz/seeds/*.csv
+
+status=0
+for t in "${targets[@]}"; do
+  mkdir -p "build/fuzz/artifacts/$t"
+  echo "== $t for ${seconds}s"
+  if ! ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+      "build/fuzz/tests/fuzz/$t" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=4096 \
+      -print_final_stats=1 -artifact_prefix="build/fuzz/artifacts/$t/" "build/fuzz/corpus/$t" \
+      2> "build/fuzz/$t.log"; then
+    echo "$t: FAILED, see build/fuzz/$t.log and build/fuzz/artifacts/$t/"
+    tail -30 "build/fuzz/$t.log"
+    status=1
+  else
+    grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "build/fuzz/$t.log" | tr '\n' ' '
+    echo
+  fi
+done
+exit $status
