@@ -33,6 +33,11 @@ target_compile_options(softlab_options INTERFACE
 if(SOFTLAB_WERROR)
   target_compile_options(softlab_options INTERFACE -Werror)
 endif()
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 reports "maybe uninitialized" inside its own avx512fintrin.h (_mm512_undefined_*)
+  # when Eigen's AVX-512 reductions are inlined; the warning is about the compiler's header.
+  target_compile_options(softlab_options INTERFACE -Wno-maybe-uninitialized)
+endif()
 if(SOFTLAB_NATIVE)
   target_compile_options(softlab_options INTERFACE -march=native)
 endif()

@@ -40,6 +40,3 @@ target_link_libraries(softlab_solver
   PUBLIC softlab_neighbors softlab_options Eigen3::Eigen TBB::tbb
   PRIVATE tomlplusplus::tomlplusplus)
 
-# GCC 12 reports Eigen's sparse kernels under AVX-512 as "maybe uninitialized" inside its own
-# avx512fintrin.h (_mm512_undefined_*); the warning is in the compiler's header, not our code.
-set_source_files_properties(backward_euler.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
