@@ -9,7 +9,8 @@ namespace softlab {
 
 namespace {
 
-// Builds CSR rows from (row, item) pairs already grouped by insertion order per row.
+// Builds CSR rows from (row, item) pairs: a counting sort by row, so each row keeps its items in
+// the order the pairs list them.
 Csr make_csr(std::size_t rows, const std::vector<std::pair<Index, Index>>& pairs) {
   Csr csr;
   csr.offsets.assign(rows + 1, 0);
@@ -19,6 +20,17 @@ Csr make_csr(std::size_t rows, const std::vector<std::pair<Index, Index>>& pairs
   std::vector<Index> fill(csr.offsets.begin(), csr.offsets.end() - 1);
   for (const auto& [r, item] : pairs) csr.items[fill[r]++] = item;
   return csr;
+}
+
+// The edges (springs) at each point, in edge order.
+Csr edge_incidence(std::size_t points, const std::vector<Edge>& edges) {
+  std::vector<std::pair<Index, Index>> pe;
+  pe.reserve(edges.size() * 2);
+  for (std::size_t e = 0; e < edges.size(); ++e) {
+    pe.emplace_back(edges[e][0], static_cast<Index>(e));
+    pe.emplace_back(edges[e][1], static_cast<Index>(e));
+  }
+  return make_csr(points, pe);
 }
 
 }  // namespace
@@ -66,22 +78,12 @@ MeshTopology build_topology(const Mesh& mesh) {
     s = e;
   }
 
-  std::vector<std::pair<Index, Index>> pe;
-  pe.reserve(topo.edges.size() * 2);
-  for (std::size_t e = 0; e < topo.edges.size(); ++e) {
-    pe.emplace_back(topo.edges[e][0], static_cast<Index>(e));
-    pe.emplace_back(topo.edges[e][1], static_cast<Index>(e));
-  }
-  std::stable_sort(pe.begin(), pe.end(),
-                   [](const auto& x, const auto& y) { return x.first < y.first; });
-  topo.point_edges = make_csr(n, pe);
+  topo.point_edges = edge_incidence(n, topo.edges);
 
   std::vector<std::pair<Index, Index>> pt;
   pt.reserve(mesh.triangles.size() * 3);
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
     for (Index v : mesh.triangles[t]) pt.emplace_back(v, static_cast<Index>(t));
-  std::stable_sort(pt.begin(), pt.end(),
-                   [](const auto& x, const auto& y) { return x.first < y.first; });
   topo.point_triangles = make_csr(n, pt);
   return topo;
 }
@@ -97,14 +99,7 @@ MeshTopology spring_topology(std::size_t n, std::vector<Edge> edges) {
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   MeshTopology topo;
   topo.edges = std::move(edges);
-  std::vector<std::pair<Index, Index>> pe;
-  for (std::size_t e = 0; e < topo.edges.size(); ++e) {
-    pe.emplace_back(topo.edges[e][0], static_cast<Index>(e));
-    pe.emplace_back(topo.edges[e][1], static_cast<Index>(e));
-  }
-  std::stable_sort(pe.begin(), pe.end(),
-                   [](const auto& x, const auto& y) { return x.first < y.first; });
-  topo.point_edges = make_csr(n, pe);
+  topo.point_edges = edge_incidence(n, topo.edges);
   topo.point_triangles = make_csr(n, {});
   topo.boundary_edges = topo.edges.size();  // no triangles: not a closed surface
   return topo;
