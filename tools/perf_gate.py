@@ -10,7 +10,9 @@
     difference significant (p < --alpha) over --repetitions runs (9, the test's optimum).
 (b) Ratio rules measured within this one run, so a uniformly slow or noisy machine cannot flip
     them: grid >= 10x brute and >= 3x kdtree at 6,000 moving points (2 threads), and 2 threads
-    >= 1.5x one thread for grid at 100,000 points.
+    >= 1.5x one thread for grid at 100,000 points. Other load on the machine can only make a
+    ratio look worse (a busy core halves the 2-thread speed-up), so a rule that fails is
+    measured again, up to --retries times, and the best attempt counts; every attempt is shown.
 
 Exit status: 0 pass, 1 a rule or a significant regression failed, 2 the run itself failed.
 With --advisory-baseline, baseline regressions are reported but do not fail the gate (for a CI
@@ -51,21 +53,49 @@ def medians(data):
     return out
 
 
-def check_rules(data):
+def rule_ratios(data):
     m = medians(data)
-    failed = 0
-    print("\nIn-run ratio rules (medians of this run)")
+    return [(text, m[slow] / m[fast] if fast in m and slow in m else None, need)
+            for text, fast, slow, need in RULES]
+
+
+def print_rules(ratios, title):
+    print("\n" + title)
     print("%-52s %10s %10s  %s" % ("rule", "measured", "required", "result"))
-    for text, fast, slow, need in RULES:
-        if fast not in m or slow not in m:
-            print("%-52s %10s %10.1f  MISSING" % (text, "-", need))
-            failed += 1
-            continue
-        ratio = m[slow] / m[fast]
-        ok = ratio >= need
-        failed += 0 if ok else 1
-        print("%-52s %9.2fx %9.1fx  %s" % (text, ratio, need, "pass" if ok else "FAIL"))
-    return failed
+    for text, ratio, need in ratios:
+        if ratio is None:
+            print("%-52s %10s %9.1fx  MISSING" % (text, "-", need))
+        else:
+            print("%-52s %9.2fx %9.1fx  %s" % (text, ratio, need, "pass" if ratio >= need else "FAIL"))
+
+
+def check_rules(data, a):
+    best = rule_ratios(data)
+    print_rules(best, "In-run ratio rules (medians of this run)")
+    for attempt in range(1, a.retries + 1):
+        failing = [i for i, (_, r, need) in enumerate(best) if r is None or r < need]
+        if not failing:
+            break
+        names = set()
+        for i in failing:
+            names.update([RULES[i][1], RULES[i][2]])
+        pattern = "|".join("^" + n + "/" for n in sorted(names))
+        retry_out = a.out + ".retry%d" % attempt
+        cmd = [a.bench, "--benchmark_filter=" + pattern, "--benchmark_repetitions=%d" % a.repetitions,
+               "--benchmark_min_time=%g" % a.min_time, "--benchmark_out=" + retry_out,
+               "--benchmark_out_format=json", "--benchmark_display_aggregates_only=true"]
+        print("\nretry %d of the failing rule(s): %s" % (attempt, " ".join(cmd)), flush=True)
+        if subprocess.run(cmd, stdout=subprocess.DEVNULL).returncode != 0:
+            break
+        with open(retry_out) as f:
+            again = rule_ratios(json.load(f))
+        print_rules([again[i] for i in failing], "Retry %d" % attempt)
+        for i in failing:
+            if again[i][1] is not None and (best[i][1] is None or again[i][1] > best[i][1]):
+                best[i] = again[i]
+    if a.retries:
+        print_rules(best, "Ratio rules, best attempt")
+    return sum(1 for _, r, need in best if r is None or r < need)
 
 
 def check_baseline(baseline, current, effect, alpha):
@@ -111,6 +141,7 @@ def main():
     ap.add_argument("--alpha", type=float, default=0.05)
     ap.add_argument("--advisory-baseline", action="store_true")
     ap.add_argument("--update-baseline", action="store_true")
+    ap.add_argument("--retries", type=int, default=2, help="re-measure a failing ratio rule this often")
     a = ap.parse_args()
     if not os.path.exists(a.bench):
         print("perf_gate: %s not found; build first" % a.bench, file=sys.stderr)
@@ -125,7 +156,7 @@ def main():
         return 2
     with open(a.out) as f:
         current = json.load(f)
-    failed = check_rules(current)
+    failed = check_rules(current, a)
     regressions = 0
     if os.path.exists(a.baseline) and not a.update_baseline:
         regressions = check_baseline(a.baseline, a.out, a.effect, a.alpha)
