@@ -164,3 +164,28 @@ TEST(PlyReader, BinaryTruncationAndBadIndicesNameTheElement) {
 
 }  // namespace
 }  // namespace softlab
+
+namespace softlab {
+namespace {
+
+TEST(PlyReader, AFaceAnnouncingABillionCornersIsRefusedBeforeAllocating) {
+  const std::string h = ply_header("ascii", 3, 1);
+  test::expect_input_error(
+      [&] { (void)parse_ply(h + "0 0 0\n1 0 0\n0 1 0\n1000000000 0 1 2\n", "big.ply"); },
+      {"big.ply:13:", "1000000000 items", "data ends first"});
+  std::string body;
+  const float v[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  body.append(reinterpret_cast<const char*>(v), sizeof v);
+  std::string face(1, '\0');
+  const std::string bin_header =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uint int vertex_indices\nend_header\n";
+  const std::uint32_t corners = 1000000000u;
+  face.assign(reinterpret_cast<const char*>(&corners), 4);
+  face.append(std::string(12, '\0'));
+  test::expect_input_error([&] { (void)parse_ply(bin_header + body + face, "big.ply"); },
+                           {"big.ply", "binary face 0", "1000000000 items"});
+}
+
+}  // namespace
+}  // namespace softlab

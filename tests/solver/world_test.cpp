@@ -1,5 +1,6 @@
 #include "neighbors/neighbor_search.hpp"
 #include "solver/runner.hpp"
+#include "solver/scene/builtin_scenes.hpp"
 #include "solver/simulation_error.hpp"
 #include "solver/solver_test_util.hpp"
 #include "solver/world.hpp"
@@ -170,6 +171,21 @@ TEST(Backends, TheSolverFollowsTheSameTrajectoryWithEveryBackend) {
       EXPECT_EQ(w.state_hash(), reference) << backend;
       EXPECT_EQ(w.bodies()[0].neighbors.items.size(), neighbours) << backend;
     }
+  }
+}
+
+}  // namespace
+}  // namespace softlab
+
+namespace softlab {
+namespace {
+
+TEST(Determinism, EveryBuiltInSceneGivesTheSameHashForAFewHundredFrames) {
+  for (const BuiltinScene& b : builtin_scenes()) {
+    const Scene scene = load_scene(b.name);
+    const auto one = hash_after<double>(scene, 300, 1);
+    EXPECT_EQ(one, hash_after<double>(scene, 300, 2)) << b.name;
+    EXPECT_EQ(one, hash_after<double>(scene, 300, 1)) << b.name << " (repeated)";
   }
 }
 
