@@ -1,7 +1,7 @@
 // The solver's step: per built-in scene and backend, per sphere size, per integrator.
 //
 //   solver/SCENE/BACKEND/threads:T              every built-in scene, every backend
-//   solver_size/points:N/threads:T              an icosphere of N points, every force on (grid)
+//   solver_size/points:N/threads:T              an icosphere of 162 to 2,621,442 points, every force on (grid)
 //   integrator/NAME/points:1986/threads:2       cost per step of each scheme, default scene
 //
 // Counters: points, and the mean wall time of each phase (ms_neighbors, ms_spring, ms_sph,
@@ -77,7 +77,7 @@ void register_solver_benchmarks() {
         add("solver/" + std::string(b.name) + "/" + std::string(backend) + "/threads:" + std::to_string(threads),
             scene, threads);
     }
-  for (int s : {2, 4, 5, 6, 7, 8}) {  // 162, 2,562, 10,242, 40,962, 163,842, 655,362 points
+  for (int s : {2, 4, 5, 6, 7, 8, 9}) {  // 162, 2,562, 10,242, 40,962, 163,842, 655,362, 2,621,442 points
     const long n = 10L * (1L << (2 * s)) + 2;
     for (int threads : {1, 2})
       add("solver_size/points:" + std::to_string(n) + "/threads:" + std::to_string(threads), sphere_of(s), threads);

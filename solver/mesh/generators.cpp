@@ -55,8 +55,8 @@ Mesh uv_sphere(int segments, int rings, double radius) {
 }
 
 Mesh icosphere(int subdivisions, double radius) {
-  require(subdivisions >= 0 && subdivisions <= 8,
-          "icosphere: subdivisions must be in 0..8 (got " + std::to_string(subdivisions) + ")");
+  require(subdivisions >= 0 && subdivisions <= 10,
+          "icosphere: subdivisions must be in 0..10 (got " + std::to_string(subdivisions) + ")");
   require(radius > 0 && std::isfinite(radius), "icosphere: radius must be positive and finite");
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
   Mesh m;
