@@ -11,7 +11,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   softlab::MeshReadOptions options;
   options.require_triangles = (size % 2) == 0;  // both modes, chosen by the input
   options.triangulate_polygons = (size % 3) != 0;
-  (void)options;
   try {
     const auto result = softlab::parse_obj(text, "fuzz.obj", options);
     (void)result;

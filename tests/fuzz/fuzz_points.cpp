@@ -1,5 +1,5 @@
-// Fuzz target: the points reader must answer any bytes with a result or an InputError, never a
-// crash, a hang or a sanitizer report.
+// Fuzz target: the point-set reader of `softlab neighbors` must answer any bytes with points or
+// an InputError, never a crash, a hang or a sanitizer report.
 #include "solver/mesh/mesh_io.hpp"
 
 #include <cstddef>
@@ -8,13 +8,9 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  softlab::MeshReadOptions options;
-  options.require_triangles = (size % 2) == 0;  // both modes, chosen by the input
-  options.triangulate_polygons = (size % 3) != 0;
-  (void)options;
   try {
-    const auto result = softlab::parse_point_csv(text, "fuzz.csv");
-    (void)result;
+    const auto points = softlab::parse_point_csv(text, "fuzz.csv");
+    (void)points;
   } catch (const softlab::InputError&) {
   }
   return 0;
