@@ -53,6 +53,7 @@ endif()
 
 add_subdirectory(neighbors)
 add_subdirectory(solver)
+add_subdirectory(lab)
 add_subdirectory(tools/softlab)
 
 if(SOFTLAB_BUILD_TESTS)

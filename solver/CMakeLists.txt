@@ -29,6 +29,10 @@ add_library(softlab_solver
   backward_euler.cpp
   rk4.cpp
   collision.cpp
+  mesh_collider.cpp
+  measures.cpp
+  body_collision.cpp
+  gas_control.cpp
   world.cpp
   runner.cpp
   stop_signal.cpp

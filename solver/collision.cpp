@@ -1,5 +1,6 @@
 #include "solver/collision.hpp"
 
+#include "solver/mesh/mesh_io.hpp"
 #include "solver/parallel.hpp"
 
 #include <atomic>
@@ -14,7 +15,19 @@ Collider<Real>::Collider(const ColliderSpec& s)
       center(s.center.cast<Real>()),
       radius(static_cast<Real>(s.radius)),
       restitution(static_cast<Real>(s.restitution)),
-      friction(static_cast<Real>(s.friction)) {}
+      friction(static_cast<Real>(s.friction)) {
+  if (s.kind != ColliderSpec::Kind::mesh) return;
+  Mesh m = read_mesh(s.file);
+  remove_unreferenced_points(m);
+  scale(m, s.scale);
+  translate(m, s.translate);
+  try {
+    shape = std::make_shared<const MeshShape<Real>>(
+        m, s.exact ? MeshColliderMode::triangles : MeshColliderMode::points, s.threshold, s.depth);
+  } catch (const InputError& e) {
+    throw InputError("collider '" + s.name + "' (" + s.file.string() + "): " + e.what());
+  }
+}
 
 template <class Real>
 Real Collider<Real>::distance(const Vec3<Real>& x, Vec3<Real>& n) const {
@@ -22,6 +35,7 @@ Real Collider<Real>::distance(const Vec3<Real>& x, Vec3<Real>& n) const {
     n = normal;
     return normal.dot(x - point);
   }
+  if (kind == ColliderSpec::Kind::mesh) return shape->distance(x, n);
   const Vec3<Real> d = x - center;
   const Real len = d.norm();
   n = len > Real(0) ? Vec3<Real>(d / len) : Vec3<Real>::UnitY();

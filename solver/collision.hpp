@@ -5,8 +5,11 @@
 //   v_n' = −e v_n,   v_t' = v_t · max(0, 1 − μ (1 + e) |v_n| / |v_t|).
 #pragma once
 
+#include "solver/mesh_collider.hpp"
 #include "solver/scene/scene.hpp"
 #include "solver/soft_body.hpp"
+
+#include <memory>
 
 namespace softlab {
 
@@ -17,7 +20,9 @@ struct Collider {
   Vec3<Real> center;         // sphere
   Real radius;
   Real restitution, friction;
+  std::shared_ptr<const MeshShape<Real>> shape;  // mesh
 
+  // Loads and places a mesh collider's file (throws InputError naming it).
   explicit Collider(const ColliderSpec& s);
   // Signed distance to the surface (negative inside) and the outward normal at the closest point.
   [[nodiscard]] Real distance(const Vec3<Real>& x, Vec3<Real>& normal_out) const;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <sstream>
 
 namespace softlab {
 
@@ -29,9 +30,31 @@ Real bounding_box_volume(std::span<const Vec3<Real>> x) {
   return e.x() * e.y() * e.z();
 }
 
+namespace {
+
+template <class Real>
+Vec3<Real> centroid(std::span<const Vec3<Real>> x, const std::vector<Index>& loop) {
+  Vec3<Real> g = Vec3<Real>::Zero();
+  for (Index k : loop) g += x[k];
+  return g / static_cast<Real>(loop.size());
+}
+
+}  // namespace
+
+template <class Real>
+Real body_volume(const SoftBody<Real>& body, std::span<const Vec3<Real>> x) {
+  Real six_v = Real(6) * enclosed_volume<Real>(x, body.triangles);
+  for (const auto& loop : body.caps) {  // fan triangles (loop[k+1], loop[k], g)
+    const Vec3<Real> g = centroid(x, loop);
+    for (std::size_t k = 0; k < loop.size(); ++k)
+      six_v += x[loop[(k + 1) % loop.size()]].dot(x[loop[k]].cross(g));
+  }
+  return six_v / Real(6);
+}
+
 template <class Real>
 Real pressure_volume(const SoftBody<Real>& body, std::span<const Vec3<Real>> x) {
-  return body.spec.volume == VolumeMode::enclosed ? enclosed_volume<Real>(x, body.triangles)
+  return body.spec.volume == VolumeMode::enclosed ? body_volume<Real>(body, x)
                                                   : bounding_box_volume<Real>(x);
 }
 
@@ -39,11 +62,16 @@ template <class Real>
 void accumulate_pressure_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>> x,
                                 Real weight, std::span<Vec3<Real>> f) {
   const Real volume = pressure_volume(body, x);
-  if (!(volume > std::numeric_limits<Real>::min()))
-    throw SimulationError("body '" + body.spec.name + "': " +
-                          (body.spec.volume == VolumeMode::enclosed ? "enclosed" : "bounding-box") +
-                          " volume is " + std::to_string(volume) +
-                          " (flat or inside-out body), so the gas pressure N/V is undefined");
+  // Flat to rounding (a billionth of the rest volume) counts as flat: N/V would be noise.
+  const Real flat = std::max(std::numeric_limits<Real>::min(), Real(1e-9) * std::abs(body.rest_volume));
+  if (!(volume > flat))
+  {
+    std::ostringstream msg;
+    msg << "body '" << body.spec.name << "': "
+        << (body.spec.volume == VolumeMode::enclosed ? "enclosed" : "bounding-box") << " volume is "
+        << volume << " m^3 (flat or inside-out body), so the gas pressure N/V is undefined";
+    throw SimulationError(msg.str());
+  }
   const Real p = static_cast<Real>(body.spec.pressure_n) / volume;            // P = N / V
   const Real corner = body.spec.area == AreaMode::third ? Real(1) / Real(3) : Real(1);
   // a_t n̂_t = ½ (p1 − p0) × (p2 − p0); the same expression for all three corners.
@@ -56,12 +84,28 @@ void accumulate_pressure_forces(const SoftBody<Real>& body, std::span<const Vec3
     }
     f[i] += scale * sum;  // 3.57, weighted by γ (3.1)
   });
+  // The caps of an open mesh (serial: a loop has few points): each fan triangle's corner forces
+  // on its two loop points, and its centroid corner's force shared by the whole loop.
+  for (const auto& loop : body.caps) {
+    const std::size_t m = loop.size();
+    const Vec3<Real> g = centroid(x, loop);
+    Vec3<Real> to_centroid = Vec3<Real>::Zero();
+    for (std::size_t k = 0; k < m; ++k) {
+      const Index a = loop[(k + 1) % m], b = loop[k];
+      const Vec3<Real> an = scale * (x[b] - x[a]).cross(g - x[a]);
+      f[a] += an;
+      f[b] += an;
+      to_centroid += an;
+    }
+    for (Index k : loop) f[k] += to_centroid / static_cast<Real>(m);
+  }
 }
 
 #define SOFTLAB_INSTANTIATE(Real)                                                               \
   template Real enclosed_volume<Real>(std::span<const Vec3<Real>>, std::span<const Triangle>); \
   template Real bounding_box_volume<Real>(std::span<const Vec3<Real>>);                        \
   template Real pressure_volume<Real>(const SoftBody<Real>&, std::span<const Vec3<Real>>);     \
+  template Real body_volume<Real>(const SoftBody<Real>&, std::span<const Vec3<Real>>);         \
   template void accumulate_pressure_forces<Real>(const SoftBody<Real>&,                        \
                                                  std::span<const Vec3<Real>>, Real,            \
                                                  std::span<Vec3<Real>>);

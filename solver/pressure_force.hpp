@@ -21,6 +21,11 @@ template <class Real>
 template <class Real>
 [[nodiscard]] Real bounding_box_volume(std::span<const Vec3<Real>> x);
 
+// The body's enclosed volume: its triangles plus, for an open mesh, the centroid fans that close
+// its boundary loops (SoftBody::caps).
+template <class Real>
+[[nodiscard]] Real body_volume(const SoftBody<Real>& body, std::span<const Vec3<Real>> x);
+
 // The volume the body's pressure uses (its spec chooses enclosed or bounding box).
 template <class Real>
 [[nodiscard]] Real pressure_volume(const SoftBody<Real>& body, std::span<const Vec3<Real>> x);

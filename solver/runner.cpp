@@ -26,11 +26,12 @@ struct FileCloser {
 void write_row(std::FILE* f, long long frame, const FrameStats& s, const PhaseTimes& t) {
   std::fprintf(f,
                "%lld,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%zu,%.4f,%.4f,%.4f,%.4f,%.4f,"
-               "%.4f,%.4f,%.4f\n",
+               "%.4f,%.4f,%.4f,%.6g,%zu,%zu,%.9g,%.9g\n",
                frame, s.time, s.kinetic_energy, s.spring_energy, s.enclosed_volume, s.bbox_volume,
                s.center_of_mass.x(), s.center_of_mass.y(), s.center_of_mass.z(), s.lowest,
                s.contacts, 1e3 * t.neighbors, 1e3 * t.spring, 1e3 * t.sph, 1e3 * t.pressure,
-               1e3 * t.gravity, 1e3 * t.integrate, 1e3 * t.collide, 1e3 * t.total);
+               1e3 * t.gravity, 1e3 * t.integrate, 1e3 * t.collide, 1e3 * t.total, s.roughness,
+               s.inside_walls, s.leaked, s.gas_n, s.target_volume);
   std::fflush(f);  // a stopped run keeps every finished row
 }
 
@@ -168,7 +169,7 @@ std::string_view run_status(const RunResult& r) {
 std::string csv_header() {
   return "frame,time,kinetic_energy,spring_energy,enclosed_volume,bbox_volume,com_x,com_y,com_z,"
          "lowest_y,contacts,ms_neighbors,ms_spring,ms_sph,ms_pressure,ms_gravity,ms_integrate,"
-         "ms_collide,ms_step";
+         "ms_collide,ms_step,roughness,inside_walls,leaked,gas_N,target_volume";
 }
 
 RunResult run_scene(const Scene& scene, const RunOptions& options, std::ostream& log) {

@@ -6,6 +6,7 @@
 #include "solver/sph_force.hpp"
 
 #include <cmath>
+#include <sstream>
 
 namespace softlab {
 
@@ -48,7 +49,7 @@ void init_body(SoftBody<Real>& b, const std::vector<Vec3d>& points, std::string_
     const auto [i, j] = b.topology.edges[e];
     b.rest_length[e] = (b.x[j] - b.x[i]).norm();
   }
-  b.rest_volume = enclosed_volume<Real>(b.x, b.triangles);
+  b.rest_volume = body_volume<Real>(b, b.x);
 
   if (spec.weights.beta > 0) {
     b.search = neighbors::make_neighbor_search<Real>(backend, options);
@@ -84,7 +85,16 @@ SoftBody<Real> make_soft_body(const BodySpec& spec, const Mesh& mesh_in, std::st
   if (spec.weights.gamma > 0 && spec.pressure_n > 0 && b.topology.closed() &&
       signed_volume(mesh) <= 0)
     throw InputError(who + ": the closed mesh is wound inward (negative volume); flip its faces");
+  if (!b.topology.closed()) b.caps = boundary_loops(mesh);
   init_body(b, mesh.points, backend, options);
+  if (spec.weights.gamma > 0 && (spec.pressure_n > 0 || spec.lung.on || spec.breathing.period > 0) &&
+      !b.caps.empty() && !(b.rest_volume > 0))
+  {
+    std::ostringstream msg;
+    msg << who << ": the mesh, closed by its boundary caps, is flat or wound inward (volume "
+        << static_cast<double>(b.rest_volume) << " m^3); flip its faces or give it no gas";
+    throw InputError(msg.str());
+  }
   return b;
 }
 

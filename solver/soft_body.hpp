@@ -26,7 +26,11 @@ struct SoftBody {
   std::vector<Real> rest_length;  // per edge, l0_ij of eq. 3.50
   Real point_mass = 0;            // m_i: spec.mass shared equally
   std::vector<Real> rest_density;  // ρ0 of eq. 3.53, per point (see make_soft_body)
-  Real rest_volume = 0;           // enclosed volume at rest
+  Real rest_volume = 0;           // enclosed volume at rest (open meshes: with their caps)
+  // An open mesh's boundary loops, each in the direction its triangles run. The gas pressure
+  // closes each one with a fan of triangles (loop[k+1], loop[k], centroid) around the loop's
+  // centroid (solver/pressure_force.hpp), so an open head still has a volume.
+  std::vector<std::vector<Index>> caps;
 
   // State.
   std::vector<V3> x, v;  // positions, velocities

@@ -1,6 +1,7 @@
 #include "solver/world.hpp"
 
 #include "solver/gravity_force.hpp"
+#include "solver/measures.hpp"
 #include "solver/parallel.hpp"
 #include "solver/pressure_force.hpp"
 #include "solver/simulation_error.hpp"
@@ -22,6 +23,31 @@ World<Real>::World(const Scene& scene)
       gravity_(scene.gravity.cast<Real>()) {
   for (const BodySpec& spec : scene.bodies) bodies_.push_back(make_soft_body<Real>(spec, scene.backend));
   for (const ColliderSpec& c : scene.colliders) colliders_.emplace_back(c);
+  init_controls();
+}
+
+template <class Real>
+World<Real>::World(const Scene& scene, std::vector<SoftBody<Real>> bodies)
+    : scene_(scene),
+      bodies_(std::move(bodies)),
+      integrator_(make_integrator<Real>(
+          scene.integrator, {scene.cg_tolerance, scene.cg_max_iterations})),
+      gravity_(scene.gravity.cast<Real>()) {
+  for (const ColliderSpec& c : scene.colliders) colliders_.emplace_back(c);
+  init_controls();
+}
+
+template <class Real>
+void World<Real>::init_controls() {
+  if (scene_.contact_distance > 0)
+    contact_ = std::make_unique<BodyCollision<Real>>(scene_.contact_distance, scene_.contact_restitution,
+                                                     scene_.contact_backend);
+  lungs_.assign(bodies_.size(), LungState{});
+  for (std::size_t k = 0; k < bodies_.size(); ++k) {
+    SoftBody<Real>& b = bodies_[k];
+    if (b.spec.lung.on) b.spec.pressure_n = b.spec.lung.n_exh * b.spec.lung.n_unit;
+    b.spec.pressure_n = breathing_gas(b.spec.breathing, k, 0.0, b.spec.pressure_n);
+  }
 }
 
 template <class Real>
@@ -59,12 +85,21 @@ void World<Real>::step() {
   step_times_ = {};
   const auto start = std::chrono::steady_clock::now();
   const Real dt = static_cast<Real>(scene_.dt);
-  for (SoftBody<Real>& body : bodies_) {
+  for (std::size_t k = 0; k < bodies_.size(); ++k) {
+    SoftBody<Real>& body = bodies_[k];
+    body.spec.pressure_n = breathing_gas(body.spec.breathing, k, time_, body.spec.pressure_n);
     const ForceEval<Real> eval = [&](std::span<const Vec3<Real>> x, std::span<const Vec3<Real>> v,
                                      std::span<Vec3<Real>> f) { compute_forces(body, x, v, f); };
     const double forces_before = step_times_.forces();
     const auto t0 = std::chrono::steady_clock::now();
-    integrator_->advance(body, dt, eval);
+    try {
+      integrator_->advance(body, dt, eval);
+    } catch (const SimulationError& e) {  // an undefined quantity inside a force: say when
+      std::ostringstream msg;
+      msg << "stopped at frame " << frames_ + 1 << " (step " << steps_ + 1 << ", t = " << time_
+          << " s): " << e.what();
+      throw SimulationError(msg.str());
+    }
     const double advance = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     step_times_.integrate += advance - (step_times_.forces() - forces_before);
   }
@@ -73,6 +108,7 @@ void World<Real>::step() {
     contacts_ = 0;
     for (SoftBody<Real>& body : bodies_)
       contacts_ += resolve_collisions<Real>(body, std::span<const Collider<Real>>(colliders_));
+    if (contact_) contacts_ += contact_->resolve(bodies_);
   }
   ++steps_;
   time_ = static_cast<double>(steps_) * scene_.dt;
@@ -84,6 +120,9 @@ void World<Real>::step() {
 template <class Real>
 void World<Real>::advance_frame() {
   frame_times_ = {};
+  for (std::size_t k = 0; k < bodies_.size(); ++k)
+    if (bodies_[k].spec.lung.on)
+      advance_lung(bodies_[k], lungs_[k], frames_ + 1, static_cast<double>(body_volume<Real>(bodies_[k], bodies_[k].x)));
   for (int s = 0; s < scene_.substeps; ++s) step();
   ++frames_;
 }
@@ -128,14 +167,20 @@ FrameStats World<Real>::stats() const {
       return static_cast<double>(b.v[i].squaredNorm());
     });
     s.spring_energy += spring_energy<Real>(b, b.x);
-    s.enclosed_volume += static_cast<double>(enclosed_volume<Real>(b.x, b.triangles));
+    s.enclosed_volume += static_cast<double>(body_volume<Real>(b, b.x));
     s.bbox_volume += static_cast<double>(bounding_box_volume<Real>(b.x));
     s.center_of_mass += m * deterministic_sum(b.size(), Vec3d(Vec3d::Zero()), [&](std::size_t i) {
       return Vec3d(b.x[i].template cast<double>());
     });
     mass += m * static_cast<double>(b.size());
     for (const auto& p : b.x) s.lowest = std::min(s.lowest, static_cast<double>(p.y()));
+    s.roughness += surface_roughness<Real>(b) / static_cast<double>(bodies_.size());
+    s.inside_walls += points_inside_walls<Real>(b, colliders_);
+    s.leaked += points_leaked<Real>(b, colliders_);
+    s.gas_n += b.spec.pressure_n;
   }
+  for (std::size_t k = 0; k < bodies_.size(); ++k)
+    if (bodies_[k].spec.lung.on) s.target_volume += lungs_[k].target * static_cast<double>(bodies_[k].rest_volume);
   if (mass > 0) s.center_of_mass /= mass;
   s.contacts = contacts_;
   return s;

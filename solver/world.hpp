@@ -1,7 +1,9 @@
 // The simulation: soft bodies, rigid colliders, an integrator, and the step of seed Fig. 4-20.
 #pragma once
 
+#include "solver/body_collision.hpp"
 #include "solver/collision.hpp"
+#include "solver/gas_control.hpp"
 #include "solver/integrator.hpp"
 #include "solver/phase_times.hpp"
 #include "solver/scene/scene.hpp"
@@ -23,12 +25,19 @@ struct FrameStats {
   Vec3d center_of_mass = Vec3d::Zero();
   double lowest = 0;           // smallest y of any point
   std::size_t contacts = 0;    // points in contact with a collider during the last step
+  double roughness = 0;        // mean over bodies of surface_roughness (solver/measures.hpp)
+  std::size_t inside_walls = 0;  // points inside a mesh collider's solid
+  std::size_t leaked = 0;        // points that passed through a mesh collider's wall
+  double gas_n = 0;              // Σ N of eq. 3.57 (it changes with breathing and lungs)
+  double target_volume = 0;      // Σ over lung bodies of the curve's V_t (solver/gas_control.hpp)
 };
 
 template <class Real>
 class World {
  public:
   explicit World(const Scene& scene);
+  // A world of bodies built elsewhere (spring chains, tests); scene.bodies is not used.
+  World(const Scene& scene, std::vector<SoftBody<Real>> bodies);
 
   // One time step (Fig. 4-20): for each body, the integrator evaluates the composite force 3.1
   // (neighbours, springs, SPH, pressure, gravity, each term only when its weight is non-zero),
@@ -58,11 +67,14 @@ class World {
 
  private:
   void check_state() const;
+  void init_controls();
 
   Scene scene_;
   std::vector<SoftBody<Real>> bodies_;
   std::vector<Collider<Real>> colliders_;
   std::unique_ptr<Integrator<Real>> integrator_;
+  std::unique_ptr<BodyCollision<Real>> contact_;  // between bodies, when scene.contact_distance > 0
+  std::vector<LungState> lungs_;                  // per body (used by lung bodies)
   Vec3<Real> gravity_;
   PhaseTimes step_times_, frame_times_;
   std::size_t contacts_ = 0;

@@ -19,7 +19,10 @@ softlab_test(solver_tests
   solver/forces_test.cpp
   solver/analytic_test.cpp
   solver/integrator_test.cpp
-  solver/world_test.cpp)
+  solver/world_test.cpp
+  solver/extremes_test.cpp)
+softlab_test(lab_tests lab/accuracy_test.cpp)
+target_link_libraries(lab_tests PRIVATE softlab_lab)
 
 # The command-line tool, end to end: the README's main job in miniature.
 add_test(NAME cli.list COMMAND softlab list)
@@ -44,6 +47,11 @@ add_test(NAME cli.neighbors_bad_radius COMMAND softlab neighbors ${CMAKE_CURRENT
 set_tests_properties(cli.neighbors_bad_radius PROPERTIES PASS_REGULAR_EXPRESSION "radius must be positive")
 add_test(NAME cli.help COMMAND softlab run --help)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "--frames.*--threads.*--csv")
+
+add_test(NAME cli.accuracy_quick COMMAND softlab accuracy --quick --out ${CMAKE_CURRENT_BINARY_DIR}/accuracy_quick)
+set_tests_properties(cli.accuracy_quick PROPERTIES PASS_REGULAR_EXPRESSION "accuracy: 5 studies in")
+add_test(NAME cli.accuracy_bad_study COMMAND softlab accuracy stabilty)
+set_tests_properties(cli.accuracy_bad_study PROPERTIES PASS_REGULAR_EXPRESSION "unknown study 'stabilty'")
 
 # Tests that drive the softlab binary as a child process.
 softlab_test(tools_tests tools/signal_test.cpp)

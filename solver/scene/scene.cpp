@@ -144,6 +144,20 @@ class Fields {
   std::set<std::string> used_;
 };
 
+// A mesh file named in a scene: beside the scene file, else in the repository's mesh folder.
+std::filesystem::path resolve_mesh_file(Fields& f, const toml::node* node, const std::string& mesh_file,
+                                        const std::filesystem::path& base_dir) {
+  std::filesystem::path p(mesh_file);
+  if (p.is_relative()) {
+    const auto beside = base_dir / p;
+    p = std::filesystem::exists(beside) ? beside : mesh_dir() / p;
+  }
+  if (!std::filesystem::exists(p))
+    f.fail(node, "file", "mesh file '" + mesh_file + "' not found (looked in " + base_dir.string() +
+                             " and " + mesh_dir().string() + ")");
+  return p;
+}
+
 MeshSource read_mesh_source(Fields& parent, std::string_view key, const std::string& path,
                             std::string_view file, const std::filesystem::path& base_dir) {
   MeshSource src;
@@ -169,24 +183,29 @@ MeshSource read_mesh_source(Fields& parent, std::string_view key, const std::str
       f.fail(t->get("generator"), "generator",
              "unknown generator '" + src.generator + "' (expected uv_sphere, icosphere, lung, floor)");
   } else {
-    std::filesystem::path p(mesh_file);
-    if (p.is_relative()) {
-      const auto beside = base_dir / p;
-      p = std::filesystem::exists(beside) ? beside : mesh_dir() / p;
-    }
-    if (!std::filesystem::exists(p))
-      f.fail(t->get("file"), "file", "mesh file '" + mesh_file + "' not found (looked in " +
-                                         base_dir.string() + " and " + mesh_dir().string() + ")");
-    src.file = p;
+    src.file = resolve_mesh_file(f, t->get("file"), mesh_file, base_dir);
   }
   f.finish();
   return src;
 }
 
-BodySpec read_body(const toml::table& t, const std::string& path, std::string_view file,
-                   const std::filesystem::path& base_dir) {
+std::vector<BodySpec> read_body(const toml::table& t, const std::string& path, std::string_view file,
+                                const std::filesystem::path& base_dir) {
   BodySpec b;
   Fields f(t, path, file);
+  // copies = [nx, ny, nz] with spacing = [sx, sy, sz]: a lattice of identical bodies.
+  int copies[3] = {1, 1, 1};
+  if (const toml::node* n = f.get("copies")) {
+    const toml::array* a = n->as_array();
+    if (!a || a->size() != 3) f.fail(n, "copies", "must be an array of 3 integers");
+    for (int c = 0; c < 3; ++c) {
+      const toml::node* e = a->get(c);
+      if (!e->is_integer() || *e->value<std::int64_t>() < 1 || *e->value<std::int64_t>() > 1000)
+        f.fail(n, "copies", "must be 3 integers in 1..1000");
+      copies[c] = static_cast<int>(*e->value<std::int64_t>());
+    }
+  }
+  const Vec3d spacing = f.vec3("spacing", Vec3d::Ones());
   b.name = f.string("name", b.name);
   b.mesh = read_mesh_source(f, "mesh", path + ".mesh", file, base_dir);
   b.translate = f.vec3("translate", b.translate);
@@ -235,6 +254,42 @@ BodySpec read_body(const toml::table& t, const std::string& path, std::string_vi
                    std::pair{std::string_view("seed_difference"), SphPressureForm::seed_difference}});
     g.finish();
   }
+  if (const toml::table* s = f.table("breathing")) {
+    Fields g(*s, path + ".breathing", file);
+    b.breathing.period = g.number("period", 0);
+    g.positive("period", b.breathing.period);
+    b.breathing.n_min = g.number("N_min", 0);
+    b.breathing.n_max = g.number("N_max", 0);
+    g.non_negative("N_min", b.breathing.n_min);
+    if (!(b.breathing.n_max >= b.breathing.n_min))
+      g.fail(s->get("N_max"), "N_max", "must be >= N_min (got " + fmt(b.breathing.n_max) + ")");
+    b.breathing.seed = static_cast<std::uint64_t>(g.integer("seed", 1));
+    g.finish();
+  }
+  if (const toml::table* s = f.table("lung")) {
+    Fields g(*s, path + ".lung", file);
+    auto& l = b.lung;
+    l.on = true;
+    l.a = g.number("a", l.a);
+    l.b = g.number("b", l.b);
+    l.d = g.number("d", l.d);
+    l.c_inh = g.number("c_inh", l.c_inh);
+    l.c_exh = g.number("c_exh", l.c_exh);
+    l.pressure_range = g.number("pressure_range", l.pressure_range);
+    l.frames_per_phase = g.integer("frames_per_phase", l.frames_per_phase);
+    l.n_inh = g.number("N_inh", l.n_inh);
+    l.n_exh = g.number("N_exh", l.n_exh);
+    l.n_unit = g.number("N_unit", l.n_unit);
+    g.positive("a", l.a);
+    g.non_negative("b", l.b);
+    g.positive("d", l.d);
+    g.positive("pressure_range", l.pressure_range);
+    if (l.frames_per_phase < 1) g.fail(s->get("frames_per_phase"), "frames_per_phase", "must be >= 1");
+    g.non_negative("N_inh", l.n_inh);
+    g.non_negative("N_exh", l.n_exh);
+    g.positive("N_unit", l.n_unit);
+    g.finish();
+  }
   if (const toml::table* s = f.table("pressure")) {
     Fields g(*s, path + ".pressure", file);
     b.pressure_n = g.number("N", b.pressure_n);
@@ -248,17 +303,31 @@ BodySpec read_body(const toml::table& t, const std::string& path, std::string_vi
     g.finish();
   }
   f.finish();
-  return b;
+  std::vector<BodySpec> out;
+  if (copies[0] * copies[1] * copies[2] == 1) return {b};
+  for (int z = 0; z < copies[2]; ++z)
+    for (int y = 0; y < copies[1]; ++y)
+      for (int x = 0; x < copies[0]; ++x) {
+        BodySpec c = b;
+        c.name = b.name + "_" + std::to_string(out.size());
+        c.translate += Vec3d(x * spacing.x(), y * spacing.y(), z * spacing.z());
+        out.push_back(std::move(c));
+      }
+  return out;
 }
 
-ColliderSpec read_collider(const toml::table& t, const std::string& path, std::string_view file) {
+ColliderSpec read_collider(const toml::table& t, const std::string& path, std::string_view file,
+                           const std::filesystem::path& base_dir) {
   ColliderSpec c;
   Fields f(t, path, file);
   c.kind = f.choice("type", c.kind,
                     std::array{std::pair{std::string_view("plane"), ColliderSpec::Kind::plane},
-                               std::pair{std::string_view("sphere"), ColliderSpec::Kind::sphere}});
-  if (!t.get("type")) f.fail(&t, "type", "missing (plane or sphere)");
-  c.name = f.string("name", c.kind == ColliderSpec::Kind::plane ? "plane" : "sphere");
+                               std::pair{std::string_view("sphere"), ColliderSpec::Kind::sphere},
+                               std::pair{std::string_view("mesh"), ColliderSpec::Kind::mesh}});
+  if (!t.get("type")) f.fail(&t, "type", "missing (plane, sphere or mesh)");
+  c.name = f.string("name", c.kind == ColliderSpec::Kind::plane    ? "plane"
+                            : c.kind == ColliderSpec::Kind::sphere ? "sphere"
+                                                                   : "mesh");
   c.restitution = f.number("restitution", c.restitution);
   c.friction = f.number("friction", c.friction);
   if (c.restitution < 0 || c.restitution > 1)
@@ -269,10 +338,24 @@ ColliderSpec read_collider(const toml::table& t, const std::string& path, std::s
     c.normal = f.vec3("normal", c.normal);
     if (c.normal.norm() < 1e-12) f.fail(t.get("normal"), "normal", "must not be zero");
     c.normal.normalize();
-  } else {
+  } else if (c.kind == ColliderSpec::Kind::sphere) {
     c.center = f.vec3("center", c.center);
     c.radius = f.number("radius", c.radius);
     f.positive("radius", c.radius);
+  } else {
+    const std::string mesh_file = f.string("file", "");
+    if (mesh_file.empty()) f.fail(&t, "file", "missing (the collider's mesh file)");
+    c.file = resolve_mesh_file(f, t.get("file"), mesh_file, base_dir);
+    c.scale = f.number("scale", c.scale);
+    f.positive("scale", c.scale);
+    c.translate = f.vec3("translate", c.translate);
+    c.exact = f.choice("mode", true,
+                       std::array{std::pair{std::string_view("triangles"), true},
+                                  std::pair{std::string_view("points"), false}});
+    c.threshold = f.number("threshold", c.threshold);
+    f.positive("threshold", c.threshold);
+    c.depth = f.number("depth", c.depth);
+    f.positive("depth", c.depth);
   }
   f.finish();
   return c;
@@ -305,8 +388,145 @@ std::filesystem::path mesh_dir() {
   return SOFTLAB_MESH_DIR;
 }
 
+namespace {
+
+constexpr std::array kPresets{
+    Preset{"teschner_solids", "3.3.1", "A versatile and robust model for geometrically complex deformable solids", "default", {1, 0, 1, 1}},
+    Preset{"eberhardt_cloth", "3.3.2", "A fast, flexible, particle-system model for cloth draping", "cloth", {1, 0, 0, 1}},
+    Preset{"bhat_video_cloth", "3.3.3", "Estimating cloth simulation parameters from video", "cloth", {1, 0, 0, 1}},
+    Preset{"underwater_cloth", "3.3.4", "Underwater cloth simulation with fractional derivatives", "cloth", {1, 1, 0, 1}},
+    Preset{"position_based", "3.3.5", "Position based dynamics", "default", {1, 0, 1, 1}},
+    Preset{"soft_characters", "3.3.6", "Soft articulated characters with fast contact handling", "default", {1, 0, 1, 1}},
+    Preset{"primo", "3.3.7", "PriMo: coupled prisms for intuitive surface modeling", "default", {1, 0, 1, 1}},
+};
+
+std::string expand_key(const std::string& key) {
+  static const std::array<std::pair<std::string_view, std::string_view>, 24> kShort{{
+      {"alpha", "body.weights.alpha"}, {"beta", "body.weights.beta"}, {"gamma", "body.weights.gamma"},
+      {"delta", "body.weights.delta"}, {"mass", "body.mass"}, {"ks", "body.spring.ks"},
+      {"kd", "body.spring.kd"}, {"damping", "body.spring.damping"}, {"h", "body.sph.h"},
+      {"k", "body.sph.k"}, {"mu", "body.sph.mu"}, {"rho0", "body.sph.rho0"},
+      {"pressure_form", "body.sph.pressure_form"}, {"N", "body.pressure.N"},
+      {"volume", "body.pressure.volume"}, {"area", "body.pressure.area"}, {"dt", "simulation.dt"},
+      {"frames", "simulation.frames"}, {"substeps", "simulation.substeps"},
+      {"integrator", "simulation.integrator"}, {"backend", "simulation.backend"},
+      {"max_speed", "simulation.max_speed"}, {"contact_distance", "simulation.contact_distance"},
+      {"collider_mode", "collider.mode"},
+  }};
+  for (const auto& [k, path] : kShort)
+    if (k == key) return std::string(path);
+  return key;
+}
+
+// The TOML value of an override's text: integer, float, boolean, else string.
+void set_value(toml::table& t, const std::string& key, const std::string& text) {
+  if (text == "true" || text == "false") {
+    t.insert_or_assign(key, text == "true");
+    return;
+  }
+  char* end = nullptr;
+  const long long i = std::strtoll(text.c_str(), &end, 10);
+  if (!text.empty() && end && *end == '\0') {
+    t.insert_or_assign(key, static_cast<std::int64_t>(i));
+    return;
+  }
+  const double d = std::strtod(text.c_str(), &end);
+  if (!text.empty() && end && *end == '\0') {
+    t.insert_or_assign(key, d);
+    return;
+  }
+  t.insert_or_assign(key, text);
+}
+
+void set_path(toml::table& t, std::string_view path, const std::string& text, const std::string& full_key) {
+  const auto dot = path.find('.');
+  const std::string head(path.substr(0, dot));
+  if (head.empty()) throw InputError("--set " + full_key + ": empty key");
+  if (dot == std::string_view::npos) return set_value(t, head, text);
+  const std::string_view rest = path.substr(dot + 1);
+  toml::node* n = t.get(head);
+  if (n && n->is_array()) {  // [[body]] or [[collider]]: every entry
+    toml::array& arr = *n->as_array();
+    if (head == "collider" && rest == "mode") {  // only mesh colliders have a mode
+      for (auto& e : arr)
+        if (toml::table* et = e.as_table(); et && et->get("type") && et->get("type")->value_or(std::string()) == "mesh")
+          set_path(*et, rest, text, full_key);
+      return;
+    }
+    for (auto& e : arr)
+      if (toml::table* et = e.as_table()) set_path(*et, rest, text, full_key);
+    return;
+  }
+  if (!n) n = t.insert_or_assign(head, toml::table{}).first->second.as_table();
+  if (!n->is_table()) throw InputError("--set " + full_key + ": '" + head + "' is not a table in this scene");
+  set_path(*n->as_table(), rest, text, full_key);
+}
+
+std::string node_text(const toml::node& n) {
+  if (n.is_string()) return *n.value<std::string>();
+  if (n.is_boolean()) return *n.value<bool>() ? "true" : "false";
+  if (n.is_integer()) return std::to_string(*n.value<std::int64_t>());
+  if (n.is_floating_point()) {
+    std::ostringstream s;
+    s.precision(17);
+    s << *n.value<double>();
+    return s.str();
+  }
+  throw InputError("a case's values must be numbers, booleans or strings");
+}
+
+void apply_override(toml::table& root, const Override& o, std::string_view scene_name, int depth = 0) {
+  if (o.key == "case") {
+    const toml::table* cases = root.get_as<toml::table>("case");
+    const toml::table* c = cases ? cases->get_as<toml::table>(o.value) : nullptr;
+    if (!c) {
+      std::string names;
+      if (cases)
+        for (auto&& [k, v] : *cases) names += (names.empty() ? "" : ", ") + std::string(k.str());
+      throw InputError(std::string(scene_name) + ": no [case." + o.value + "] in this scene" +
+                       (names.empty() ? std::string(" (it has no cases)") : " (cases: " + names + ")"));
+    }
+    if (depth > 0) throw InputError(std::string(scene_name) + ": [case." + o.value + "] may not name another case");
+    const toml::table copy = *c;
+    for (auto&& [k, v] : copy) {
+      try {
+        apply_override(root, {std::string(k.str()), node_text(v)}, scene_name, depth + 1);
+      } catch (const InputError& e) {
+        throw InputError(std::string(scene_name) + ": [case." + o.value + "]: " + e.what());
+      }
+    }
+    return;
+  }
+  if (o.key == "preset") {
+    for (const Preset& p : kPresets)
+      if (p.name == o.value) {
+        const auto num = [](double v) { return node_text(toml::value<double>(v)); };
+        apply_override(root, {"alpha", num(p.weights.alpha)}, scene_name, depth + 1);
+        apply_override(root, {"beta", num(p.weights.beta)}, scene_name, depth + 1);
+        apply_override(root, {"gamma", num(p.weights.gamma)}, scene_name, depth + 1);
+        apply_override(root, {"delta", num(p.weights.delta)}, scene_name, depth + 1);
+        return;
+      }
+    std::string names;
+    for (const Preset& p : kPresets) names += (names.empty() ? "" : ", ") + std::string(p.name);
+    throw InputError("--set preset=" + o.value + ": unknown preset (expected one of: " + names + ")");
+  }
+  set_path(root, expand_key(o.key), o.value, o.key);
+}
+
+}  // namespace
+
+Override parse_override(std::string_view a) {
+  const auto eq = a.find('=');
+  if (eq == std::string_view::npos || eq == 0)
+    throw InputError("--set '" + std::string(a) + "': expected KEY=VALUE");
+  return {std::string(a.substr(0, eq)), std::string(a.substr(eq + 1))};
+}
+
+std::span<const Preset> presets() { return kPresets; }
+
 Scene parse_scene(std::string_view toml_text, std::string_view name,
-                  const std::filesystem::path& base_dir) {
+                  const std::filesystem::path& base_dir, std::span<const Override> overrides) {
   toml::table root;
   try {
     root = toml::parse(toml_text, name);
@@ -314,8 +534,11 @@ Scene parse_scene(std::string_view toml_text, std::string_view name,
     throw InputError(std::string(name) + ":" + std::to_string(e.source().begin.line) + ": " +
                      std::string(e.description()));
   }
+  for (const Override& o : overrides) apply_override(root, o, name);
   Scene scene;
   Fields top(root, "", name);
+  if (const toml::node* cases = top.get("case"))
+    if (!cases->is_table()) top.fail(cases, "case", "must be a table of named cases ([case.NAME])");
   scene.name = top.string("name", scene.name);
   scene.description = top.string("description", "");
   if (const toml::table* sim = top.table("simulation")) {
@@ -339,6 +562,12 @@ Scene parse_scene(std::string_view toml_text, std::string_view name,
     f.positive("max_speed", scene.max_speed);
     scene.cg_tolerance = f.number("cg_tolerance", scene.cg_tolerance);
     f.positive("cg_tolerance", scene.cg_tolerance);
+    scene.contact_distance = f.number("contact_distance", scene.contact_distance);
+    f.non_negative("contact_distance", scene.contact_distance);
+    scene.contact_restitution = f.number("contact_restitution", scene.contact_restitution);
+    if (scene.contact_restitution < 0 || scene.contact_restitution > 1)
+      f.fail(sim->get("contact_restitution"), "contact_restitution", "must be in [0, 1]");
+    scene.contact_backend = f.string("contact_backend", scene.contact_backend);
     scene.cg_max_iterations = f.integer("cg_max_iterations", scene.cg_max_iterations);
     if (scene.cg_max_iterations < 1)
       f.fail(sim->get("cg_max_iterations"), "cg_max_iterations", "must be >= 1");
@@ -349,8 +578,8 @@ Scene parse_scene(std::string_view toml_text, std::string_view name,
     if (!arr || !arr->is_array_of_tables())
       top.fail(bodies, "body", "must be an array of tables ([[body]])");
     for (std::size_t i = 0; i < arr->size(); ++i)
-      scene.bodies.push_back(read_body(*arr->get(i)->as_table(), "body[" + std::to_string(i) + "]",
-                                       name, base_dir));
+      for (BodySpec& b : read_body(*arr->get(i)->as_table(), "body[" + std::to_string(i) + "]", name, base_dir))
+        scene.bodies.push_back(std::move(b));
   }
   if (const toml::node* colliders = top.get("collider")) {
     const toml::array* arr = colliders->as_array();
@@ -358,28 +587,52 @@ Scene parse_scene(std::string_view toml_text, std::string_view name,
       top.fail(colliders, "collider", "must be an array of tables ([[collider]])");
     for (std::size_t i = 0; i < arr->size(); ++i)
       scene.colliders.push_back(
-          read_collider(*arr->get(i)->as_table(), "collider[" + std::to_string(i) + "]", name));
+          read_collider(*arr->get(i)->as_table(), "collider[" + std::to_string(i) + "]", name, base_dir));
   }
   top.finish();
   if (scene.bodies.empty()) top.fail(&root, "body", "the scene has no [[body]]");
   return scene;
 }
 
-Scene load_scene(std::string_view file_or_builtin) {
+namespace {
+
+struct SceneText {
+  std::string text, name;
+  std::filesystem::path base_dir, source;
+};
+
+SceneText scene_text(std::string_view file_or_builtin) {
   for (const BuiltinScene& b : builtin_scenes())
-    if (b.name == file_or_builtin) {
-      Scene s = parse_scene(b.text, "<built-in " + std::string(b.name) + ">", mesh_dir());
-      return s;
-    }
+    if (b.name == file_or_builtin) return {std::string(b.text), "<built-in " + std::string(b.name) + ">", mesh_dir(), {}};
   const std::filesystem::path path(file_or_builtin);
   if (!std::filesystem::exists(path)) {
     std::string names;
     for (const BuiltinScene& b : builtin_scenes()) names += (names.empty() ? "" : ", ") + std::string(b.name);
     throw InputError(std::string(file_or_builtin) + ": no such scene file or built-in scene (built-in: " + names + ")");
   }
-  Scene s = parse_scene(read_file_bytes(path), path.string(), path.parent_path());
-  s.source = path;
+  return {read_file_bytes(path), path.string(), path.parent_path(), path};
+}
+
+}  // namespace
+
+Scene load_scene(std::string_view file_or_builtin, std::span<const Override> overrides) {
+  const SceneText t = scene_text(file_or_builtin);
+  Scene s = parse_scene(t.text, t.name, t.base_dir, overrides);
+  s.source = t.source;
   return s;
+}
+
+std::vector<std::string> scene_cases(std::string_view file_or_builtin) {
+  const SceneText t = scene_text(file_or_builtin);
+  std::vector<std::string> names;
+  try {
+    const toml::table root = toml::parse(t.text, t.name);
+    if (const toml::table* cases = root.get_as<toml::table>("case"))
+      for (auto&& [k, v] : *cases) names.emplace_back(k.str());
+  } catch (const toml::parse_error&) {
+    (void)load_scene(file_or_builtin);  // reports the parse error with its line
+  }
+  return names;
 }
 
 }  // namespace softlab

@@ -4,6 +4,7 @@
 
 #include "solver/types.hpp"
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -72,16 +73,40 @@ struct BodySpec {
   double pressure_n = 0.0;  // N = nRT in J (N·m)
   VolumeMode volume = VolumeMode::enclosed;
   AreaMode area = AreaMode::third;
+  // "Breathing" (seed 5.2, space blobs): every `period` s the gas amount N is re-drawn
+  // uniformly from [n_min, n_max] by a generator seeded with `seed` + the body's index.
+  struct Breathing {
+    double period = 0;  // 0: off
+    double n_min = 0, n_max = 0;
+    std::uint64_t seed = 1;
+  } breathing;
+  // The lungs' pressure–volume constraint (seed chapter 6; solver/lung_constraint.hpp).
+  struct Lung {
+    bool on = false;
+    double a = 1.0, b = 1.0, d = 4.0;         // V/V_rest = a + b / (1 + e^{−(P − c)/d})
+    double c_inh = 20, c_exh = 10;            // points of maximal compliance
+    double pressure_range = 40;               // P runs 0 → 40 → 0 over one cycle
+    int frames_per_phase = 200;               // ΔP = pressure_range / frames_per_phase
+    double n_inh = 70000, n_exh = 100;        // largest gas amount per phase, in seed units
+    double n_unit = 1e-3;                     // J per seed unit of N
+  } lung;
 };
 
 struct ColliderSpec {
-  enum class Kind { plane, sphere };
+  enum class Kind { plane, sphere, mesh };
   Kind kind = Kind::plane;
   std::string name = "collider";
   Vec3d point = Vec3d::Zero();   // plane: a point on it
   Vec3d normal = Vec3d::UnitY();  // plane: the side bodies stay on
   Vec3d center = Vec3d::Zero();   // sphere
   double radius = 1.0;            // sphere
+  // mesh (solver/mesh_collider.hpp): a rigid triangle mesh, placed by scale then translate.
+  std::filesystem::path file;
+  double scale = 1.0;
+  Vec3d translate = Vec3d::Zero();
+  bool exact = true;              // mode: "triangles" (exact solid) or "points" (the seed's)
+  double threshold = 0.01;        // points: contact distance to a mesh vertex, m
+  double depth = 0.05;            // triangles: deepest a point can get into a wall in one step, m
   double restitution = 0.0;       // fraction of the approaching normal speed returned
   double friction = 0.5;          // Coulomb coefficient on the tangential speed
 };
@@ -96,6 +121,10 @@ struct Scene {
   std::string backend = "brute";  // neighbour search for SPH
   Vec3d gravity{0.0, -9.81, 0.0};
   double max_speed = 1e3;    // a point faster than this (m/s) stops the run as a blow-up
+  // Contacts between bodies (solver/body_collision.hpp): 0 turns them off.
+  double contact_distance = 0;
+  double contact_restitution = 0.2;
+  std::string contact_backend = "dynamic_grid";
   double cg_tolerance = 1e-6;
   int cg_max_iterations = 200;
   std::vector<BodySpec> bodies;
@@ -103,13 +132,39 @@ struct Scene {
   std::filesystem::path source;  // the file it came from (empty for a built-in text)
 };
 
+// One `key=value` change to a scene, applied to its TOML before validation, so a bad key or
+// value is refused with the same message as in a file. Keys:
+//   short names   alpha beta gamma delta mass ks kd damping h k mu rho0 pressure_form N volume
+//                 area (every body), dt frames substeps integrator backend max_speed
+//                 contact_distance (simulation), collider_mode (every mesh collider's mode)
+//   dotted paths  simulation.dt, body.spring.ks, collider.restitution, ... ("body" and
+//                 "collider" address every entry)
+//   case=NAME     the assignments of the scene's [case.NAME] table (e.g. Table 5-1's A–F)
+//   preset=NAME   the weights (α, β, γ, δ) of a published model (presets(), seed 3.3)
+struct Override {
+  std::string key, value;
+};
+// Parses "key=value"; throws InputError for text without '=' or an empty key.
+[[nodiscard]] Override parse_override(std::string_view assignment);
+
+// A published model mapped onto eq. 3.1 (seed section 3.3), with the scene it suits best.
+struct Preset {
+  std::string_view name, section, model, scene;
+  Weights weights;
+};
+[[nodiscard]] std::span<const Preset> presets();
+
 // Parses and validates a scene. `name` is used in messages ("FILE:LINE: field: problem");
 // `base_dir` resolves relative mesh paths. Throws InputError naming the field.
 [[nodiscard]] Scene parse_scene(std::string_view toml_text, std::string_view name,
-                                const std::filesystem::path& base_dir);
+                                const std::filesystem::path& base_dir,
+                                std::span<const Override> overrides = {});
 
-// Reads a scene file, or a built-in scene by name ("default", ...).
-[[nodiscard]] Scene load_scene(std::string_view file_or_builtin);
+// Reads a scene file, or a built-in scene by name ("default", ...), with overrides applied.
+[[nodiscard]] Scene load_scene(std::string_view file_or_builtin, std::span<const Override> overrides = {});
+
+// The names of the scene's [case.NAME] tables, in name order.
+[[nodiscard]] std::vector<std::string> scene_cases(std::string_view file_or_builtin);
 
 // The folder holding the repository's meshes (used to resolve mesh files of built-in scenes).
 [[nodiscard]] std::filesystem::path mesh_dir();

@@ -1,2 +1,2 @@
 add_executable(softlab main.cpp)
-target_link_libraries(softlab PRIVATE softlab_solver CLI11::CLI11)
+target_link_libraries(softlab PRIVATE softlab_solver softlab_lab CLI11::CLI11)

@@ -1,4 +1,5 @@
 // softlab — the command-line front end: run scenes, list what is built in.
+#include "lab/studies.hpp"
 #include "neighbors/neighbor_search.hpp"
 #include "solver/mesh/mesh_io.hpp"
 #include "solver/runner.hpp"
@@ -9,6 +10,7 @@
 #include <CLI/CLI.hpp>
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -191,6 +193,35 @@ int cmd_neighbors(const NeighborArgs& a) {
   return a.precision == "float" ? neighbors_with<float>(a) : neighbors_with<double>(a);
 }
 
+struct AccuracyArgs {
+  std::vector<std::string> studies{"all"};
+  std::string out = "results/accuracy";
+  bool quick = false;
+  int threads = 0;
+};
+
+int cmd_accuracy(const AccuracyArgs& a) {
+  std::vector<std::string> names;
+  for (const std::string& s : a.studies) {
+    if (s == "all")
+      for (std::string_view n : lab::study_names()) names.emplace_back(n);
+    else names.push_back(s);
+  }
+  for (const std::string& n : names)  // refuse a typo before minutes of work
+    if (std::find(lab::study_names().begin(), lab::study_names().end(), n) == lab::study_names().end())
+      lab::run_study(n, {}, std::cerr);
+  std::optional<tbb::global_control> limit;
+  if (a.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(a.threads));
+  lab::StudyOptions o;
+  o.out = a.out;
+  o.quick = a.quick;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (const std::string& n : names) lab::run_study(n, o, std::cout);
+  std::printf("accuracy: %zu stud%s in %.1f s, CSV files in %s\n", names.size(), names.size() == 1 ? "y" : "ies",
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), a.out.c_str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -237,11 +268,22 @@ int main(int argc, char** argv) {
   nbr->add_option("--precision", nb.precision, "Floating-point type")
       ->capture_default_str()->check(CLI::IsMember({"float", "double"}));
 
+  AccuracyArgs acc;
+  CLI::App* accuracy = app.add_subcommand(
+      "accuracy", "The accuracy lab: error against cost, stability against stiffness, energy drift, "
+                  "float against double, the seed's variants (CSV files)");
+  accuracy->add_option("studies", acc.studies, "error, stability, drift, precision, variants or all")
+      ->capture_default_str();
+  accuracy->add_option("--out", acc.out, "Folder for the CSV files")->capture_default_str();
+  accuracy->add_flag("--quick", acc.quick, "Small versions of every study (seconds, for tests)");
+  accuracy->add_option("--threads", acc.threads, "Worker threads (0 = all cores)")->check(CLI::NonNegativeNumber);
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*list) return cmd_list();
     if (*nbr) return cmd_neighbors(nb);
     if (*run) return cmd_run(run_args);
+    if (*accuracy) return cmd_accuracy(acc);
   } catch (const InputError& e) {
     std::fprintf(stderr, "softlab: error: %s\n", e.what());
     return 1;

@@ -1,0 +1,38 @@
+// The accuracy lab (`softlab accuracy`): what speed costs in accuracy and where each integrator
+// stays stable. Each study writes one or two CSV files into `out` (rows flushed as they are
+// measured, `# key: value` context lines first) and a short table to `log`.
+//
+//   error      error against a reference (RK4 at a step 64× below the smallest tried) and cost
+//              per step, per integrator and step, on three cases        → error_<case>.csv
+//   stability  largest stable step against spring stiffness 10 … 10⁹ (bisection on the step,
+//              the blow-up detector as the judge), per integrator       → stability.csv
+//   drift      energy and volume of an undamped closed body over 100,000 steps
+//                                                                       → drift.csv, drift_series.csv
+//   precision  float against double: error and speed on the same cases  → precision.csv
+//   variants   the seed's model variants against the consistent ones, each as the measured
+//              difference in the quantity it affects                    → variants.csv
+#pragma once
+
+#include <filesystem>
+#include <iosfwd>
+#include <span>
+#include <string_view>
+
+namespace softlab::lab {
+
+struct StudyOptions {
+  std::filesystem::path out = "results/accuracy";
+  bool quick = false;  // minutes → seconds: fewer steps, cases and stiffnesses (the test suite)
+};
+
+void error_study(const StudyOptions& o, std::ostream& log);
+void stability_study(const StudyOptions& o, std::ostream& log);
+void drift_study(const StudyOptions& o, std::ostream& log);
+void precision_study(const StudyOptions& o, std::ostream& log);
+void variants_study(const StudyOptions& o, std::ostream& log);
+
+[[nodiscard]] std::span<const std::string_view> study_names();
+// Runs one study by name; throws InputError for an unknown name.
+void run_study(std::string_view name, const StudyOptions& o, std::ostream& log);
+
+}  // namespace softlab::lab

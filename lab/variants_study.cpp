@@ -1,0 +1,161 @@
+// The seed's variants (DESIGN.md) against the consistent forms, each measured in the quantity it
+// affects. One row per variant and quantity.
+#include "lab/csv.hpp"
+#include "lab/run_util.hpp"
+#include "lab/studies.hpp"
+#include "solver/pressure_force.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <ostream>
+
+namespace softlab::lab {
+
+namespace {
+
+double total_momentum(const World<double>& w) {
+  Vec3d p = Vec3d::Zero();
+  for (const auto& b : w.bodies())
+    for (const auto& v : b.v) p += b.point_mass * v;
+  return p.norm();
+}
+
+double angular_momentum_y(const World<double>& w) {
+  double l = 0;
+  for (const auto& b : w.bodies())
+    for (std::size_t i = 0; i < b.size(); ++i) l += b.point_mass * b.x[i].cross(b.v[i]).y();
+  return l;
+}
+
+// The pressurised sphere of the analytic test: icosphere(3), r = 0.1 m, k_s = 200, damped, no
+// gravity, N chosen so that the consistent model settles at s = 1.1 times the rest size, where
+//   s (s − 1) = 3 N / (k_s Σ l0²)
+// (the stationary point of ½ k_s (s − 1)² Σ l0² − N ln(s³ V0)).
+Scene pressurised(VolumeMode volume, AreaMode area) {
+  Scene s;
+  s.name = "variants";
+  BodySpec b;
+  b.name = "sphere";
+  b.mesh.generator = "icosphere";
+  b.mesh.subdivisions = 3;
+  b.mesh.radius = 0.1;
+  b.mass = 0.05;
+  b.ks = 200;
+  b.kd = 0.05;
+  b.weights = {1.0, 0.0, 1.0, 0.0};
+  b.volume = volume;
+  b.area = area;
+  s.bodies.push_back(b);
+  s.gravity = Vec3d::Zero();
+  s.integrator = IntegratorKind::backward_euler;
+  s.dt = 1e-3;
+  World<double> probe(s);
+  double sum_l2 = 0;
+  for (double l : probe.bodies()[0].rest_length) sum_l2 += l * l;
+  s.bodies[0].pressure_n = 1.1 * 0.1 * 200 * sum_l2 / 3.0;
+  return s;
+}
+
+// Equilibrium size factor s = ∛(V / V0) after `steps` steps (1.5 s settles it).
+double equilibrium_scale(Scene s, long long steps) {
+  World<double> w(s);
+  auto& b = w.bodies()[0];
+  (void)run_steps(w, steps);
+  return std::cbrt(enclosed_volume<double>(b.x, b.triangles) / b.rest_volume);
+}
+
+World<double> sph_sphere(SphPressureForm form) {
+  Scene s = load_scene("default");
+  s.gravity = Vec3d::Zero();
+  s.colliders.clear();
+  s.bodies[0].sph_form = form;
+  s.bodies[0].weights.delta = 0;
+  s.backend = "grid";
+  return World<double>(s);
+}
+
+World<double> spinning(DampingForm form, bool spin) {
+  Scene s;
+  s.name = "damping";
+  BodySpec b;
+  b.name = "blob";
+  b.mesh.generator = "icosphere";
+  b.mesh.subdivisions = 2;
+  b.mesh.radius = 0.5;
+  b.mass = 1.0;
+  b.ks = 50;
+  b.kd = 0.5;
+  b.damping = form;
+  b.weights = {1.0, 0.0, 0.0, 0.0};
+  s.bodies.push_back(b);
+  s.gravity = Vec3d::Zero();
+  s.dt = 5e-4;
+  World<double> w(s);
+  for (auto& body : w.bodies())
+    for (std::size_t i = 0; i < body.size(); ++i)
+      body.v[i] = spin ? Vec3d(Vec3d(0, 2, 0).cross(body.x[i])) : Vec3d(0.3 * body.x[i].normalized());
+  return w;
+}
+
+double internal_energy(const World<double>& w) {  // kinetic + spring
+  const FrameStats s = w.stats();
+  return s.kinetic_energy + s.spring_energy;
+}
+
+}  // namespace
+
+void variants_study(const StudyOptions& o, std::ostream& log) {
+  CsvFile csv(o.out / "variants.csv", "variants",
+              "variant,quantity,unit,consistent,seed,seed_minus_consistent,expected,setup");
+  log << "variants: the seed's forms against the consistent ones\n";
+  const auto row = [&](const std::string& variant, const std::string& quantity, const std::string& unit,
+                       double consistent, double seed, const std::string& expected, const std::string& setup) {
+    csv.row(join(variant, quantity, unit, num(consistent), num(seed), num(seed - consistent),
+                 csv_quoted(expected), csv_quoted(setup)));
+    char line[200];
+    std::snprintf(line, sizeof line, "  %-22s %-34s consistent %-12.4g seed %-12.4g\n", variant.c_str(),
+                  quantity.c_str(), consistent, seed);
+    log << line << std::flush;
+  };
+
+  {  // SPH pressure: Müller's symmetric (L_i + L_j)/2 against the printed (L_i − L_j)
+    const long long steps = o.quick ? 20 : 400;
+    World<double> a = sph_sphere(SphPressureForm::symmetric), b = sph_sphere(SphPressureForm::seed_difference);
+    (void)run_steps(a, steps);
+    (void)run_steps(b, steps);
+    row("sph_pressure_form", "total momentum after " + num(double(steps) * 5e-4) + " s", "kg m/s",
+        total_momentum(a), total_momentum(b), "0 (internal forces cancel)",
+        "default sphere, no gravity or floor, grid backend");
+  }
+  {  // volume: enclosed against bounding box; area: a third against the whole
+    const double analytic = 1.1;
+    const long long steps = o.quick ? 200 : 1500;
+    const double enclosed = equilibrium_scale(pressurised(VolumeMode::enclosed, AreaMode::third), steps);
+    const double bbox = equilibrium_scale(pressurised(VolumeMode::bounding_box, AreaMode::third), steps);
+    const double full = equilibrium_scale(pressurised(VolumeMode::enclosed, AreaMode::full), steps);
+    const std::string setup = "icosphere(3), r = 0.1 m, ks = 200, N for s = 1.1, backward Euler " + num(1e-3 * double(steps)) + " s";
+    row("volume_mode", "equilibrium size s = cbrt(V/V0)", "1", enclosed, bbox, num(analytic) + " (ideal-gas balance)", setup);
+    row("pressure_area", "equilibrium size s = cbrt(V/V0)", "1", enclosed, full, num(analytic) + " (ideal-gas balance)", setup);
+  }
+  {  // damping: along the spring (eq. 2.4) against isotropic k_d h (v_j − v_i) (eq. 3.51)
+    const long long steps = o.quick ? 400 : 4000;
+    World<double> a = spinning(DampingForm::axial, true), b = spinning(DampingForm::isotropic, true);
+    const double la = angular_momentum_y(a), lb = angular_momentum_y(b);
+    (void)run_steps(a, steps);
+    (void)run_steps(b, steps);
+    const std::string t = num(double(steps) * 5e-4);
+    row("damping_form", "angular momentum kept after " + t + " s", "1", angular_momentum_y(a) / la,
+        angular_momentum_y(b) / lb, "1 (damping must not brake a rigid spin)",
+        "icosphere(2) spinning 2 rad/s, ks = 50, kd = 0.5, dt = 5e-4");
+    World<double> c = spinning(DampingForm::axial, false), d = spinning(DampingForm::isotropic, false);
+    const double ec = internal_energy(c), ed = internal_energy(d);
+    (void)run_steps(c, steps);
+    (void)run_steps(d, steps);
+    row("damping_form", "breathing energy kept after " + t + " s", "1", internal_energy(c) / ec,
+        internal_energy(d) / ed, "< 1 (vibration is damped)",
+        "icosphere(2) breathing at 0.3 m/s, ks = 50, kd = 0.5, dt = 5e-4");
+  }
+  log << "  -> " << csv.path().string() << "\n";
+}
+
+}  // namespace softlab::lab
