@@ -8,6 +8,7 @@ add_library(softlab_lab
   drift_study.cpp
   precision_study.cpp
   variants_study.cpp
+  sweep.cpp
 )
 target_include_directories(softlab_lab PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(softlab_lab PUBLIC softlab_solver softlab_options)

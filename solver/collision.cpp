@@ -14,6 +14,8 @@ Collider<Real>::Collider(const ColliderSpec& s)
       normal(s.normal.normalized().cast<Real>()),
       center(s.center.cast<Real>()),
       radius(static_cast<Real>(s.radius)),
+      radii((s.radii.minCoeff() > 0 ? s.radii : Vec3d::Constant(s.radius)).cast<Real>()),
+      inside(s.inside),
       restitution(static_cast<Real>(s.restitution)),
       friction(static_cast<Real>(s.friction)) {
   if (s.kind != ColliderSpec::Kind::mesh) return;
@@ -39,7 +41,12 @@ Real Collider<Real>::distance(const Vec3<Real>& x, Vec3<Real>& n) const {
   const Vec3<Real> d = x - center;
   const Real len = d.norm();
   n = len > Real(0) ? Vec3<Real>(d / len) : Vec3<Real>::UnitY();
-  return len - radius;
+  // |q| = 1 on the surface; the surface point on the ray through x is centre + d / |q|.
+  const Real q = d.cwiseQuotient(radii).norm();
+  const Real outside = q > Real(0) ? len * (Real(1) - Real(1) / q) : -radii.minCoeff();
+  if (!inside) return outside;
+  n = -n;
+  return -outside;
 }
 
 template <class Real>

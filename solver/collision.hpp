@@ -3,6 +3,8 @@
 // normal velocity is reversed and scaled by the restitution e, and its tangential velocity loses
 // at most μ times the normal velocity change (Coulomb friction):
 //   v_n' = −e v_n,   v_t' = v_t · max(0, 1 − μ (1 + e) |v_n| / |v_t|).
+// An ellipsoid (a sphere with unequal semi-axes) projects a point radially, from its centre,
+// onto the surface; `inside` keeps bodies within it (a rib cage) instead of outside.
 #pragma once
 
 #include "solver/mesh_collider.hpp"
@@ -19,6 +21,8 @@ struct Collider {
   Vec3<Real> point, normal;  // plane
   Vec3<Real> center;         // sphere
   Real radius;
+  Vec3<Real> radii;          // sphere: ellipsoid semi-axes
+  bool inside = false;       // sphere: keep bodies inside
   Real restitution, friction;
   std::shared_ptr<const MeshShape<Real>> shape;  // mesh
 

@@ -32,11 +32,16 @@ void advance_lung(SoftBody<Real>& body, LungState& s, long long frame, double vo
   s.pressure = std::clamp(s.pressure + (s.inhaling ? dp : -dp), 0.0, l.pressure_range);
   const double c = s.inhaling ? l.c_inh : l.c_exh;
   s.target = l.a + l.b / (1.0 + std::exp(-(s.pressure - c) / l.d));
-  const double v0 = static_cast<double>(body.rest_volume);
-  const double cap = (s.inhaling ? l.n_inh : l.n_exh) * l.n_unit;
-  const double n = std::max(body.spec.pressure_n, 1e-9 * std::max(cap, 1e-300));
-  const double factor = std::clamp(s.target * v0 / std::max(volume, 1e-300), 0.5, 2.0);
-  body.spec.pressure_n = std::min(n * factor, cap);
+  double sum_l2 = 0;
+  for (Real l0 : body.rest_length) sum_l2 += static_cast<double>(l0) * static_cast<double>(l0);
+  const double st = std::cbrt(std::max(s.target, 0.0));
+  const double feedforward = body.spec.weights.alpha * body.spec.ks * sum_l2 * st * std::max(st - 1.0, 0.0) / 3.0;
+  // The body is not a uniformly scaled sphere: correct by how far its volume is off the target.
+  const double ratio = volume > 0 ? s.target * static_cast<double>(body.rest_volume) / volume : 1.0;
+  const double needed = feedforward * std::clamp(ratio * ratio, 0.25, 4.0);
+  const double flow = (s.inhaling ? l.n_inh : l.n_exh) * l.n_unit;  // most N per frame
+  const double n = body.spec.pressure_n;
+  body.spec.pressure_n = std::clamp(needed, n - flow, n + flow);
 }
 
 template void advance_lung<float>(SoftBody<float>&, LungState&, long long, double);

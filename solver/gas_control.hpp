@@ -11,12 +11,18 @@
 //      up while inhaling, down while exhaling, the phases alternating every frames_per_phase;
 //   2. the curve gives the target volume, relative to the rest volume V0:
 //        V_t / V0 = a + b / (1 + e^{−(P − c)/d}),  c = c_inh or c_exh;
-//   3. air flows: the gas amount becomes what fills V_t at the gas's present pressure,
-//        N ← (N / V) · V_t           (isothermal ideal gas: N ∝ P V),
-//      limited per frame to a factor in [1/2, 2], and capped by the phase's N_inh or N_exh
-//      (seed units, times N_unit J): the largest amount of air the phase can move.
-// So the lung tracks the curve while the cap allows it; during exhalation the small N_exh cap
-// binds, and what volume is left is set by the springs (α) against the remaining gas (γ).
+//   3. the gas amount becomes the one whose ideal-gas pressure holds the body's springs at V_t:
+//      scaling the rest shape by s stretches every spring by (s − 1) l0, and the energy
+//      ½ α k_s (s − 1)² Σ l0² − N ln(s³ V0) is stationary where
+//        N = α k_s Σ l0² s_t (s_t − 1) / 3,   s_t = ∛(V_t / V0),
+//      times (V_t / V)², clamped to [1/4, 4], because a real lung is not a uniformly scaled
+//      sphere (its flat face bulges first): the correction pulls the volume onto the curve;
+//      approached at most N_inh or N_exh per frame (seed units, times N_unit joules): the
+//      phase's air flow. Air rushes in (N_inh = 70k) and seeps out (N_exh = 100).
+// The gas force is then weighted by γ as in eq. 3.1, so γ = 1 follows the curve (for a body
+// that scales uniformly) and γ > 1 overshoots it; whether the lung is back at its starting
+// volume when exhalation ends depends on how much air it must let out (α k_s) through the
+// small exhalation flow, and on gravity (δ) and the rib cage.
 #pragma once
 
 #include "solver/soft_body.hpp"
@@ -34,7 +40,7 @@ struct LungState {
 };
 
 // Advances the lung of `body` by one frame (frame numbers from 1): updates P, the target and
-// body.spec.pressure_n. `volume` is the body's present enclosed volume.
+// body.spec.pressure_n. `volume`: the body's enclosed volume now.
 template <class Real>
 void advance_lung(SoftBody<Real>& body, LungState& state, long long frame, double volume);
 

@@ -37,12 +37,25 @@ double surface_roughness(const SoftBody<Real>& body) {
 }
 
 template <class Real>
+double shape_change(const SoftBody<Real>& body) {
+  const std::size_t n = body.size();
+  if (n == 0 || body.x0.size() != n) return 0;
+  const Vec3d c = deterministic_sum(n, Vec3d(Vec3d::Zero()), [&](std::size_t i) { return Vec3d(body.x[i].template cast<double>()); }) / double(n);
+  const Vec3d c0 = deterministic_sum(n, Vec3d(Vec3d::Zero()), [&](std::size_t i) { return Vec3d(body.x0[i].template cast<double>()); }) / double(n);
+  const double moved = deterministic_sum(n, 0.0, [&](std::size_t i) {
+    return (body.x[i].template cast<double>() - c - (body.x0[i].template cast<double>() - c0)).squaredNorm();
+  });
+  const double size = deterministic_sum(n, 0.0, [&](std::size_t i) { return (body.x0[i].template cast<double>() - c0).squaredNorm(); });
+  return size > 0 ? std::sqrt(moved / size) : 0.0;
+}
+
+template <class Real>
 std::size_t points_inside_walls(const SoftBody<Real>& body, std::span<const Collider<Real>> colliders) {
   std::size_t total = 0;
   for (const Collider<Real>& c : colliders)
     if (c.shape)
       total += deterministic_sum(body.size(), std::size_t(0), [&](std::size_t i) -> std::size_t {
-        return c.shape->surface_distance(body.x[i]) < Real(0) ? 1 : 0;
+        return c.shape->surface_distance(body.x[i]) < -c.shape->skin() ? 1 : 0;
       });
   return total;
 }
@@ -61,6 +74,7 @@ std::size_t points_leaked(const SoftBody<Real>& body, std::span<const Collider<R
 
 #define SOFTLAB_INSTANTIATE(Real)                                                                    \
   template double surface_roughness<Real>(const SoftBody<Real>&);                                    \
+  template double shape_change<Real>(const SoftBody<Real>&);                                         \
   template std::size_t points_inside_walls<Real>(const SoftBody<Real>&, std::span<const Collider<Real>>); \
   template std::size_t points_leaked<Real>(const SoftBody<Real>&, std::span<const Collider<Real>>);
 SOFTLAB_INSTANTIATE(float)

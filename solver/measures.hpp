@@ -14,7 +14,14 @@ namespace softlab {
 template <class Real>
 [[nodiscard]] double surface_roughness(const SoftBody<Real>& body);
 
-// Points strictly inside the solid of any mesh collider (exact signed distance < 0, whatever
+// Shape change: the RMS distance of the points from their rest positions once both are
+// centred on their centroids, divided by the rest shape's RMS radius about its centroid.
+// 0 for a body that only moved; it grows as the body bloats, sags or crumples (the face's
+// "outline kept" of Table 5-2).
+template <class Real>
+[[nodiscard]] double shape_change(const SoftBody<Real>& body);
+
+// Points inside the solid of any mesh collider (exact signed distance below −skin, whatever
 // the collider's mode): points that ended inside a wall.
 template <class Real>
 [[nodiscard]] std::size_t points_inside_walls(const SoftBody<Real>& body,

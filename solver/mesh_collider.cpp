@@ -126,6 +126,7 @@ MeshShape<Real>::MeshShape(const Mesh& mesh, MeshColliderMode mode, double thres
 
   // The query grids: each entry goes into every cell its grown box overlaps.
   const Aabb box = bounds(mesh.points);
+  skin_ = static_cast<Real>(1e-6 * (box.hi - box.lo).norm());
   const auto fill = [&](Grid& g, double grow, std::size_t count, auto&& entry_box) {
     const Vec3d lo = box.lo - Vec3d::Constant(grow), hi = box.hi + Vec3d::Constant(grow);
     size_grid(lo, hi, grow / 2, 64, g.origin, g.cell, g.n, 3);

@@ -42,6 +42,9 @@ class MeshShape {
   // Exact signed distance to the triangles (negative inside the solid), whatever the mode:
   // the measure of points that ended inside a wall. Positive lower bound beyond the range.
   [[nodiscard]] Real surface_distance(const V3& x) const;
+  // Depth below which a point counts as inside a wall: a millionth of the mesh's size, so
+  // points the exact mode has just put on the surface (to rounding) do not count.
+  [[nodiscard]] Real skin() const { return skin_; }
 
   // How many times the upward ray from x crosses the surface. A point in the open (above
   // a glass, beside it, in its cup) sees 0; inside a wall an odd number; under a wall it
@@ -68,7 +71,7 @@ class MeshShape {
   [[nodiscard]] Real signed_to_triangles(const V3& x, V3* normal) const;
 
   MeshColliderMode mode_;
-  Real threshold_, range_;
+  Real threshold_, range_, skin_ = 0;
   std::vector<Tri> tris_;
   std::vector<V3> vertices_;
   Grid tri_grid_, vertex_grid_;

@@ -7,6 +7,7 @@
 
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iomanip>
@@ -26,12 +27,12 @@ struct FileCloser {
 void write_row(std::FILE* f, long long frame, const FrameStats& s, const PhaseTimes& t) {
   std::fprintf(f,
                "%lld,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%zu,%.4f,%.4f,%.4f,%.4f,%.4f,"
-               "%.4f,%.4f,%.4f,%.6g,%zu,%zu,%.9g,%.9g\n",
+               "%.4f,%.4f,%.4f,%.6g,%zu,%zu,%.9g,%.9g,%.6g\n",
                frame, s.time, s.kinetic_energy, s.spring_energy, s.enclosed_volume, s.bbox_volume,
                s.center_of_mass.x(), s.center_of_mass.y(), s.center_of_mass.z(), s.lowest,
                s.contacts, 1e3 * t.neighbors, 1e3 * t.spring, 1e3 * t.sph, 1e3 * t.pressure,
                1e3 * t.gravity, 1e3 * t.integrate, 1e3 * t.collide, 1e3 * t.total, s.roughness,
-               s.inside_walls, s.leaked, s.gas_n, s.target_volume);
+               s.inside_walls, s.leaked, s.gas_n, s.target_volume, s.shape_change);
   std::fflush(f);  // a stopped run keeps every finished row
 }
 
@@ -99,6 +100,28 @@ RunResult run(const Scene& scene, const RunOptions& o, std::ostream& log) {
     std::fprintf(csv.get(), "%s\n", csv_header().c_str());
     write_row(csv.get(), 0, world.stats(), {});
   }
+  RunMeasures& m = result.measures;
+  const auto track = [&m](const FrameStats& s, bool first) {
+    if (first) {
+      m.volume_start = m.volume_min = m.volume_max = s.enclosed_volume;
+      m.roughness_start = m.roughness_max = s.roughness;
+    }
+    m.volume_end = s.enclosed_volume;
+    m.volume_min = std::min(m.volume_min, s.enclosed_volume);
+    m.volume_max = std::max(m.volume_max, s.enclosed_volume);
+    m.roughness_end = s.roughness;
+    m.shape_change_end = s.shape_change;
+    m.shape_change_max = std::max(m.shape_change_max, s.shape_change);
+    m.roughness_max = std::max(m.roughness_max, s.roughness);
+    m.lowest_end = s.lowest;
+    m.com_y_end = s.center_of_mass.y();
+    m.kinetic_end = s.kinetic_energy;
+    m.inside_walls_end = s.inside_walls;
+    m.inside_walls_max = std::max(m.inside_walls_max, s.inside_walls);
+    m.leaked_end = s.leaked;
+    m.leaked_max = std::max(m.leaked_max, s.leaked);
+  };
+  track(world.stats(), true);
   if (!o.frames_dir.empty()) {
     std::filesystem::create_directories(o.frames_dir);
     write_frames(world, o, 0);
@@ -128,6 +151,7 @@ RunResult run(const Scene& scene, const RunOptions& o, std::ostream& log) {
     }
     result.frames_done = frame;
     const FrameStats s = world.stats();
+    track(s, false);
     if (csv) write_row(csv.get(), frame, s, world.frame_times());
     if (!o.frames_dir.empty() && o.every > 0 && frame % o.every == 0) write_frames(world, o, frame);
     const auto now = std::chrono::steady_clock::now();
@@ -169,7 +193,7 @@ std::string_view run_status(const RunResult& r) {
 std::string csv_header() {
   return "frame,time,kinetic_energy,spring_energy,enclosed_volume,bbox_volume,com_x,com_y,com_z,"
          "lowest_y,contacts,ms_neighbors,ms_spring,ms_sph,ms_pressure,ms_gravity,ms_integrate,"
-         "ms_collide,ms_step,roughness,inside_walls,leaked,gas_N,target_volume";
+         "ms_collide,ms_step,roughness,inside_walls,leaked,gas_N,target_volume,shape_change";
 }
 
 RunResult run_scene(const Scene& scene, const RunOptions& options, std::ostream& log) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "solver/scene/scene.hpp"
+#include "solver/world.hpp"
 
 #include <cstdint>
 #include <filesystem>
@@ -24,6 +25,15 @@ struct RunOptions {
   bool stop_on_signal = true;        // SIGINT/SIGTERM end the run after the current frame
 };
 
+// What a run's rows add up to (the sweep's summary row).
+struct RunMeasures {
+  double volume_start = 0, volume_end = 0, volume_min = 0, volume_max = 0;  // enclosed, m³
+  double roughness_start = 0, roughness_end = 0, roughness_max = 0;
+  double shape_change_end = 0, shape_change_max = 0;
+  double lowest_end = 0, com_y_end = 0, kinetic_end = 0;
+  std::size_t inside_walls_end = 0, inside_walls_max = 0, leaked_end = 0, leaked_max = 0;
+};
+
 struct RunResult {
   int frames_done = 0;
   int frames_requested = 0;
@@ -32,6 +42,7 @@ struct RunResult {
   std::string error;          // the blow-up message when failed
   double wall_seconds = 0;
   std::uint64_t state_hash = 0;
+  RunMeasures measures;
 };
 
 // The CSV header the runner writes (one row per frame, frame 0 = the initial state).

@@ -40,6 +40,7 @@ void init_body(SoftBody<Real>& b, const std::vector<Vec3d>& points, std::string_
   const std::size_t n = points.size();
   b.x.resize(n);
   for (std::size_t i = 0; i < n; ++i) b.x[i] = points[i].cast<Real>();
+  b.x0 = b.x;
   b.v.assign(n, spec.velocity.cast<Real>());
   b.f.assign(n, Vec3<Real>::Zero());
   b.dv_prev.assign(n, Vec3<Real>::Zero());

@@ -32,6 +32,8 @@ struct SoftBody {
   // centroid (solver/pressure_force.hpp), so an open head still has a volume.
   std::vector<std::vector<Index>> caps;
 
+  std::vector<V3> x0;              // rest positions (the shape-change measure)
+
   // State.
   std::vector<V3> x, v;  // positions, velocities
   std::vector<V3> f;     // forces of the latest evaluation

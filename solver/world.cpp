@@ -45,7 +45,7 @@ void World<Real>::init_controls() {
   lungs_.assign(bodies_.size(), LungState{});
   for (std::size_t k = 0; k < bodies_.size(); ++k) {
     SoftBody<Real>& b = bodies_[k];
-    if (b.spec.lung.on) b.spec.pressure_n = b.spec.lung.n_exh * b.spec.lung.n_unit;
+    if (b.spec.lung.on) b.spec.pressure_n = 0;  // set every frame by advance_lung
     b.spec.pressure_n = breathing_gas(b.spec.breathing, k, 0.0, b.spec.pressure_n);
   }
 }
@@ -175,6 +175,7 @@ FrameStats World<Real>::stats() const {
     mass += m * static_cast<double>(b.size());
     for (const auto& p : b.x) s.lowest = std::min(s.lowest, static_cast<double>(p.y()));
     s.roughness += surface_roughness<Real>(b) / static_cast<double>(bodies_.size());
+    s.shape_change += shape_change<Real>(b) / static_cast<double>(bodies_.size());
     s.inside_walls += points_inside_walls<Real>(b, colliders_);
     s.leaked += points_leaked<Real>(b, colliders_);
     s.gas_n += b.spec.pressure_n;

@@ -26,6 +26,7 @@ struct FrameStats {
   double lowest = 0;           // smallest y of any point
   std::size_t contacts = 0;    // points in contact with a collider during the last step
   double roughness = 0;        // mean over bodies of surface_roughness (solver/measures.hpp)
+  double shape_change = 0;     // mean over bodies of shape_change (solver/measures.hpp)
   std::size_t inside_walls = 0;  // points inside a mesh collider's solid
   std::size_t leaked = 0;        // points that passed through a mesh collider's wall
   double gas_n = 0;              // Σ N of eq. 3.57 (it changes with breathing and lungs)

@@ -20,8 +20,9 @@ softlab_test(solver_tests
   solver/analytic_test.cpp
   solver/integrator_test.cpp
   solver/world_test.cpp
-  solver/extremes_test.cpp)
-softlab_test(lab_tests lab/accuracy_test.cpp)
+  solver/extremes_test.cpp
+  solver/scene_physics_test.cpp)
+softlab_test(lab_tests lab/accuracy_test.cpp lab/sweep_test.cpp)
 target_link_libraries(lab_tests PRIVATE softlab_lab)
 
 # The command-line tool, end to end: the README's main job in miniature.

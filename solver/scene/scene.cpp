@@ -342,6 +342,12 @@ ColliderSpec read_collider(const toml::table& t, const std::string& path, std::s
     c.center = f.vec3("center", c.center);
     c.radius = f.number("radius", c.radius);
     f.positive("radius", c.radius);
+    c.radii = f.vec3("radii", Vec3d::Constant(c.radius));
+    if (!(c.radii.minCoeff() > 0)) f.fail(t.get("radii"), "radii", "every semi-axis must be > 0");
+    if (const toml::node* n = f.get("inside")) {
+      if (!n->is_boolean()) f.fail(n, "inside", "must be true or false");
+      c.inside = *n->value<bool>();
+    }
   } else {
     const std::string mesh_file = f.string("file", "");
     if (mesh_file.empty()) f.fail(&t, "file", "missing (the collider's mesh file)");
@@ -514,6 +520,8 @@ void apply_override(toml::table& root, const Override& o, std::string_view scene
   set_path(root, expand_key(o.key), o.value, o.key);
 }
 
+Scene read_scene(const toml::table& root, std::string_view name, const std::filesystem::path& base_dir);
+
 }  // namespace
 
 Override parse_override(std::string_view a) {
@@ -535,6 +543,19 @@ Scene parse_scene(std::string_view toml_text, std::string_view name,
                      std::string(e.description()));
   }
   for (const Override& o : overrides) apply_override(root, o, name);
+  if (overrides.empty()) return read_scene(root, name, base_dir);
+  try {
+    return read_scene(root, name, base_dir);
+  } catch (const InputError& e) {  // say which changes the refused value may come from
+    std::string list;
+    for (const Override& o : overrides) list += (list.empty() ? "" : " ") + o.key + "=" + o.value;
+    throw InputError(std::string(e.what()) + " (with " + list + ")");
+  }
+}
+
+namespace {
+
+Scene read_scene(const toml::table& root, std::string_view name, const std::filesystem::path& base_dir) {
   Scene scene;
   Fields top(root, "", name);
   if (const toml::node* cases = top.get("case"))
@@ -593,8 +614,6 @@ Scene parse_scene(std::string_view toml_text, std::string_view name,
   if (scene.bodies.empty()) top.fail(&root, "body", "the scene has no [[body]]");
   return scene;
 }
-
-namespace {
 
 struct SceneText {
   std::string text, name;

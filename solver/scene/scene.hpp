@@ -87,7 +87,7 @@ struct BodySpec {
     double c_inh = 20, c_exh = 10;            // points of maximal compliance
     double pressure_range = 40;               // P runs 0 → 40 → 0 over one cycle
     int frames_per_phase = 200;               // ΔP = pressure_range / frames_per_phase
-    double n_inh = 70000, n_exh = 100;        // largest gas amount per phase, in seed units
+    double n_inh = 70000, n_exh = 100;        // largest change of N per frame, in seed units
     double n_unit = 1e-3;                     // J per seed unit of N
   } lung;
 };
@@ -100,6 +100,8 @@ struct ColliderSpec {
   Vec3d normal = Vec3d::UnitY();  // plane: the side bodies stay on
   Vec3d center = Vec3d::Zero();   // sphere
   double radius = 1.0;            // sphere
+  Vec3d radii = Vec3d::Zero();    // sphere: semi-axes of an ellipsoid (zero: radius on every axis)
+  bool inside = false;            // sphere: bodies stay inside it (a rib cage) instead of outside
   // mesh (solver/mesh_collider.hpp): a rigid triangle mesh, placed by scale then translate.
   std::filesystem::path file;
   double scale = 1.0;

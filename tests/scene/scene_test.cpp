@@ -152,7 +152,7 @@ TEST(SceneFiles, MeshFilesResolveBesideTheSceneThenInTheMeshFolder) {
   EXPECT_EQ(load_scene(scene.string()).bodies[0].mesh.file, dir.path() / "tri.obj");
   const auto glass = dir.file("g.toml", "[[body]]\nmesh = { file = \"goblet.obj\" }\n");
   EXPECT_EQ(load_scene(glass.string()).bodies[0].mesh.file.filename(), "goblet.obj");
-  expect_input_error([] { (void)load_scene("no_such_scene"); }, {"no_such_scene", "built-in: default"});
+  expect_input_error([] { (void)load_scene("no_such_scene"); }, {"no_such_scene", "built-in: cloth, default"});
 }
 
 }  // namespace
@@ -194,5 +194,103 @@ TEST(HostileScenes, UnreadableFilesAreRefused) {
     expect_input_error([&] { (void)load_scene(locked.string()); }, {"locked.toml", "cannot be opened"});
 }
 
+
+// ---- overrides (--set), cases and presets ----
+
+const std::string kTwoBodies = R"(
+[[body]]
+name = "a"
+mesh = { generator = "icosphere", subdivisions = 1, radius = 0.1 }
+[[body]]
+name = "b"
+mesh = { generator = "icosphere", subdivisions = 1, radius = 0.1 }
+weights = { alpha = 2.0 }
+[[collider]]
+type = "plane"
+[[collider]]
+type = "mesh"
+file = "goblet.obj"
+mode = "points"
+[case.soft]
+alpha = 0.5
+ks = 7
+[case.bad]
+alpha = -1
+)";
+
+Scene with(std::vector<Override> o) { return parse_scene(kTwoBodies, "two.toml", mesh_dir(), o); }
+
+TEST(SceneOverrides, ShortKeysReachEveryBody) {
+  const Scene s = with({{"alpha", "0.25"}, {"ks", "1e4"}, {"dt", "0.002"}, {"integrator", "rk4"}});
+  for (const BodySpec& b : s.bodies) {
+    EXPECT_EQ(b.weights.alpha, 0.25);
+    EXPECT_EQ(b.ks, 1e4);
+  }
+  EXPECT_EQ(s.dt, 0.002);
+  EXPECT_EQ(s.integrator, IntegratorKind::rk4);
+}
+
+TEST(SceneOverrides, DottedPathsAndIntegersWork) {
+  const Scene s = with({{"body.spring.kd", "3"}, {"simulation.frames", "17"}, {"collider.friction", "0.9"}});
+  EXPECT_EQ(s.bodies[1].kd, 3.0);
+  EXPECT_EQ(s.frames, 17);
+  EXPECT_EQ(s.colliders[0].friction, 0.9);
+  EXPECT_EQ(s.colliders[1].friction, 0.9);
+}
+
+TEST(SceneOverrides, ColliderModeChangesOnlyMeshColliders) {
+  const Scene s = with({{"collider_mode", "triangles"}});
+  EXPECT_TRUE(s.colliders[1].exact);
+  EXPECT_FALSE(with({}).colliders[1].exact);
+}
+
+TEST(SceneOverrides, BadKeysAndValuesAreRefusedLikeTheFile) {
+  expect_input_error([] { (void)with({{"alhpa", "1"}}); }, {"alhpa", "unknown key"});
+  expect_input_error([] { (void)with({{"alpha", "0"}}); }, {"body[0].weights.alpha", "must be > 0"});
+  expect_input_error([] { (void)with({{"integrator", "leapfrog"}}); }, {"unknown integrator 'leapfrog'"});
+  expect_input_error([] { (void)with({{"frames", "many"}}); }, {"simulation.frames", "integer"});
+  expect_input_error([] { (void)parse_override("alpha"); }, {"expected KEY=VALUE"});
+}
+
+TEST(SceneOverrides, CasesApplyTheirAssignmentsAndAreListed) {
+  const Scene s = with({{"case", "soft"}});
+  EXPECT_EQ(s.bodies[0].weights.alpha, 0.5);
+  EXPECT_EQ(s.bodies[1].ks, 7.0);
+  expect_input_error([] { (void)with({{"case", "hard"}}); }, {"no [case.hard]", "bad, soft"});
+  expect_input_error([] { (void)with({{"case", "bad"}}); }, {"must be > 0", "(with case=bad)"});
+  EXPECT_EQ(scene_cases("wine_glass"), (std::vector<std::string>{"A", "B", "C", "D", "E", "F"}));
+}
+
+TEST(SceneOverrides, PresetsSetTheFourWeights) {
+  ASSERT_EQ(presets().size(), 7u);  // seed 3.3.1 ... 3.3.7
+  const Scene s = with({{"preset", "underwater_cloth"}});
+  for (const BodySpec& b : s.bodies) {
+    EXPECT_EQ(b.weights.alpha, 1.0);
+    EXPECT_EQ(b.weights.beta, 1.0);
+    EXPECT_EQ(b.weights.gamma, 0.0);
+    EXPECT_EQ(b.weights.delta, 1.0);
+  }
+  expect_input_error([] { (void)with({{"preset", "jelly"}}); }, {"unknown preset", "primo"});
+  for (const Preset& p : presets()) EXPECT_NO_THROW((void)load_scene(p.scene, std::vector<Override>{{"preset", std::string(p.name)}})) << p.name;
+}
+
+TEST(SceneOverrides, CopiesMakeALatticeOfBodies) {
+  const Scene s = parse(R"(
+[[body]]
+name = "blob"
+mesh = { generator = "icosphere", subdivisions = 1, radius = 0.1 }
+copies = [2, 1, 3]
+spacing = [1.0, 0.0, 0.5]
+)");
+  ASSERT_EQ(s.bodies.size(), 6u);
+  EXPECT_EQ(s.bodies[5].name, "blob_5");
+  EXPECT_EQ(s.bodies[5].translate, Vec3d(1.0, 0.0, 1.0));
+  expect_input_error([] { (void)parse(kBody + "copies = [0, 1, 1]\n"); }, {"copies", "1..1000"});
+}
+
+TEST(SceneValidation, MeshCollidersNeedAFile) {
+  expect_input_error([] { (void)parse(kBody + "[[collider]]\ntype = \"mesh\"\n"); }, {"collider[0].file", "missing"});
+  expect_input_error([] { (void)parse(kBody + "[[collider]]\ntype = \"mesh\"\nfile = \"nope.obj\"\n"); }, {"nope.obj", "not found"});
+}
 }  // namespace
 }  // namespace softlab

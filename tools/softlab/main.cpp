@@ -1,11 +1,13 @@
 // softlab — the command-line front end: run scenes, list what is built in.
 #include "lab/studies.hpp"
+#include "lab/sweep.hpp"
 #include "neighbors/neighbor_search.hpp"
 #include "solver/mesh/mesh_io.hpp"
 #include "solver/runner.hpp"
 #include "solver/scene/builtin_scenes.hpp"
 #include "solver/scene/scene.hpp"
 #include "solver/simulation_error.hpp"
+#include "solver/stop_signal.hpp"
 
 #include <CLI/CLI.hpp>
 #include <tbb/global_control.h>
@@ -30,7 +32,18 @@ int cmd_list() {
       description = std::string("(cannot be read: ") + e.what() + ")";
     }
     std::printf("  %-20s %s\n", std::string(b.name).c_str(), description.c_str());
+    const auto cases = scene_cases(b.name);
+    if (!cases.empty()) {
+      std::string names;
+      for (const auto& c : cases) names += (names.empty() ? "" : ",") + c;
+      std::printf("  %-20s cases (--set case=...): %s\n", "", names.c_str());
+    }
   }
+  std::cout << "presets (seed 3.3; softlab run SCENE --preset NAME, or --set preset=NAME):\n";
+  for (const Preset& p : presets())
+    std::printf("  %-18s %-6s a=%g b=%g g=%g d=%g  on '%s': %s\n", std::string(p.name).c_str(),
+                std::string(p.section).c_str(), p.weights.alpha, p.weights.beta, p.weights.gamma,
+                p.weights.delta, std::string(p.scene).c_str(), std::string(p.model).c_str());
   std::cout << "integrators:\n";
   for (IntegratorKind k : all_integrators()) std::cout << "  " << to_string(k) << "\n";
   std::cout << "neighbour-search backends:\n";
@@ -51,10 +64,19 @@ struct RunArgs {
   std::string integrator;
   std::string precision = "double";
   std::string summary;
+  std::vector<std::string> set;
+  std::string preset;
 };
 
+std::vector<Override> overrides_of(const std::vector<std::string>& set, const std::string& preset) {
+  std::vector<Override> out;
+  if (!preset.empty()) out.push_back({"preset", preset});
+  for (const std::string& s : set) out.push_back(parse_override(s));
+  return out;
+}
+
 int cmd_run(const RunArgs& a) {
-  Scene scene = load_scene(a.scene);
+  Scene scene = load_scene(a.scene, overrides_of(a.set, a.preset));
   if (!a.backend.empty()) {
     (void)neighbors::make_neighbor_search<double>(a.backend);  // refuses unknown names
     scene.backend = a.backend;
@@ -193,6 +215,52 @@ int cmd_neighbors(const NeighborArgs& a) {
   return a.precision == "float" ? neighbors_with<float>(a) : neighbors_with<double>(a);
 }
 
+struct SweepArgs {
+  std::string scene;
+  std::vector<std::string> set;
+  std::vector<std::string> fixed;
+  std::string out;
+  int jobs = 0;
+  int frames = -1;
+  std::string precision = "double";
+  std::string frames_out;
+  int every = 100;
+  std::string format = "obj";
+};
+
+int cmd_sweep(const SweepArgs& a) {
+  lab::SweepOptions o;
+  o.scene = a.scene;
+  for (const std::string& s : a.set) {
+    lab::SweepAxis axis = lab::parse_axis(s);
+    if (axis.values.size() == 1) o.fixed.push_back({axis.key, axis.values[0]});
+    else o.axes.push_back(std::move(axis));
+  }
+  for (const std::string& s : a.fixed) o.fixed.push_back(parse_override(s));
+  if (o.axes.empty() && !o.fixed.empty()) {  // a single run is a sweep of one
+    o.axes.push_back({o.fixed.back().key, {o.fixed.back().value}});
+    o.fixed.pop_back();
+  }
+  o.out = a.out.empty() ? std::filesystem::path("results/sweep") / std::filesystem::path(a.scene).stem()
+                        : std::filesystem::path(a.out);
+  o.jobs = a.jobs;
+  o.frames = a.frames;
+  o.single_precision = a.precision == "float";
+  o.frames_dir = a.frames_out;
+  o.every = a.every;
+  o.frame_format = a.format;
+  const auto runs = lab::run_sweep(o, std::cerr);
+  int blew = 0, stopped = 0;
+  for (const auto& r : runs) {
+    blew += r.result.failed ? 1 : 0;
+    stopped += r.result.interrupted_by ? 1 : 0;
+  }
+  std::printf("sweep: %zu run(s), %d blew up, %d interrupted\nsummary: %s\n", runs.size(), blew, stopped,
+              (o.out / "summary.csv").string().c_str());
+  if (int sig = stop_requested()) return 128 + sig;
+  return 0;
+}
+
 struct AccuracyArgs {
   std::vector<std::string> studies{"all"};
   std::string out = "results/accuracy";
@@ -268,6 +336,28 @@ int main(int argc, char** argv) {
   nbr->add_option("--precision", nb.precision, "Floating-point type")
       ->capture_default_str()->check(CLI::IsMember({"float", "double"}));
 
+  run->add_option("--set", run_args.set, "KEY=VALUE: change the scene (repeatable; see softlab sweep --help)");
+  run->add_option("--preset", run_args.preset, "A published model's weights (softlab list)");
+
+  SweepArgs sw;
+  CLI::App* sweep = app.add_subcommand(
+      "sweep", "Run a scene over the Cartesian product of --set values, in parallel; one CSV per run and summary.csv");
+  sweep->add_option("scene", sw.scene, "Scene file (.toml) or built-in scene name")->required();
+  sweep->add_option("--set", sw.set,
+                    "KEY=V1,V2,...: a parameter and its values (repeatable). Keys: alpha beta gamma delta mass "
+                    "ks kd damping h k mu rho0 pressure_form N volume area dt frames substeps integrator "
+                    "backend max_speed contact_distance collider_mode, dotted paths (body.spring.ks, "
+                    "simulation.dt), case=NAME ([case.NAME] of the scene), preset=NAME");
+  sweep->add_option("--fix", sw.fixed, "KEY=VALUE applied to every run (repeatable)");
+  sweep->add_option("--out", sw.out, "Output folder (default: results/sweep/SCENE)");
+  sweep->add_option("--jobs", sw.jobs, "Runs at once (0 = one per core)")->check(CLI::NonNegativeNumber);
+  sweep->add_option("--frames", sw.frames, "Frames per run (default: the scene's)");
+  sweep->add_option("--precision", sw.precision, "Floating-point type")
+      ->capture_default_str()->check(CLI::IsMember({"float", "double"}));
+  sweep->add_option("--frames-out", sw.frames_out, "Folder for mesh frames (one subfolder per run)");
+  sweep->add_option("--every", sw.every, "Write a mesh frame every K frames")->capture_default_str()->check(CLI::PositiveNumber);
+  sweep->add_option("--format", sw.format, "Mesh frame format")->capture_default_str()->check(CLI::IsMember({"obj", "ply"}));
+
   AccuracyArgs acc;
   CLI::App* accuracy = app.add_subcommand(
       "accuracy", "The accuracy lab: error against cost, stability against stiffness, energy drift, "
@@ -284,6 +374,7 @@ int main(int argc, char** argv) {
     if (*nbr) return cmd_neighbors(nb);
     if (*run) return cmd_run(run_args);
     if (*accuracy) return cmd_accuracy(acc);
+    if (*sweep) return cmd_sweep(sw);
   } catch (const InputError& e) {
     std::fprintf(stderr, "softlab: error: %s\n", e.what());
     return 1;

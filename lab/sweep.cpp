@@ -1,0 +1,169 @@
+#include "lab/sweep.hpp"
+
+#include "lab/csv.hpp"
+#include "solver/pressure_force.hpp"
+#include "solver/stop_signal.hpp"
+
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <mutex>
+#include <ostream>
+#include <sstream>
+#include <thread>
+
+namespace softlab::lab {
+
+namespace {
+
+std::string file_safe(const std::string& s) {
+  std::string out;
+  for (char c : s) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_') ? c : '-';
+  return out;
+}
+
+std::vector<std::vector<Override>> product(const std::vector<SweepAxis>& axes) {
+  std::vector<std::vector<Override>> out{{}};
+  for (const SweepAxis& a : axes) {
+    std::vector<std::vector<Override>> next;
+    for (const auto& prefix : out)
+      for (const std::string& v : a.values) {
+        auto row = prefix;
+        row.push_back({a.key, v});
+        next.push_back(std::move(row));
+      }
+    out = std::move(next);
+  }
+  return out;
+}
+
+double rest_volume_of(const Scene& scene) {
+  World<double> w(scene);
+  double v = 0;
+  for (const auto& b : w.bodies()) v += static_cast<double>(b.rest_volume);
+  return v;
+}
+
+std::string summary_row(const SweepRun& r, std::size_t axes) {
+  const RunMeasures& m = r.result.measures;
+  const double v0 = r.rest_volume > 0 ? r.rest_volume : std::nan("");
+  std::string row = std::to_string(r.index);
+  for (std::size_t k = 0; k < axes; ++k) row.append(",").append(r.assignment[k].value);
+  row.append(",");
+  row += join(std::string(run_status(r.result)), std::to_string(r.result.frames_done), num(r.result.wall_seconds),
+                    num(r.rest_volume), num(m.volume_end / v0), num(m.volume_min / v0), num(m.volume_max / v0),
+                    num(m.roughness_start), num(m.roughness_end), num(m.roughness_max),
+                    num(m.shape_change_end), num(m.shape_change_max),
+                    std::to_string(m.inside_walls_end), std::to_string(m.inside_walls_max),
+                    std::to_string(m.leaked_end), std::to_string(m.leaked_max), num(m.lowest_end),
+                    num(m.com_y_end), num(m.kinetic_end), csv_quoted(r.csv.filename().string()),
+                    csv_quoted(r.result.error));
+  return row;
+}
+
+}  // namespace
+
+SweepAxis parse_axis(std::string_view text) {
+  const Override o = parse_override(text);
+  SweepAxis a{o.key, {}};
+  std::string_view rest = o.value;
+  while (true) {
+    const auto comma = rest.find(',');
+    const std::string v(rest.substr(0, comma));
+    if (v.empty()) throw InputError("--set " + std::string(text) + ": empty value in the list");
+    a.values.push_back(v);
+    if (comma == std::string_view::npos) break;
+    rest = rest.substr(comma + 1);
+  }
+  return a;
+}
+
+std::string sweep_summary_columns() {
+  return "status,frames_done,wall_seconds,rest_volume,volume_end_rel,volume_min_rel,volume_max_rel,"
+         "roughness_start,roughness_end,roughness_max,shape_change_end,shape_change_max,inside_walls_end,inside_walls_max,leaked_end,"
+         "leaked_max,lowest_end,com_y_end,kinetic_end,csv,error";
+}
+
+std::vector<SweepRun> run_sweep(const SweepOptions& o, std::ostream& log) {
+  // Validate every combination first: a typo in the last value must not wait for the others.
+  std::vector<SweepRun> runs;
+  std::vector<Scene> scenes;
+  for (auto& combo : product(o.axes)) {
+    std::vector<Override> all = o.fixed;
+    all.insert(all.end(), combo.begin(), combo.end());
+    Scene scene = load_scene(o.scene, all);
+    SweepRun r;
+    r.index = runs.size();
+    r.assignment = combo;
+    for (const Override& a : combo) {
+      if (!r.label.empty()) r.label.append(" ");
+      r.label.append(a.key).append("=").append(a.value);
+    }
+    std::string stem = "run" + std::to_string(r.index);
+    for (const Override& a : combo) stem.append("_").append(file_safe(a.key)).append("-").append(file_safe(a.value));
+    r.csv = o.out / (stem + ".csv");
+    r.rest_volume = rest_volume_of(scene);
+    runs.push_back(std::move(r));
+    scenes.push_back(std::move(scene));
+  }
+  std::filesystem::create_directories(o.out);
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t jobs = std::min<std::size_t>(runs.size(), o.jobs > 0 ? std::size_t(o.jobs) : cores);
+  const int threads_per_run = std::max(1, int(cores / std::max<std::size_t>(jobs, 1)));
+  log << "sweep: " << runs.size() << " run(s) of '" << scenes.front().name << "', " << jobs << " at once, "
+      << threads_per_run << " thread(s) each -> " << o.out.string() << "\n";
+
+  std::string header = "run";
+  for (const SweepAxis& a : o.axes) header += "," + a.key;
+  header += "," + sweep_summary_columns();
+  std::vector<std::pair<std::string, std::string>> context{{"scene", o.scene}};
+  for (const Override& f : o.fixed) context.emplace_back("set", f.key + "=" + f.value);
+  CsvFile summary(o.out / "summary.csv", "sweep", header, context);
+
+  install_stop_handlers();
+  std::mutex mutex;
+  std::atomic<std::size_t> next{0};
+  std::size_t done = 0;
+  const auto start = std::chrono::steady_clock::now();
+  const auto worker = [&] {
+    tbb::task_arena arena(threads_per_run);
+    for (std::size_t k = next++; k < runs.size(); k = next++) {
+      if (stop_requested()) break;
+      SweepRun& r = runs[k];
+      RunOptions ro;
+      ro.frames = o.frames;
+      ro.single_precision = o.single_precision;
+      ro.csv = r.csv;
+      ro.summary = o.out / (r.csv.stem().string() + ".summary.json");
+      ro.progress = false;
+      if (!o.frames_dir.empty()) {
+        ro.frames_dir = o.frames_dir / r.csv.stem();
+        ro.every = o.every;
+        ro.frame_format = o.frame_format;
+      }
+      std::ostringstream quiet;
+      arena.execute([&] { r.result = run_scene(scenes[k], ro, quiet); });
+      const std::lock_guard lock(mutex);
+      ++done;
+      summary.row(summary_row(r, o.axes.size()));
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      char line[320];
+      std::snprintf(line, sizeof line, "sweep: %zu/%zu done, %.0f s elapsed, ETA %.0f s | %s: %s, %d frames, V/V0 %.3f\n",
+                    done, runs.size(), elapsed, elapsed / double(done) * double(runs.size() - done),
+                    r.label.c_str(), std::string(run_status(r.result)).c_str(), r.result.frames_done,
+                    r.rest_volume > 0 ? r.result.measures.volume_end / r.rest_volume : 0.0);
+      log << line << std::flush;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t j = 0; j < jobs; ++j) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  if (int sig = stop_requested())
+    log << "sweep: stopped by signal " << sig << " after " << done << " of " << runs.size()
+        << " run(s); summary.csv holds every run that ended\n";
+  return runs;
+}
+
+}  // namespace softlab::lab

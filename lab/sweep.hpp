@@ -1,0 +1,56 @@
+// `softlab sweep`: one scene run over the Cartesian product of parameter values, several runs at
+// once, one CSV per run plus a summary CSV with one row per run.
+//
+// Runs are independent: each gets a one-thread TBB arena, and `jobs` of them run side by side
+// (the solver's loops give the same bits for any thread count, so a run's CSV is the same as
+// when it runs alone). Every combination is validated before the first run starts. A run that
+// blows up keeps its rows and gets status blew_up; SIGINT/SIGTERM finish each running frame,
+// and the summary keeps every run that ended, with interrupted ones marked so.
+#pragma once
+
+#include "solver/runner.hpp"
+#include "solver/scene/scene.hpp"
+
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace softlab::lab {
+
+// One --set: a key and the values it takes ("alpha=0.25,1,3,4").
+struct SweepAxis {
+  std::string key;
+  std::vector<std::string> values;
+};
+[[nodiscard]] SweepAxis parse_axis(std::string_view text);  // throws InputError
+
+struct SweepOptions {
+  std::string scene;
+  std::vector<SweepAxis> axes;
+  std::vector<Override> fixed;  // applied to every run before the axes
+  std::filesystem::path out = "results/sweep";
+  int jobs = 0;      // runs at once; 0: one per core
+  int frames = -1;   // -1: the scene's
+  bool single_precision = false;
+  std::filesystem::path frames_dir;  // mesh frames per run (a folder per run), empty: none
+  int every = 100;
+  std::string frame_format = "obj";
+};
+
+struct SweepRun {
+  std::size_t index = 0;
+  std::vector<Override> assignment;  // one per axis
+  std::string label;                 // "alpha=0.25 beta=1"
+  std::filesystem::path csv;
+  double rest_volume = 0;            // of the scene's bodies at rest
+  RunResult result;
+};
+
+// Runs the sweep; writes OUT/<run>.csv, OUT/<run>.summary.json and OUT/summary.csv.
+std::vector<SweepRun> run_sweep(const SweepOptions& o, std::ostream& log);
+
+// The summary CSV's header (its columns after the run index and one column per axis key).
+[[nodiscard]] std::string sweep_summary_columns();
+
+}  // namespace softlab::lab
