@@ -55,6 +55,7 @@ add_subdirectory(neighbors)
 add_subdirectory(solver)
 add_subdirectory(lab)
 add_subdirectory(tools/softlab)
+add_subdirectory(tools/render)
 
 if(SOFTLAB_BUILD_TESTS)
   enable_testing()

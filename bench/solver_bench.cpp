@@ -1,6 +1,9 @@
 // The solver's step: per built-in scene and backend, per sphere size, per integrator.
 //
-//   solver/SCENE/BACKEND/threads:T              every built-in scene, every backend
+//   solver/SCENE/BACKEND/threads:T              the default scene with every backend, the other
+//                                               built-in scenes with grid
+//   space_blobs/blobs:N/threads:T               N breathing 162-point blobs with contacts through
+//                                               the dynamic grid (seed 5.2): how many fit in 16.6 ms
 //   solver_size/points:N/threads:T              an icosphere of 162 to 2,621,442 points, every force on (grid)
 //   integrator/NAME/points:1986/threads:2       cost per step of each scheme, default scene
 //
@@ -67,10 +70,29 @@ std::shared_ptr<const Scene> sphere_of(int subdivisions) {
   return std::make_shared<const Scene>(s);
 }
 
+// The space-blobs scene with n blobs on a cubic lattice (0.3 m apart) in a box that fits them.
+std::shared_ptr<const Scene> blobs(int n) {
+  Scene s = load_scene("space_blobs");
+  const BodySpec blob = s.bodies.front();
+  const int side = static_cast<int>(std::ceil(std::cbrt(static_cast<double>(n))));
+  const double half = 0.15 * side + 0.1;
+  s.bodies.clear();
+  for (int k = 0; k < n; ++k) {
+    BodySpec b = blob;
+    b.name = "blob_" + std::to_string(k);
+    b.translate = Vec3d(-0.15 * (side - 1) + 0.3 * (k % side), 0.15 + 0.3 * ((k / side) % side),
+                        -0.15 * (side - 1) + 0.3 * (k / (side * side)));
+    s.bodies.push_back(b);
+  }
+  for (ColliderSpec& c : s.colliders)  // the walls move out to the lattice
+    if (c.kind == ColliderSpec::Kind::plane && c.normal.y() == 0) c.point = -half * c.normal;
+  return std::make_shared<const Scene>(s);
+}
+
 void register_solver_benchmarks() {
   for (const BuiltinScene& b : builtin_scenes())
     for (std::string_view backend : neighbors::backend_names()) {
-      if (backend == "brute" && b.name != "default") continue;  // O(n²): the default scene only
+      if (b.name != "default" && backend != "grid") continue;  // the backend comparison: default
       auto scene = std::make_shared<Scene>(load_scene(b.name));
       scene->backend = std::string(backend);
       for (int threads : {1, 2})
@@ -82,6 +104,9 @@ void register_solver_benchmarks() {
     for (int threads : {1, 2})
       add("solver_size/points:" + std::to_string(n) + "/threads:" + std::to_string(threads), sphere_of(s), threads);
   }
+  for (int n : {16, 32, 64, 128, 256, 512, 1024, 2048})
+    for (int threads : {1, 2})
+      add("space_blobs/blobs:" + std::to_string(n) + "/threads:" + std::to_string(threads), blobs(n), threads);
   for (IntegratorKind kind : all_integrators()) {
     auto scene = std::make_shared<Scene>(load_scene("default"));
     scene->backend = "grid";

@@ -18,8 +18,6 @@ namespace softlab {
 template <class Real>
 World<Real>::World(const Scene& scene)
     : scene_(scene),
-      integrator_(make_integrator<Real>(
-          scene.integrator, {scene.cg_tolerance, scene.cg_max_iterations})),
       gravity_(scene.gravity.cast<Real>()) {
   for (const BodySpec& spec : scene.bodies) bodies_.push_back(make_soft_body<Real>(spec, scene.backend));
   for (const ColliderSpec& c : scene.colliders) colliders_.emplace_back(c);
@@ -30,8 +28,6 @@ template <class Real>
 World<Real>::World(const Scene& scene, std::vector<SoftBody<Real>> bodies)
     : scene_(scene),
       bodies_(std::move(bodies)),
-      integrator_(make_integrator<Real>(
-          scene.integrator, {scene.cg_tolerance, scene.cg_max_iterations})),
       gravity_(scene.gravity.cast<Real>()) {
   for (const ColliderSpec& c : scene.colliders) colliders_.emplace_back(c);
   init_controls();
@@ -39,6 +35,8 @@ World<Real>::World(const Scene& scene, std::vector<SoftBody<Real>> bodies)
 
 template <class Real>
 void World<Real>::init_controls() {
+  for (std::size_t k = 0; k < bodies_.size(); ++k)  // per body: schemes keep scratch between calls
+    integrators_.push_back(make_integrator<Real>(scene_.integrator, {scene_.cg_tolerance, scene_.cg_max_iterations}));
   if (scene_.contact_distance > 0)
     contact_ = std::make_unique<BodyCollision<Real>>(scene_.contact_distance, scene_.contact_restitution,
                                                      scene_.contact_backend);
@@ -53,29 +51,35 @@ void World<Real>::init_controls() {
 template <class Real>
 void World<Real>::compute_forces(SoftBody<Real>& body, std::span<const Vec3<Real>> x,
                                  std::span<const Vec3<Real>> v, std::span<Vec3<Real>> f) {
+  forces_into(body, x, v, f, step_times_);
+}
+
+template <class Real>
+void World<Real>::forces_into(SoftBody<Real>& body, std::span<const Vec3<Real>> x,
+                              std::span<const Vec3<Real>> v, std::span<Vec3<Real>> f, PhaseTimes& times) {
   const Weights& w = body.spec.weights;
   std::fill(f.begin(), f.end(), Vec3<Real>::Zero());
   // F_i = α F_body + β F_fluid + γ F_volume + δ F_gravity                        (3.1)
   {
-    ScopedTimer t(step_times_.spring);
+    ScopedTimer t(times.spring);
     accumulate_spring_forces<Real>(body, x, v, static_cast<Real>(w.alpha),
                                    static_cast<Real>(scene_.dt), f);
   }
   if (w.beta > 0) {
     {
-      ScopedTimer t(step_times_.neighbors);
+      ScopedTimer t(times.neighbors);
       find_sph_neighbors(body, x);
     }
-    ScopedTimer t(step_times_.sph);
+    ScopedTimer t(times.sph);
     compute_sph_density(body, x);
     accumulate_sph_forces<Real>(body, x, v, static_cast<Real>(w.beta), f);
   }
   if (w.gamma > 0 && body.spec.pressure_n > 0) {
-    ScopedTimer t(step_times_.pressure);
+    ScopedTimer t(times.pressure);
     accumulate_pressure_forces<Real>(body, x, static_cast<Real>(w.gamma), f);
   }
   if (w.delta > 0) {
-    ScopedTimer t(step_times_.gravity);
+    ScopedTimer t(times.gravity);
     accumulate_gravity_forces<Real>(body, gravity_, static_cast<Real>(w.delta), f);
   }
 }
@@ -85,23 +89,39 @@ void World<Real>::step() {
   step_times_ = {};
   const auto start = std::chrono::steady_clock::now();
   const Real dt = static_cast<Real>(scene_.dt);
-  for (std::size_t k = 0; k < bodies_.size(); ++k) {
+  const std::size_t nb = bodies_.size();
+  // Bodies are independent until the collision phase, so they advance side by side (many small
+  // bodies, like the space blobs, have too few points each for the per-point loops to split).
+  // Each has its own integrator and timers, and an error is reported for the lowest body index:
+  // the outcome does not depend on which thread ran which body.
+  body_times_.assign(nb, PhaseTimes{});
+  body_errors_.assign(nb, std::string());
+  const auto advance_body = [&](std::size_t k) {
     SoftBody<Real>& body = bodies_[k];
+    PhaseTimes& times = body_times_[k];
     body.spec.pressure_n = breathing_gas(body.spec.breathing, k, time_, body.spec.pressure_n);
     const ForceEval<Real> eval = [&](std::span<const Vec3<Real>> x, std::span<const Vec3<Real>> v,
-                                     std::span<Vec3<Real>> f) { compute_forces(body, x, v, f); };
-    const double forces_before = step_times_.forces();
+                                     std::span<Vec3<Real>> f) { forces_into(body, x, v, f, times); };
     const auto t0 = std::chrono::steady_clock::now();
     try {
-      integrator_->advance(body, dt, eval);
+      integrators_[k]->advance(body, dt, eval);
     } catch (const SimulationError& e) {  // an undefined quantity inside a force: say when
       std::ostringstream msg;
       msg << "stopped at frame " << frames_ + 1 << " (step " << steps_ + 1 << ", t = " << time_
           << " s): " << e.what();
-      throw SimulationError(msg.str());
+      body_errors_[k] = msg.str();
     }
     const double advance = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    step_times_.integrate += advance - (step_times_.forces() - forces_before);
+    times.integrate += advance - times.forces();
+  };
+  if (nb == 1) advance_body(0);
+  else
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nb, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t k = r.begin(); k != r.end(); ++k) advance_body(k);
+    });
+  for (std::size_t k = 0; k < nb; ++k) {
+    if (!body_errors_[k].empty()) throw SimulationError(body_errors_[k]);
+    step_times_ += body_times_[k];
   }
   {
     ScopedTimer t(step_times_.collide);

@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace softlab {
@@ -69,11 +70,15 @@ class World {
  private:
   void check_state() const;
   void init_controls();
+  void forces_into(SoftBody<Real>& body, std::span<const Vec3<Real>> x, std::span<const Vec3<Real>> v,
+                   std::span<Vec3<Real>> f, PhaseTimes& times);
 
   Scene scene_;
   std::vector<SoftBody<Real>> bodies_;
   std::vector<Collider<Real>> colliders_;
-  std::unique_ptr<Integrator<Real>> integrator_;
+  std::vector<std::unique_ptr<Integrator<Real>>> integrators_;  // one per body
+  std::vector<PhaseTimes> body_times_;
+  std::vector<std::string> body_errors_;
   std::unique_ptr<BodyCollision<Real>> contact_;  // between bodies, when scene.contact_distance > 0
   std::vector<LungState> lungs_;                  // per body (used by lung bodies)
   Vec3<Real> gravity_;

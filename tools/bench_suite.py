@@ -11,6 +11,8 @@ Suites (each a filter over build/release/bench/softlab_bench):
     table4-1   the collision grid, 1,000..7,000 points, cell 5..30, NP rule -> table4-1.csv
     solver     solver steps per scene/backend/threads, sphere sizes,
                integrators, the Bullet peer                               -> solver.csv
+    blobs      space blobs (seed 5.2): ms per frame against the number of
+               162-point blobs, 1 and 2 threads; how many fit in 16.6 ms  -> blobs.csv
     all        every suite above
 
 CSV files start with '# key: value' lines recording the context (commit, compiler, flags,
@@ -22,6 +24,7 @@ import datetime
 import json
 import os
 import re
+import math
 import subprocess
 import sys
 
@@ -33,6 +36,7 @@ SUITES = {
     "scaling": r"^neighbors/[^/]+/points:(20000|100000|1000000)/|^neighbors_kdtree_leaf/|^neighbors_order/",
     "table4-1": r"^collision_grid/",
     "solver": r"^solver/|^solver_size/|^integrator/|^peer/",
+    "blobs": r"^space_blobs/",
 }
 
 
@@ -79,6 +83,7 @@ def context_lines(data, suite):
         "kernel_isa: " + c.get("kernel_isa", ""),
         "google_benchmark_build: " + c.get("library_build_type", ""),
     ]
+    lines += ["%s: %s" % (k, v) for k, v in sorted(data.get("summary", {}).items())]
     return ["# " + line for line in lines]
 
 
@@ -133,6 +138,30 @@ def convert(data, suite, out):
         write_csv(os.path.join(out, "table4-1.csv"),
                   ["points", "rule", "cell_size", "cells", "density", "points_per_occupied_cell",
                    "fps", "ms_per_frame", "pairs", "fps_relative_to_best_cell"], rows, data, suite)
+    elif suite == "blobs":
+        rows = []
+        for name, b in selected.items():
+            group, plain, f = params(name)
+            rows.append([int(f["blobs"]), int(f["threads"]), int(b.get("points", 0)), "%.6g" % ms(b)])
+        rows.sort()
+        # Blobs that fit in a 16.6 ms frame (one step per frame, as the seed counts frames):
+        # log-log interpolation between the two measured sizes around the budget.
+        fits = {}
+        for t in sorted({r[1] for r in rows}):
+            series = [(r[0], float(r[3])) for r in rows if r[1] == t]
+            fit = series[0][0] if series and series[0][1] <= 16.6 else 0
+            for (n0, m0), (n1, m1) in zip(series, series[1:]):
+                if m0 <= 16.6 < m1:
+                    fit = int(math.exp(math.log(n0) + (math.log(16.6) - math.log(m0)) *
+                                       (math.log(n1) - math.log(n0)) / (math.log(m1) - math.log(m0))))
+                elif m1 <= 16.6:
+                    fit = n1
+            fits[t] = fit
+        for r in rows:
+            r.append("yes" if float(r[3]) <= 16.6 else "no")
+        data = dict(data, summary={"blobs_in_16.6ms_threads_%d" % t: str(n) for t, n in fits.items()})
+        write_csv(os.path.join(out, "blobs.csv"), ["blobs", "threads", "points", "ms_per_frame", "fits_16.6ms"],
+                  rows, data, suite)
     elif suite == "solver":
         rows = []
         for name, b in sorted(selected.items()):

@@ -1,0 +1,12 @@
+# softlab-render: offscreen OpenGL (Mesa's OSMesa) and libpng; built when both are installed.
+find_package(PkgConfig)
+if(PkgConfig_FOUND)
+  pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
+endif()
+find_package(PNG)
+if(OSMESA_FOUND AND PNG_FOUND)
+  add_executable(softlab-render main.cpp)
+  target_link_libraries(softlab-render PRIVATE softlab_solver CLI11::CLI11 PkgConfig::OSMESA PNG::PNG)
+else()
+  message(STATUS "softlab-render not built: needs libosmesa6-dev and libpng-dev (tools/install-deps.sh)")
+endif()
