@@ -71,6 +71,7 @@ void drift_study(const StudyOptions& o, std::ostream& log) {
     const double e0 = mechanical_energy(w);
     const double v0 = body.rest_volume;
     double max_change = 0, e_end = e0;
+    bool sampled = false;  // a run that blows up before the first sample has no energy to report
     double first_sum = 0, last_sum = 0;
     long long first_n = 0, last_n = 0;
     const long long tenth = steps / 10;
@@ -83,6 +84,7 @@ void drift_study(const StudyOptions& o, std::ostream& log) {
       if (s % every != 0) return;
       const double e = mechanical_energy(w);
       e_end = e;
+      sampled = true;
       max_change = std::max(max_change, std::abs(e - e0) / e0);
       series.row(join(std::string(to_string(kind)), std::to_string(s), num(w.time()), num(e),
                       num((e - e0) / e0), num(v), num(v / v0)));
@@ -91,7 +93,7 @@ void drift_study(const StudyOptions& o, std::ostream& log) {
     const double last = !out.blew_up && last_n ? last_sum / double(last_n) : std::nan("");
     summary.row(join(std::string(to_string(kind)), num(dt), std::to_string(steps), out.status(),
                      std::to_string(out.steps_done), num(e0), num(out.blew_up ? std::nan("") : e_end),
-                     num(max_change), num(out.blew_up ? std::nan("") : (e_end - e0) / e0), num(first),
+                     num(sampled ? max_change : std::nan("")), num(out.blew_up ? std::nan("") : (e_end - e0) / e0), num(first),
                      num(last), num((last - first) / first), num(out.ms_per_step()), csv_quoted(out.error)));
     char line[200];
     std::snprintf(line, sizeof line,

@@ -4,6 +4,7 @@
 #include "lab/run_util.hpp"
 #include "lab/studies.hpp"
 #include "solver/pressure_force.hpp"
+#include "solver/sph_force.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -12,13 +13,6 @@
 namespace softlab::lab {
 
 namespace {
-
-double total_momentum(const World<double>& w) {
-  Vec3d p = Vec3d::Zero();
-  for (const auto& b : w.bodies())
-    for (const auto& v : b.v) p += b.point_mass * v;
-  return p.norm();
-}
 
 double angular_momentum_y(const World<double>& w) {
   double l = 0;
@@ -62,16 +56,6 @@ double equilibrium_scale(Scene s, long long steps) {
   auto& b = w.bodies()[0];
   (void)run_steps(w, steps);
   return std::cbrt(enclosed_volume<double>(b.x, b.triangles) / b.rest_volume);
-}
-
-World<double> sph_sphere(SphPressureForm form) {
-  Scene s = load_scene("default");
-  s.gravity = Vec3d::Zero();
-  s.colliders.clear();
-  s.bodies[0].sph_form = form;
-  s.bodies[0].weights.delta = 0;
-  s.backend = "grid";
-  return World<double>(s);
 }
 
 World<double> spinning(DampingForm form, bool spin) {
@@ -118,14 +102,26 @@ void variants_study(const StudyOptions& o, std::ostream& log) {
     log << line << std::flush;
   };
 
-  {  // SPH pressure: Müller's symmetric (L_i + L_j)/2 against the printed (L_i − L_j)
-    const long long steps = o.quick ? 20 : 400;
-    World<double> a = sph_sphere(SphPressureForm::symmetric), b = sph_sphere(SphPressureForm::seed_difference);
-    (void)run_steps(a, steps);
-    (void)run_steps(b, steps);
-    row("sph_pressure_form", "total momentum after " + num(double(steps) * 5e-4) + " s", "kg m/s",
-        total_momentum(a), total_momentum(b), "0 (internal forces cancel)",
-        "default sphere, no gravity or floor, grid backend");
+  {  // SPH pressure: Müller's symmetric (L_i + L_j)/2 against the printed (L_i − L_j). A centrally
+     // symmetric body hides the difference, so the forces are compared on the default sphere
+     // after it has hit the floor and lost its symmetry: the net SPH force should be zero.
+    World<double> w(load_scene("default", std::vector<Override>{{"backend", "grid"}}));
+    (void)run_steps(w, 800);  // 0.4 s: it has bounced off the floor
+    auto& body = w.bodies()[0];
+    const auto imbalance = [&](SphPressureForm form) {
+      body.spec.sph_form = form;
+      std::vector<Vec3d> f(body.size(), Vec3d::Zero());
+      find_sph_neighbors<double>(body, body.x);
+      compute_sph_density<double>(body, body.x);
+      accumulate_sph_forces<double>(body, body.x, body.v, 1.0, f);
+      Vec3d sum = Vec3d::Zero();
+      double total = 0;
+      for (const auto& fi : f) sum += fi, total += fi.norm();
+      return total > 0 ? sum.norm() / total : 0.0;
+    };
+    row("sph_pressure_form", "net SPH force / sum of |SPH forces|", "1", imbalance(SphPressureForm::symmetric),
+        imbalance(SphPressureForm::seed_difference), "0 (internal forces cancel)",
+        "default sphere after 800 steps (it has hit the floor)");
   }
   {  // volume: enclosed against bounding box; area: a third against the whole
     const double analytic = 1.1;
@@ -154,6 +150,25 @@ void variants_study(const StudyOptions& o, std::ostream& log) {
     row("damping_form", "breathing energy kept after " + t + " s", "1", internal_energy(c) / ec,
         internal_energy(d) / ed, "< 1 (vibration is damped)",
         "icosphere(2) breathing at 0.3 m/s, ks = 50, kd = 0.5, dt = 5e-4");
+  }
+  {  // colliders: the seed's point glass against the exact one (Table 5-1 A, wine glass)
+    const int frames = o.quick ? 800 : 1500;
+    std::size_t leaked[2] = {0, 0}, inside[2] = {0, 0};
+    for (int exact = 0; exact < 2; ++exact) {
+      World<double> w(load_scene("wine_glass", std::vector<Override>{
+                                                   {"case", "A"}, {"collider_mode", exact ? "triangles" : "points"}}));
+      for (int f = 0; f < frames; ++f) {
+        w.advance_frame();
+        const FrameStats st = w.stats();
+        leaked[exact] = std::max(leaked[exact], st.leaked);
+        inside[exact] = std::max(inside[exact], st.inside_walls);
+      }
+    }
+    const std::string setup = "wine_glass case A, " + std::to_string(frames) + " frames, 1,986 points";
+    row("collider_mode", "most points leaked through the glass", "points", double(leaked[1]), double(leaked[0]),
+        "0 (an exact solid lets nothing through)", setup);
+    row("collider_mode", "most points inside the glass wall", "points", double(inside[1]), double(inside[0]),
+        "0", setup);
   }
   log << "  -> " << csv.path().string() << "\n";
 }

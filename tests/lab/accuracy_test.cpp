@@ -117,8 +117,12 @@ TEST(Lab, VariantsMoveTheirQuantityAsTheModelPredicts) {
   EXPECT_LT(isotropic_l, 1.0 - 1e-4);
   const auto [axial_e, isotropic_e] = values("damping_form", "breathing energy");
   EXPECT_LT(axial_e, isotropic_e);  // isotropic k_d h is scaled down by the step
-  const auto [sym_p, seed_p] = values("sph_pressure_form", "total momentum");
+  const auto [exact_leaked, point_leaked] = values("collider_mode", "most points leaked");
+  EXPECT_EQ(exact_leaked, 0.0);
+  EXPECT_GT(point_leaked, 100.0);
+  const auto [sym_p, seed_p] = values("sph_pressure_form", "net SPH force");
   EXPECT_LT(sym_p, 1e-12);
+  EXPECT_GT(seed_p, 1e-6);  // the printed form breaks Newton's third law
   EXPECT_EQ(csv.find("nan"), std::string::npos);
 }
 

@@ -71,6 +71,40 @@ void stop_a_run_with(int sig) {
 TEST(StopSignals, SigtermFinishesTheFrameAndKeepsEveryRow) { stop_a_run_with(SIGTERM); }
 TEST(StopSignals, CtrlCFinishesTheFrameAndKeepsEveryRow) { stop_a_run_with(SIGINT); }
 
+TEST(StopSignals, ASweepStoppedBySigtermKeepsEveryFinishedRun) {
+  test::TempDir dir;
+  const auto out = dir.path() / "sweep";
+  // Four short runs, then two that would take minutes: SIGTERM comes while the long ones run.
+  std::vector<std::string> args = {SOFTLAB_BINARY, "sweep", "default", "--set", "frames=5,5,5,5,200000,200000",
+                                   "--jobs", "1", "--out", out.string()};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, SOFTLAB_BINARY, nullptr, nullptr, argv.data(), environ), 0);
+  const auto summary = out / "summary.csv";
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  const auto data_rows = [&] {
+    std::size_t n = 0;
+    for (const auto& l : lines_of(summary)) n += (!l.empty() && l[0] != '#' && l.rfind("run,", 0) != 0) ? 1 : 0;
+    return n;
+  };
+  while ((data_rows() < 4 || lines_of(out / "run4_frames-200000.csv").size() < 5) &&
+         std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_EQ(data_rows(), 4u) << "the short runs did not finish";
+  ASSERT_EQ(kill(pid, SIGTERM), 0);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+  // The four finished runs and the interrupted one are in the summary; the last never started.
+  const std::string text = read_all(summary);
+  EXPECT_EQ(data_rows(), 5u) << text;
+  EXPECT_NE(text.find("interrupted"), std::string::npos) << text;
+  EXPECT_FALSE(std::filesystem::exists(out / "run5_frames-200000.csv"));
+}
+
 TEST(Summary, ACompletedRunSaysSo) {
   test::TempDir dir;
   const auto csv = dir.path() / "ok.csv";

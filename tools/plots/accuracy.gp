@@ -15,13 +15,14 @@ set format y "%.0e"
 rows(file, label) = sprintf("< grep -v '^#' %s/%s | awk -F, '$2==\"%s\" && $6==\"completed\"'", dir, file, label)
 labels = "forward_euler symplectic_euler kang_desbrun simplified_implicit backward_euler_cg1e-02 backward_euler_cg1e-04 backward_euler_cg1e-06 backward_euler_cg1e-08 rk4"
 cases = "spring_chain pressurised_sphere falling_sphere"
+colours = "#9400d3 #009e73 #56b4e9 #e69f00 #bcbd22 #0072b2 #e51e10 #000000 #ff1493"
 do for [c=1:3] {
   case = word(cases, c)
   set output sprintf("%s/pareto_%s.png", dir, case)
   set title sprintf("%s: error against cost (each point one time step; lower left is better)", case)
   set xlabel "cost: wall ms per simulated second (2 threads)"
   set ylabel "RMS position error against RK4 at dt/64 (m)"
-  plot for [i=1:9] rows("error_".case.".csv", word(labels, i)) using 10:7 with linespoints lw 2 pt 7 lc i title word(labels, i)
+  plot for [i=1:9] rows("error_".case.".csv", word(labels, i)) using 10:7 with linespoints lw 2 pt 7 lc rgb word(colours, i) title word(labels, i)
 }
 
 set output dir."/stability.png"

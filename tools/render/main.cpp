@@ -94,7 +94,8 @@ std::vector<std::string> split_plus(const std::string& s) {
   return out;
 }
 
-int render(const std::string& scene_name, const std::vector<std::string>& tiles, const std::string& out, int size) {
+int render(const std::string& scene_name, const std::vector<std::string>& tiles, const std::string& out, int size,
+           char up) {
   if (tiles.empty()) throw InputError("no frames given");
   std::vector<Drawable> environment;
   if (!scene_name.empty()) {
@@ -143,12 +144,15 @@ int render(const std::string& scene_name, const std::vector<std::string>& tiles,
     const double near = 0.1 * radius, far = 10 * radius, half = 0.42 * near;  // ~45° field of view
     glFrustum(-half, half, -half, half, near, far);
     glMatrixMode(GL_MODELVIEW);
-    const auto view = look_at(centre + radius * Vec3d(0.0, 0.9, 2.3), centre, Vec3d::UnitY());
-    glLoadMatrixd(view.data());
+    glLoadIdentity();  // the light is set in eye space: from the upper right, behind the viewer
     glEnable(GL_LIGHTING);
     glEnable(GL_LIGHT0);
     const std::array<float, 4> light{0.4f, 1.0f, 0.8f, 0.0f}, ambient{0.25f, 0.25f, 0.25f, 1.0f};
     glLightfv(GL_LIGHT0, GL_POSITION, light.data());
+    // y up: from the front and a little above; z up (the head mesh): from its face, three-quarters.
+    const auto view = up == 'z' ? look_at(centre + radius * Vec3d(0.9, -2.2, 0.5), centre, Vec3d::UnitZ())
+                                : look_at(centre + radius * Vec3d(0.0, 0.9, 2.3), centre, Vec3d::UnitY());
+    glLoadMatrixd(view.data());
     glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient.data());
     glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
     glEnable(GL_COLOR_MATERIAL);
@@ -179,13 +183,15 @@ int main(int argc, char** argv) {
   std::string scene, out = "frames.png";
   std::vector<std::string> tiles;
   int size = 360;
+  std::string up = "y";
   app.add_option("frames", tiles, "Mesh files (OBJ/PLY), one tile each; join files of one tile with '+'")->required();
   app.add_option("--scene", scene, "Draw this scene's mesh colliders (e.g. the wine glass) as glass");
   app.add_option("--out", out, "PNG file")->capture_default_str();
   app.add_option("--size", size, "Tile size in pixels")->capture_default_str()->check(CLI::Range(16, 4096));
+  app.add_option("--up", up, "The meshes' up axis (the head mesh has z up)")->capture_default_str()->check(CLI::IsMember({"y", "z"}));
   CLI11_PARSE(app, argc, argv);
   try {
-    return render(scene, tiles, out, size);
+    return render(scene, tiles, out, size, up[0]);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "softlab-render: error: %s\n", e.what());
     return 1;
