@@ -35,6 +35,7 @@ plot for [i=1:6] stab(word(kinds, i)) using 2:3 with linespoints lw 2 pt 7 lc i 
      stab("symplectic_euler") using 2:7 with lines dt 2 lw 1 lc rgb "black" title "2/omega_max (undamped explicit limit)"
 
 set output dir."/drift.png"
+unset title
 set multiplot layout 2,1 title "Undamped breathing blob, dt = 1 ms, 100,000 steps"
 unset logscale
 set format x "%g"
