@@ -147,12 +147,17 @@ class Fields {
 // A mesh file named in a scene: beside the scene file, else in the repository's mesh folder.
 std::filesystem::path resolve_mesh_file(Fields& f, const toml::node* node, const std::string& mesh_file,
                                         const std::filesystem::path& base_dir) {
+  // The non-throwing exists(): a name the file system refuses (too long, say) is "not found".
+  const auto exists = [](const std::filesystem::path& q) {
+    std::error_code ec;
+    return std::filesystem::exists(q, ec) && !ec;
+  };
   std::filesystem::path p(mesh_file);
   if (p.is_relative()) {
     const auto beside = base_dir / p;
-    p = std::filesystem::exists(beside) ? beside : mesh_dir() / p;
+    p = exists(beside) ? beside : mesh_dir() / p;
   }
-  if (!std::filesystem::exists(p))
+  if (!exists(p))
     f.fail(node, "file", "mesh file '" + mesh_file + "' not found (looked in " + base_dir.string() +
                              " and " + mesh_dir().string() + ")");
   return p;
@@ -624,7 +629,8 @@ SceneText scene_text(std::string_view file_or_builtin) {
   for (const BuiltinScene& b : builtin_scenes())
     if (b.name == file_or_builtin) return {std::string(b.text), "<built-in " + std::string(b.name) + ">", mesh_dir(), {}};
   const std::filesystem::path path(file_or_builtin);
-  if (!std::filesystem::exists(path)) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec) || ec) {
     std::string names;
     for (const BuiltinScene& b : builtin_scenes()) names += (names.empty() ? "" : ", ") + std::string(b.name);
     throw InputError(std::string(file_or_builtin) + ": no such scene file or built-in scene (built-in: " + names + ")");

@@ -288,6 +288,16 @@ spacing = [1.0, 0.0, 0.5]
   expect_input_error([] { (void)parse(kBody + "copies = [0, 1, 1]\n"); }, {"copies", "1..1000"});
 }
 
+TEST(SceneValidation, AFileNameTheFileSystemRefusesIsNotFound) {
+  // Found by the scene fuzzer: std::filesystem::exists threw on a 5,000-character name.
+  const std::string name(5000, 'x');
+  expect_input_error([&] { (void)parse(kBody + "[[collider]]\ntype = \"mesh\"\nfile = \"" + name + "\"\n"); },
+                     {"collider[0].file", "not found"});
+  expect_input_error([&] { (void)parse("[[body]]\nmesh = { file = \"" + name + ".obj\" }\n"); },
+                     {"body[0].mesh.file", "not found"});
+  expect_input_error([&] { (void)load_scene(name); }, {"no such scene file"});
+}
+
 TEST(SceneValidation, MeshCollidersNeedAFile) {
   expect_input_error([] { (void)parse(kBody + "[[collider]]\ntype = \"mesh\"\n"); }, {"collider[0].file", "missing"});
   expect_input_error([] { (void)parse(kBody + "[[collider]]\ntype = \"mesh\"\nfile = \"nope.obj\"\n"); }, {"nope.obj", "not found"});
