@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <string>
 
 namespace softlab::test {
@@ -34,6 +35,12 @@ class TempDir {
  private:
   std::filesystem::path path_;
 };
+
+// The whole contents of a file ("" when it cannot be read).
+inline std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
 
 // Runs `f`, expects an InputError whose message contains every one of `parts`.
 inline void expect_input_error(const std::function<void()>& f, std::initializer_list<std::string> parts) {

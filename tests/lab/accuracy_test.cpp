@@ -82,18 +82,11 @@ TEST(Lab, BackwardEulerStaysStableWhereSymplecticEulerBlowsUp) {
   EXPECT_FALSE(run_steps(implicit_world, 200).blew_up);
 }
 
-std::string read(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(Lab, VariantsMoveTheirQuantityAsTheModelPredicts) {
   const test::TempDir dir;
   std::ostringstream log;
   variants_study({dir.path(), true}, log);
-  const std::string csv = read(dir.path() / "variants.csv");
+  const std::string csv = test::read_text(dir.path() / "variants.csv");
   // variant,quantity,unit,consistent,seed,...
   const auto values = [&](const std::string& variant, const std::string& quantity_start) {
     std::istringstream in(csv);

@@ -10,13 +10,6 @@
 namespace softlab::lab {
 namespace {
 
-std::string read(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // The CSV without its timing columns (ms_*), which differ from run to run.
 std::string without_timings(const std::string& csv) {
   std::istringstream in(csv);
@@ -60,7 +53,7 @@ TEST(Sweep, RunsTheProductAndEachRunMatchesARunAlone) {
   std::ostringstream log;
   const auto runs = run_sweep(o, log);
   ASSERT_EQ(runs.size(), 6u);
-  const std::string summary = read(o.out / "summary.csv");
+  const std::string summary = test::read_text(o.out / "summary.csv");
   EXPECT_NE(summary.find("run,alpha,gamma,status,frames_done"), std::string::npos) << summary;
   EXPECT_EQ(std::count(summary.begin(), summary.end(), '\n'), 2 + 1 + 6);  // context, header, rows
   EXPECT_NE(log.str().find("sweep: 6/6 done"), std::string::npos) << log.str();
@@ -74,7 +67,7 @@ TEST(Sweep, RunsTheProductAndEachRunMatchesARunAlone) {
     std::ostringstream quiet;
     const RunResult a = run_scene(load_scene(o.scene, r.assignment), alone, quiet);
     EXPECT_EQ(a.state_hash, r.result.state_hash) << r.label;
-    EXPECT_EQ(without_timings(read(alone.csv)), without_timings(read(r.csv))) << r.label;
+    EXPECT_EQ(without_timings(test::read_text(alone.csv)), without_timings(test::read_text(r.csv))) << r.label;
   }
   // More gas, more volume: the summary's measures follow the parameters.
   EXPECT_LT(runs[0].result.measures.volume_max, runs[2].result.measures.volume_max);
@@ -91,9 +84,9 @@ TEST(Sweep, ABlownUpRunKeepsItsRowsAndTheOthersFinish) {
   ASSERT_EQ(runs.size(), 2u);
   EXPECT_EQ(run_status(runs[0].result), "completed");
   EXPECT_EQ(run_status(runs[1].result), "blew_up");
-  const std::string csv = read(runs[1].csv);
+  const std::string csv = test::read_text(runs[1].csv);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 2 + runs[1].result.frames_done);
-  EXPECT_NE(read(o.out / "summary.csv").find("blew_up"), std::string::npos);
+  EXPECT_NE(test::read_text(o.out / "summary.csv").find("blew_up"), std::string::npos);
 }
 
 TEST(Sweep, EveryCombinationIsValidatedBeforeTheFirstRun) {

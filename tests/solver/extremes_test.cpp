@@ -12,13 +12,6 @@
 namespace softlab {
 namespace {
 
-std::string read(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // Runs `scene` through the runner with a CSV; checks the CSV holds one finite row per finished
 // frame and returns the result.
 RunResult run_checked(const Scene& scene, int frames) {
@@ -30,7 +23,7 @@ RunResult run_checked(const Scene& scene, int frames) {
   o.stop_on_signal = false;
   std::ostringstream log;
   const RunResult r = run_scene(scene, o, log);
-  const std::string csv = read(o.csv);
+  const std::string csv = test::read_text(o.csv);
   for (const char* bad : {"nan", "inf", "NaN", "Inf"}) EXPECT_EQ(csv.find(bad), std::string::npos) << csv;
   const auto rows = std::count(csv.begin(), csv.end(), '\n');
   EXPECT_EQ(rows, 2 + r.frames_done);  // header, frame 0, one per finished frame

@@ -25,13 +25,6 @@ std::vector<std::string> lines_of(const std::filesystem::path& p) {
   return out;
 }
 
-std::string read_all(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 void stop_a_run_with(int sig) {
   test::TempDir dir;
   const auto csv = dir.path() / "run.csv";
@@ -53,7 +46,7 @@ void stop_a_run_with(int sig) {
   ASSERT_TRUE(WIFEXITED(status)) << "killed instead of stopping cleanly";
   EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
 
-  const std::string json = read_all(summary);
+  const std::string json = test::read_text(summary);
   EXPECT_NE(json.find("\"status\": \"interrupted\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"interrupted_by_signal\": " + std::to_string(sig)), std::string::npos) << json;
   const auto pos = json.find("\"frames_done\": ");
@@ -64,7 +57,7 @@ void stop_a_run_with(int sig) {
   ASSERT_EQ(rows.size(), static_cast<std::size_t>(frames_done) + 2);  // header + frame 0 + done
   const auto columns = std::count(rows[0].begin(), rows[0].end(), ',');
   for (const std::string& row : rows) EXPECT_EQ(std::count(row.begin(), row.end(), ','), columns) << row;
-  EXPECT_EQ(read_all(csv).back(), '\n');  // the last row is whole
+  EXPECT_EQ(test::read_text(csv).back(), '\n');  // the last row is whole
   EXPECT_FALSE(std::filesystem::exists(summary.string() + ".tmp"));
 }
 
@@ -99,7 +92,7 @@ TEST(StopSignals, ASweepStoppedBySigtermKeepsEveryFinishedRun) {
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
   // The four finished runs and the interrupted one are in the summary; the last never started.
-  const std::string text = read_all(summary);
+  const std::string text = test::read_text(summary);
   EXPECT_EQ(data_rows(), 5u) << text;
   EXPECT_NE(text.find("interrupted"), std::string::npos) << text;
   EXPECT_FALSE(std::filesystem::exists(out / "run5_frames-200000.csv"));
@@ -110,7 +103,7 @@ TEST(Summary, ACompletedRunSaysSo) {
   const auto csv = dir.path() / "ok.csv";
   const std::string cmd = std::string(SOFTLAB_BINARY) + " run default --frames 3 --csv " + csv.string() + " > /dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
-  const std::string json = read_all(dir.path() / "ok.summary.json");
+  const std::string json = test::read_text(dir.path() / "ok.summary.json");
   EXPECT_NE(json.find("\"status\": \"completed\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"frames_done\": 3"), std::string::npos) << json;
 }
