@@ -4,8 +4,11 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_scan.h>
 
 #include <cmath>
+#include <functional>
+#include <memory>
 
 namespace softlab::neighbors {
 
@@ -29,7 +32,8 @@ void CellList<Real>::build(std::span<const Vec3<Real>> pts, const Vec3d& origin,
                      std::to_string(max_cells) + "); use larger cells");
   const std::size_t cells = static_cast<std::size_t>(total);
 
-  std::vector<Index> cell_of_point(n);
+  std::vector<Index>& cell_of_point = cell_of_point_;
+  cell_of_point.resize(n);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8192), [&](const auto& r) {
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
       std::int64_t c[3];
@@ -47,10 +51,8 @@ void CellList<Real>::build(std::span<const Vec3<Real>> pts, const Vec3d& origin,
     cell_start_[c + 1] += cell_start_[c];
   }
   ids_.resize(n);
-  {
-    std::vector<Index> fill(cell_start_.begin(), cell_start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) ids_[fill[cell_of_point[i]]++] = static_cast<Index>(i);
-  }
+  fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) ids_[fill_[cell_of_point[i]]++] = static_cast<Index>(i);
   xs_.resize(n);
   ys_.resize(n);
   zs_.resize(n);
@@ -66,15 +68,14 @@ void CellList<Real>::build(std::span<const Vec3<Real>> pts, const Vec3d& origin,
   });
 }
 
-// Calls emit(sorted position, first, last) with each point's sorted neighbour list, in
-// parallel over blocks of sorted points (block b is processed by one task, in order).
+// Calls emit(block, sorted position, first, last) with each point's neighbours, unsorted, in
+// parallel over blocks of kBlock sorted points (block b is processed by one task, in order).
 template <class Real>
 template <class Emit>
 void CellList<Real>::for_each_point_list(Real radius, const std::array<int, 3>& reach, Emit&& emit) const {
   const std::size_t n = ids_.size();
   const Real r2 = radius * radius;
   const SoaView<Real> soa{xs_.data(), ys_.data(), zs_.data(), ids_.data()};
-  constexpr std::size_t kBlock = 512;
   const std::size_t blocks = (n + kBlock - 1) / kBlock;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks), [&](const auto& r) {
     std::vector<Index> scratch;
@@ -102,14 +103,13 @@ void CellList<Real>::for_each_point_list(Real radius, const std::array<int, 3>& 
               if (end > begin) runs.emplace_back(begin, end);
               candidates += end - begin;
             }
-          scratch.resize(candidates + 16);
+          if (scratch.size() < candidates + 16) scratch.resize(candidates + 16);
         }
         const Vec3<Real> q(xs_[s], ys_[s], zs_[s]);
         Index* first = scratch.data();
         Index* last = first;
         for (const auto& [begin, end] : runs)
           last = gather_candidates(soa, begin, end, q, r2, ids_[s], last);
-        sort_list(first, last);
         emit(b, s, first, last);
       }
     }
@@ -117,43 +117,57 @@ void CellList<Real>::for_each_point_list(Real radius, const std::array<int, 3>& 
 }
 
 template <class Real>
+Index* CellList<Real>::ListBuffer::room(std::size_t k) {
+  if (size + k > capacity) {
+    const std::size_t grown = std::max(2 * capacity, size + k + 1024);
+    auto bigger = std::make_unique_for_overwrite<Index[]>(grown);
+    std::copy(data.get(), data.get() + size, bigger.get());
+    data = std::move(bigger);
+    capacity = grown;
+  }
+  return data.get() + size;
+}
+
+template <class Real>
 void CellList<Real>::query_all(Real radius, const std::array<int, 3>& reach, Csr& out) const {
   const std::size_t n = ids_.size();
-  constexpr std::size_t kBlock = 512;
-  auto& buffers = buffers_;
-  auto& count = count_;  // per caller's index: list length
-  auto& where = where_;  // per caller's index: offset in its block's buffer
-  auto& block_of = block_of_;
-  buffers.resize((n + kBlock - 1) / kBlock);
-  for (auto& b : buffers) b.clear();
-  count.resize(n);
-  where.resize(n);
-  block_of.resize(n);
+  // Lists are sorted straight into their block's buffer, in cell order, and each point's slot
+  // (one record per caller's index) says where its list went.
+  buffers_.resize((n + kBlock - 1) / kBlock);
+  for (auto& b : buffers_) b.size = 0;
+  slots_.resize(n);
   for_each_point_list(radius, reach, [&](std::size_t b, std::size_t s, const Index* first, const Index* last) {
-    std::vector<Index>& buf = buffers[b];
-    const Index id = ids_[s];
-    count[id] = static_cast<Index>(last - first);
-    where[id] = static_cast<Index>(buf.size());
-    buf.insert(buf.end(), first, last);
+    ListBuffer& buf = buffers_[b];
+    const std::ptrdiff_t k = last - first;
+    sort_small_into(first, k, buf.room(static_cast<std::size_t>(k)));
+    slots_[ids_[s]] = {static_cast<Index>(b), static_cast<Index>(buf.size), static_cast<Index>(k)};
+    buf.size += static_cast<std::size_t>(k);
   });
-  // Offsets in the caller's order, then each list copied to its place.
+  // Offsets in the caller's order (a parallel prefix sum), then each list copied to its place.
   out.offsets.resize(n + 1);
   out.offsets[0] = 0;
-  std::size_t total = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    total += count[i];
-    if (total > std::numeric_limits<Index>::max())
-      throw InputError("neighbour lists hold more than 2^32 entries; use a smaller radius");
-    out.offsets[i + 1] = static_cast<Index>(total);
+  const std::size_t total = tbb::parallel_scan(
+      tbb::blocked_range<std::size_t>(0, n, 16384), std::size_t{0},
+      [&](const tbb::blocked_range<std::size_t>& r, std::size_t sum, bool final) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i) {
+          sum += slots_[i].count;
+          if (final) out.offsets[i + 1] = static_cast<Index>(sum);
+        }
+        return sum;
+      },
+      std::plus<>());
+  if (total > std::numeric_limits<Index>::max())
+    throw InputError("neighbour lists hold more than 2^32 entries; use a smaller radius");
+  if (total > out.items.capacity()) {  // regrow with headroom, without copying the old lists
+    out.items = {};
+    out.items.reserve(total + total / 8);
   }
   out.items.resize(total);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8192), [&](const auto& r) {
-    for (std::size_t s = r.begin(); s != r.end(); ++s) block_of[ids_[s]] = static_cast<Index>(s / kBlock);
-  });
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& r) {
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
-      const Index* src = buffers[block_of[i]].data() + where[i];
-      std::copy(src, src + count[i], out.items.data() + out.offsets[i]);
+      const Slot& slot = slots_[i];
+      const Index* src = buffers_[slot.block].data.get() + slot.offset;
+      std::copy(src, src + slot.count, out.items.data() + out.offsets[i]);
     }
   });
 }
@@ -162,10 +176,10 @@ template <class Real>
 void CellList<Real>::query_pairs(Real threshold, const std::array<int, 3>& reach,
                                  std::vector<PointPair>& out) const {
   const std::size_t n = ids_.size();
-  constexpr std::size_t kBlock = 512;
   std::vector<std::vector<PointPair>> buffers((n + kBlock - 1) / kBlock);
-  for_each_point_list(threshold, reach, [&](std::size_t b, std::size_t s, const Index* first, const Index* last) {
+  for_each_point_list(threshold, reach, [&](std::size_t b, std::size_t s, Index* first, Index* last) {
     const Index i = ids_[s];
+    sort_list(first, last);
     for (const Index* j = std::upper_bound(first, last, i); j < last; ++j) buffers[b].push_back({i, *j});
   });
   out.clear();
@@ -177,8 +191,9 @@ void CellList<Real>::query_pairs(Real threshold, const std::array<int, 3>& reach
 
 template <class Real>
 std::size_t CellList<Real>::memory_bytes() const {
-  std::size_t scratch = (count_.capacity() + where_.capacity() + block_of_.capacity()) * sizeof(Index);
-  for (const auto& b : buffers_) scratch += b.capacity() * sizeof(Index);
+  std::size_t scratch = slots_.capacity() * sizeof(Slot) +
+                        (cell_of_point_.capacity() + fill_.capacity()) * sizeof(Index);
+  for (const auto& b : buffers_) scratch += b.capacity * sizeof(Index);
   return (cell_start_.capacity() + cell_of_.capacity() + ids_.capacity()) * sizeof(Index) +
          (xs_.capacity() + ys_.capacity() + zs_.capacity()) * sizeof(Real) + scratch;
 }

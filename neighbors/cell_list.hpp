@@ -10,6 +10,7 @@
 #include "neighbors/neighbor_search.hpp"
 
 #include <array>
+#include <memory>
 #include <vector>
 
 namespace softlab::neighbors {
@@ -44,10 +45,20 @@ class CellList {
   std::vector<Index> ids_;          // sorted position → caller's index
   std::size_t occupied_ = 0;
 
-  // Query scratch kept between calls (large buffers would otherwise be page-faulted in anew
-  // every frame). This is why one object must not run two queries at once.
-  mutable std::vector<std::vector<Index>> buffers_;
-  mutable std::vector<Index> count_, where_, block_of_;
+  // Scratch kept between calls (large buffers would otherwise be page-faulted in anew every
+  // frame). This is why one object must not run two queries at once.
+  std::vector<Index> cell_of_point_, fill_;   // build: each point's cell, next slot per cell
+  static constexpr std::size_t kBlock = 512;  // sorted points per query task
+  struct ListBuffer {                         // grows without zero-filling
+    std::unique_ptr<Index[]> data;
+    std::size_t size = 0, capacity = 0;
+    Index* room(std::size_t k);               // space for k more entries at data + size
+  };
+  struct Slot {  // where one point's list lies: block buffer, offset in it, length
+    Index block, offset, count;
+  };
+  mutable std::vector<ListBuffer> buffers_;
+  mutable std::vector<Slot> slots_;  // per caller's index
 };
 
 }  // namespace softlab::neighbors

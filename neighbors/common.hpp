@@ -1,6 +1,7 @@
 // Helpers the backends share: bounds of a point array and cell coordinates.
 #pragma once
 
+#include "neighbors/sort_kernels.hpp"  // sort_list
 #include "solver/types.hpp"
 
 #include <tbb/blocked_range.h>
@@ -50,31 +51,6 @@ inline std::int64_t cell_coord(Real x, double origin, double inv_cell) {
   return static_cast<std::int64_t>(std::floor((static_cast<double>(x) - origin) * inv_cell));
 }
 
-// Sorts one neighbour list (distinct indices). Short lists, the usual case, use a branch-free
-// rank sort: each entry's place is the number of entries smaller than it, an O(k²) count that
-// compiles to vector compares; it avoids the mispredicted branches that made insertion sort
-// most of the cell list's query time. Long lists use std::sort.
-inline void sort_list(Index* first, Index* last) {
-  constexpr std::ptrdiff_t kRankSortMax = 64;
-  const std::ptrdiff_t k = last - first;
-  if (k < 2) return;
-  if (k > kRankSortMax) {
-    std::sort(first, last);
-    return;
-  }
-  Index copy[kRankSortMax];
-  std::copy(first, last, copy);
-  for (std::ptrdiff_t i = 0; i < k; ++i) {
-    const Index v = copy[i];
-    Index rank = 0;
-    for (std::ptrdiff_t j = 0; j < k; ++j) rank += copy[j] < v;
-    first[rank] = v;
-  }
-}
-
-}  // namespace softlab::neighbors
-
-namespace softlab::neighbors {
 
 // A cell edge at least `radius` with margin for rounding: two points whose Real squared
 // distance passes the radius test lie at most one cell apart along every axis, even when the

@@ -6,6 +6,9 @@
 // d² = (dx·dx + dy·dy) + dz·dz with dx = q.x − x exactly as distance2() does (FMA contraction
 // is off project-wide), so they agree bit for bit with every other backend.
 //
+// The view is taken by value: its pointers are then locals the stores through `out` cannot
+// alias, and stay in registers.
+//
 // `out` must have room for (end − begin) + 16 indices: the SIMD path stores whole vectors.
 #pragma once
 
@@ -34,7 +37,7 @@ struct SoaView {
 };
 
 template <class Real>
-inline Index* gather_scalar(const SoaView<Real>& s, std::size_t begin, std::size_t end,
+inline Index* gather_scalar(SoaView<Real> s, std::size_t begin, std::size_t end,
                             const Vec3<Real>& q, Real r2, Index self, Index* out) {
   for (std::size_t j = begin; j < end; ++j) {
     const Real dx = q.x() - s.x[j], dy = q.y() - s.y[j], dz = q.z() - s.z[j];
@@ -46,7 +49,7 @@ inline Index* gather_scalar(const SoaView<Real>& s, std::size_t begin, std::size
 }
 
 #if SOFTLAB_HAVE_AVX512
-inline Index* gather_simd(const SoaView<float>& s, std::size_t begin, std::size_t end,
+inline Index* gather_simd(SoaView<float> s, std::size_t begin, std::size_t end,
                           const Vec3<float>& q, float r2, Index self, Index* out) {
   const __m512 qx = _mm512_set1_ps(q.x()), qy = _mm512_set1_ps(q.y()), qz = _mm512_set1_ps(q.z());
   const __m512 vr2 = _mm512_set1_ps(r2);
@@ -70,7 +73,7 @@ inline Index* gather_simd(const SoaView<float>& s, std::size_t begin, std::size_
   return out;
 }
 
-inline Index* gather_simd(const SoaView<double>& s, std::size_t begin, std::size_t end,
+inline Index* gather_simd(SoaView<double> s, std::size_t begin, std::size_t end,
                           const Vec3<double>& q, double r2, Index self, Index* out) {
   const __m512d qx = _mm512_set1_pd(q.x()), qy = _mm512_set1_pd(q.y()), qz = _mm512_set1_pd(q.z());
   const __m512d vr2 = _mm512_set1_pd(r2);
@@ -95,7 +98,7 @@ inline Index* gather_simd(const SoaView<double>& s, std::size_t begin, std::size
 
 // The kernel the backends call: SIMD where built for it, scalar otherwise.
 template <class Real>
-inline Index* gather_candidates(const SoaView<Real>& s, std::size_t begin, std::size_t end,
+inline Index* gather_candidates(SoaView<Real> s, std::size_t begin, std::size_t end,
                                 const Vec3<Real>& q, Real r2, Index self, Index* out) {
 #if SOFTLAB_HAVE_AVX512
   return gather_simd(s, begin, end, q, r2, self, out);

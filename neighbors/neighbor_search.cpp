@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cmath>
+#include <vector>
 
 namespace softlab::neighbors {
 
@@ -42,9 +43,13 @@ double NeighborSearch<Real>::estimated_entries() const {
   const Real r2 = radius_ * radius_;
   const std::size_t queries = std::min<std::size_t>(64, n), others = std::min<std::size_t>(4096, n);
   double hits = 0;
+  std::vector<Vec3<Real>> sample(others);  // gathered once: no division in the inner loop
+  for (std::size_t k = 0; k < others; ++k) sample[k] = points_[k * n / others];
   for (std::size_t q = 0; q < queries; ++q) {
     const Vec3<Real>& p = points_[q * n / queries];
-    for (std::size_t k = 0; k < others; ++k) hits += distance2(p, points_[k * n / others]) <= r2;
+    std::size_t count = 0;
+    for (const Vec3<Real>& o : sample) count += distance2(p, o) <= r2;
+    hits += static_cast<double>(count);
   }
   return hits / static_cast<double>(queries) * static_cast<double>(n) / static_cast<double>(others) *
          static_cast<double>(n);

@@ -4,6 +4,7 @@
 #include "neighbors/distance_kernels.hpp"
 #include "neighbors/dynamic_grid.hpp"
 #include "neighbors/neighbor_search.hpp"
+#include "neighbors/sort_kernels.hpp"
 #include "neighbors/spatial_hash.hpp"
 #include "solver/mesh/generators.hpp"
 #include "test_util.hpp"
@@ -11,6 +12,7 @@
 #include <tbb/global_control.h>
 
 #include <random>
+#include <set>
 
 namespace softlab::neighbors {
 namespace {
@@ -244,6 +246,40 @@ TEST(DistanceKernels, ScalarAndSimdAgree) {
     }
   }
   std::printf("kernel ISA: %s\n", kKernelIsa);
+}
+
+// Both list sorts against std::sort, on every length through each register-count boundary of the
+// bitonic network (16, 32, 64, 128) and past it, lists in random order, in place and into another buffer; nothing
+// past the list's end is written.
+TEST(SortKernels, MatchStdSortAtEveryLength) {
+  std::mt19937 rng(16);
+  for (std::ptrdiff_t k = 0; k <= 300; ++k) {
+    for (int trial = 0; trial < 20; ++trial) {
+      // Distinct indices (the contract): dense ones, or spread over the whole range.
+      std::set<Index> distinct;
+      while (distinct.size() < static_cast<std::size_t>(k))
+        distinct.insert(static_cast<Index>(trial % 2 ? rng() : rng() % (2 * k + 1)));
+      std::vector<Index> in(distinct.begin(), distinct.end());
+      std::shuffle(in.begin(), in.end(), rng);
+      if (trial == 2 && k > 0) in[0] = std::numeric_limits<Index>::max();  // the padding value
+      std::vector<Index> expect = in;
+      std::sort(expect.begin(), expect.end());
+      constexpr Index kGuard = 0xABCDEF;
+      std::vector<Index> scalar = in;
+      scalar.push_back(kGuard);
+      sort_small_scalar(scalar.data(), scalar.data() + k);
+      std::vector<Index> into(static_cast<std::size_t>(k) + 1, kGuard);
+      sort_small_into(in.data(), k, into.data());
+      std::vector<Index> inplace = in;
+      inplace.push_back(kGuard);
+      sort_list(inplace.data(), inplace.data() + k);
+      for (const auto* got : {&scalar, &into, &inplace}) {
+        ASSERT_EQ(got->back(), kGuard) << "k = " << k;
+        ASSERT_TRUE(std::equal(expect.begin(), expect.end(), got->begin())) << "k = " << k;
+      }
+    }
+  }
+  std::printf("sort kernel ISA: %s\n", kKernelIsa);
 }
 
 }  // namespace
