@@ -4,11 +4,8 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_scan.h>
 
 #include <cmath>
-#include <functional>
-#include <memory>
 
 namespace softlab::neighbors {
 
@@ -68,107 +65,54 @@ void CellList<Real>::build(std::span<const Vec3<Real>> pts, const Vec3d& origin,
   });
 }
 
-// Calls emit(block, sorted position, first, last) with each point's neighbours, unsorted, in
-// parallel over blocks of kBlock sorted points (block b is processed by one task, in order).
+// Calls emit(sorted position, first, last) with the neighbours (unsorted) of every sorted
+// position in [lo, hi), in order.
 template <class Real>
 template <class Emit>
-void CellList<Real>::for_each_point_list(Real radius, const std::array<int, 3>& reach, Emit&& emit) const {
-  const std::size_t n = ids_.size();
+void CellList<Real>::scan_block(std::size_t lo, std::size_t hi, Real radius, const std::array<int, 3>& reach,
+                                Emit&& emit) const {
   const Real r2 = radius * radius;
   const SoaView<Real> soa{xs_.data(), ys_.data(), zs_.data(), ids_.data()};
-  const std::size_t blocks = (n + kBlock - 1) / kBlock;
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks), [&](const auto& r) {
-    std::vector<Index> scratch;
-    std::vector<std::pair<std::size_t, std::size_t>> runs;
-    for (std::size_t b = r.begin(); b != r.end(); ++b) {
-      const std::size_t lo = b * kBlock, hi = std::min(n, lo + kBlock);
-      Index current = std::numeric_limits<Index>::max();
-      for (std::size_t s = lo; s < hi; ++s) {
-        if (cell_of_[s] != current) {  // the stencil's runs, once per cell
-          current = cell_of_[s];
-          const std::int64_t cx = current % dims_[0];
-          const std::int64_t cy = (current / dims_[0]) % dims_[1];
-          const std::int64_t cz = current / (dims_[0] * dims_[1]);
-          const std::int64_t x0 = std::max<std::int64_t>(cx - reach[0], 0);
-          const std::int64_t x1 = std::min<std::int64_t>(cx + reach[0], dims_[0] - 1);
-          runs.clear();
-          std::size_t candidates = 0;
-          for (std::int64_t z = std::max<std::int64_t>(cz - reach[2], 0);
-               z <= std::min<std::int64_t>(cz + reach[2], dims_[2] - 1); ++z)
-            for (std::int64_t y = std::max<std::int64_t>(cy - reach[1], 0);
-                 y <= std::min<std::int64_t>(cy + reach[1], dims_[1] - 1); ++y) {
-              const std::int64_t row = (z * dims_[1] + y) * dims_[0];
-              const std::size_t begin = cell_start_[static_cast<std::size_t>(row + x0)];
-              const std::size_t end = cell_start_[static_cast<std::size_t>(row + x1 + 1)];
-              if (end > begin) runs.emplace_back(begin, end);
-              candidates += end - begin;
-            }
-          if (scratch.size() < candidates + 16) scratch.resize(candidates + 16);
+  std::vector<Index> scratch;
+  std::vector<std::pair<std::size_t, std::size_t>> runs;  // the stencil's 9 rows as sorted ranges
+  Index current = std::numeric_limits<Index>::max();
+  for (std::size_t s = lo; s < hi; ++s) {
+    if (cell_of_[s] != current) {  // the stencil's runs, once per cell
+      current = cell_of_[s];
+      const std::int64_t cx = current % dims_[0];
+      const std::int64_t cy = (current / dims_[0]) % dims_[1];
+      const std::int64_t cz = current / (dims_[0] * dims_[1]);
+      const std::int64_t x0 = std::max<std::int64_t>(cx - reach[0], 0);
+      const std::int64_t x1 = std::min<std::int64_t>(cx + reach[0], dims_[0] - 1);
+      runs.clear();
+      std::size_t candidates = 0;
+      for (std::int64_t z = std::max<std::int64_t>(cz - reach[2], 0);
+           z <= std::min<std::int64_t>(cz + reach[2], dims_[2] - 1); ++z)
+        for (std::int64_t y = std::max<std::int64_t>(cy - reach[1], 0);
+             y <= std::min<std::int64_t>(cy + reach[1], dims_[1] - 1); ++y) {
+          const std::int64_t row = (z * dims_[1] + y) * dims_[0];
+          const std::size_t begin = cell_start_[static_cast<std::size_t>(row + x0)];
+          const std::size_t end = cell_start_[static_cast<std::size_t>(row + x1 + 1)];
+          if (end > begin) runs.emplace_back(begin, end);
+          candidates += end - begin;
         }
-        const Vec3<Real> q(xs_[s], ys_[s], zs_[s]);
-        Index* first = scratch.data();
-        Index* last = first;
-        for (const auto& [begin, end] : runs)
-          last = gather_candidates(soa, begin, end, q, r2, ids_[s], last);
-        emit(b, s, first, last);
-      }
+      if (scratch.size() < candidates + 16) scratch.resize(candidates + 16);
     }
-  });
-}
-
-template <class Real>
-Index* CellList<Real>::ListBuffer::room(std::size_t k) {
-  if (size + k > capacity) {
-    const std::size_t grown = std::max(2 * capacity, size + k + 1024);
-    auto bigger = std::make_unique_for_overwrite<Index[]>(grown);
-    std::copy(data.get(), data.get() + size, bigger.get());
-    data = std::move(bigger);
-    capacity = grown;
+    const Vec3<Real> q(xs_[s], ys_[s], zs_[s]);
+    Index* first = scratch.data();
+    Index* last = first;
+    for (const auto& [begin, end] : runs) last = gather_candidates(soa, begin, end, q, r2, ids_[s], last);
+    emit(s, first, last);
   }
-  return data.get() + size;
 }
 
 template <class Real>
 void CellList<Real>::query_all(Real radius, const std::array<int, 3>& reach, Csr& out) const {
-  const std::size_t n = ids_.size();
-  // Lists are sorted straight into their block's buffer, in cell order, and each point's slot
-  // (one record per caller's index) says where its list went.
-  buffers_.resize((n + kBlock - 1) / kBlock);
-  for (auto& b : buffers_) b.size = 0;
-  slots_.resize(n);
-  for_each_point_list(radius, reach, [&](std::size_t b, std::size_t s, const Index* first, const Index* last) {
-    ListBuffer& buf = buffers_[b];
-    const std::ptrdiff_t k = last - first;
-    sort_small_into(first, k, buf.room(static_cast<std::size_t>(k)));
-    slots_[ids_[s]] = {static_cast<Index>(b), static_cast<Index>(buf.size), static_cast<Index>(k)};
-    buf.size += static_cast<std::size_t>(k);
-  });
-  // Offsets in the caller's order (a parallel prefix sum), then each list copied to its place.
-  out.offsets.resize(n + 1);
-  out.offsets[0] = 0;
-  const std::size_t total = tbb::parallel_scan(
-      tbb::blocked_range<std::size_t>(0, n, 16384), std::size_t{0},
-      [&](const tbb::blocked_range<std::size_t>& r, std::size_t sum, bool final) {
-        for (std::size_t i = r.begin(); i != r.end(); ++i) {
-          sum += slots_[i].count;
-          if (final) out.offsets[i + 1] = static_cast<Index>(sum);
-        }
-        return sum;
-      },
-      std::plus<>());
-  if (total > std::numeric_limits<Index>::max())
-    throw InputError("neighbour lists hold more than 2^32 entries; use a smaller radius");
-  if (total > out.items.capacity()) {  // regrow with headroom, without copying the old lists
-    out.items = {};
-    out.items.reserve(total + total / 8);
-  }
-  out.items.resize(total);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& r) {
-    for (std::size_t i = r.begin(); i != r.end(); ++i) {
-      const Slot& slot = slots_[i];
-      const Index* src = buffers_[slot.block].data.get() + slot.offset;
-      std::copy(src, src + slot.count, out.items.data() + out.offsets[i]);
-    }
+  // Lists in cell order, into the caller's order by the builder.
+  builder_.build(ids_.size(), out, [&](std::size_t lo, std::size_t hi, OrderedCsrBuilder::Writer& w) {
+    scan_block(lo, hi, radius, reach, [&](std::size_t s, const Index* first, const Index* last) {
+      w.add(ids_[s], first, last);
+    });
   });
 }
 
@@ -176,11 +120,17 @@ template <class Real>
 void CellList<Real>::query_pairs(Real threshold, const std::array<int, 3>& reach,
                                  std::vector<PointPair>& out) const {
   const std::size_t n = ids_.size();
+  constexpr std::size_t kBlock = OrderedCsrBuilder::kBlock;
   std::vector<std::vector<PointPair>> buffers((n + kBlock - 1) / kBlock);
-  for_each_point_list(threshold, reach, [&](std::size_t b, std::size_t s, Index* first, Index* last) {
-    const Index i = ids_[s];
-    sort_list(first, last);
-    for (const Index* j = std::upper_bound(first, last, i); j < last; ++j) buffers[b].push_back({i, *j});
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, buffers.size()), [&](const auto& r) {
+    for (std::size_t b = r.begin(); b != r.end(); ++b)
+      scan_block(b * kBlock, std::min(n, (b + 1) * kBlock), threshold, reach,
+                 [&](std::size_t s, Index* first, Index* last) {
+                   const Index i = ids_[s];
+                   sort_list(first, last);
+                   for (const Index* j = std::upper_bound(first, last, i); j < last; ++j)
+                     buffers[b].push_back({i, *j});
+                 });
   });
   out.clear();
   for (const auto& buf : buffers) out.insert(out.end(), buf.begin(), buf.end());
@@ -191,9 +141,8 @@ void CellList<Real>::query_pairs(Real threshold, const std::array<int, 3>& reach
 
 template <class Real>
 std::size_t CellList<Real>::memory_bytes() const {
-  std::size_t scratch = slots_.capacity() * sizeof(Slot) +
-                        (cell_of_point_.capacity() + fill_.capacity()) * sizeof(Index);
-  for (const auto& b : buffers_) scratch += b.capacity * sizeof(Index);
+  const std::size_t scratch =
+      builder_.memory_bytes() + (cell_of_point_.capacity() + fill_.capacity()) * sizeof(Index);
   return (cell_start_.capacity() + cell_of_.capacity() + ids_.capacity()) * sizeof(Index) +
          (xs_.capacity() + ys_.capacity() + zs_.capacity()) * sizeof(Real) + scratch;
 }

@@ -7,10 +7,10 @@
 #pragma once
 
 #include "neighbors/common.hpp"
+#include "neighbors/csr_builder.hpp"
 #include "neighbors/neighbor_search.hpp"
 
 #include <array>
-#include <memory>
 #include <vector>
 
 namespace softlab::neighbors {
@@ -36,7 +36,8 @@ class CellList {
 
  private:
   template <class Emit>
-  void for_each_point_list(Real radius, const std::array<int, 3>& reach, Emit&& emit) const;
+  void scan_block(std::size_t lo, std::size_t hi, Real radius, const std::array<int, 3>& reach,
+                  Emit&& emit) const;
 
   std::array<std::int64_t, 3> dims_{1, 1, 1};
   std::vector<Index> cell_start_;  // cells + 1 entries
@@ -48,17 +49,7 @@ class CellList {
   // Scratch kept between calls (large buffers would otherwise be page-faulted in anew every
   // frame). This is why one object must not run two queries at once.
   std::vector<Index> cell_of_point_, fill_;   // build: each point's cell, next slot per cell
-  static constexpr std::size_t kBlock = 512;  // sorted points per query task
-  struct ListBuffer {                         // grows without zero-filling
-    std::unique_ptr<Index[]> data;
-    std::size_t size = 0, capacity = 0;
-    Index* room(std::size_t k);               // space for k more entries at data + size
-  };
-  struct Slot {  // where one point's list lies: block buffer, offset in it, length
-    Index block, offset, count;
-  };
-  mutable std::vector<ListBuffer> buffers_;
-  mutable std::vector<Slot> slots_;  // per caller's index
+  mutable OrderedCsrBuilder builder_;
 };
 
 }  // namespace softlab::neighbors

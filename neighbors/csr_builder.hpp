@@ -1,13 +1,26 @@
-// Fills CSR neighbour lists in parallel without write conflicts: each block of points writes its
-// lists to its own buffer, then the buffers are joined in block order. The result does not depend
-// on the thread count.
+// Filling CSR neighbour lists in parallel without write conflicts. Both builders below give
+// results that do not depend on the thread count.
+//
+//   build_csr_parallel: lists computed in the caller's point order; each block of points
+//     writes its lists to its own buffer, then the buffers are joined in block order.
+//   OrderedCsrBuilder: lists computed in another order (cell order, a tree's leaf order), so
+//     that consecutive queries touch the same memory; each list is sorted into its block's
+//     buffer, a slot per point records where, and a last pass copies the lists into the
+//     caller's order. Its buffers are kept between calls: at a million points they are 100+ MB,
+//     and allocating them anew would page-fault them in every frame.
 #pragma once
 
+#include "neighbors/sort_kernels.hpp"
 #include "solver/types.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_scan.h>
 
+#include <functional>
+#include <limits>
+#include <memory>
+#include <span>
 #include <vector>
 
 namespace softlab::neighbors {
@@ -46,5 +59,101 @@ void build_csr_parallel(std::size_t n, Csr& csr, Gather&& gather, std::size_t gr
     }
   });
 }
+
+class OrderedCsrBuilder {
+  struct Buffer {  // grows without zero-filling
+    std::unique_ptr<Index[]> data;
+    std::size_t size = 0, capacity = 0;
+    Index* room(std::size_t k) {  // space for k more entries at data + size
+      if (size + k > capacity) {
+        const std::size_t grown = std::max(2 * capacity, size + k + 1024);
+        auto bigger = std::make_unique_for_overwrite<Index[]>(grown);
+        std::copy(data.get(), data.get() + size, bigger.get());
+        data = std::move(bigger);
+        capacity = grown;
+      }
+      return data.get() + size;
+    }
+  };
+  struct Slot {  // where one point's list lies: block buffer, offset in it, length
+    Index block, offset, count;
+  };
+
+ public:
+  static constexpr std::size_t kBlock = 512;  // positions per task
+
+  // Receives the lists of one block of positions, in any order of points.
+  class Writer {
+   public:
+    // Records point `id`'s neighbours [first, last) (distinct, unsorted; `first` may be
+    // overwritten), sorted.
+    void add(Index id, const Index* first, const Index* last) {
+      const auto k = static_cast<std::size_t>(last - first);
+      sort_small_into(first, static_cast<std::ptrdiff_t>(k), buf_.room(k));
+      slots_[id] = {block_, static_cast<Index>(buf_.size), static_cast<Index>(k)};
+      buf_.size += k;
+    }
+
+   private:
+    friend class OrderedCsrBuilder;
+    Writer(Buffer& buf, Slot* slots, Index block) : buf_(buf), slots_(slots), block_(block) {}
+    Buffer& buf_;
+    Slot* slots_;
+    Index block_;
+  };
+
+  // `fill(lo, hi, writer)` adds the list of every point whose position is in [lo, hi) (of
+  // 0 … n − 1; a block of at most kBlock positions), each point exactly once over all blocks.
+  template <class Fill>
+  void build(std::size_t n, Csr& out, Fill&& fill) {
+    const std::size_t blocks = (n + kBlock - 1) / kBlock;
+    buffers_.resize(blocks);
+    for (auto& b : buffers_) b.size = 0;
+    slots_.resize(n);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks), [&](const auto& r) {
+      for (std::size_t b = r.begin(); b != r.end(); ++b) {
+        Writer w(buffers_[b], slots_.data(), static_cast<Index>(b));
+        fill(b * kBlock, std::min(n, (b + 1) * kBlock), w);
+      }
+    });
+    // Offsets in the caller's order (a parallel prefix sum), then each list copied to its place.
+    out.offsets.resize(n + 1);
+    out.offsets[0] = 0;
+    const std::size_t total = tbb::parallel_scan(
+        tbb::blocked_range<std::size_t>(0, n, 16384), std::size_t{0},
+        [&](const tbb::blocked_range<std::size_t>& r, std::size_t sum, bool final) {
+          for (std::size_t i = r.begin(); i != r.end(); ++i) {
+            sum += slots_[i].count;
+            if (final) out.offsets[i + 1] = static_cast<Index>(sum);
+          }
+          return sum;
+        },
+        std::plus<>());
+    if (total > std::numeric_limits<Index>::max())
+      throw InputError("neighbour lists hold more than 2^32 entries; use a smaller radius");
+    if (total > out.items.capacity()) {  // regrow with headroom, without copying the old lists
+      out.items = {};
+      out.items.reserve(total + total / 8);
+    }
+    out.items.resize(total);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& r) {
+      for (std::size_t i = r.begin(); i != r.end(); ++i) {
+        const Slot& slot = slots_[i];
+        const Index* src = buffers_[slot.block].data.get() + slot.offset;
+        std::copy(src, src + slot.count, out.items.data() + out.offsets[i]);
+      }
+    });
+  }
+
+  [[nodiscard]] std::size_t memory_bytes() const {
+    std::size_t bytes = slots_.capacity() * sizeof(Slot);
+    for (const auto& b : buffers_) bytes += b.capacity * sizeof(Index);
+    return bytes;
+  }
+
+ private:
+  std::vector<Buffer> buffers_;
+  std::vector<Slot> slots_;  // per caller's index
+};
 
 }  // namespace softlab::neighbors

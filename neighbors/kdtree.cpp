@@ -67,17 +67,24 @@ void KdTree<Real>::do_query_all(Csr& out) const {
   const Real r2 = this->radius_ * this->radius_;
   const Real widened = r2 * (Real(1) + Real(64) * std::numeric_limits<Real>::epsilon()) +
                        std::numeric_limits<Real>::min();
-  build_csr_parallel(pts.size(), out, [&](std::size_t i, std::vector<Index>& list) {
-    const std::size_t start = list.size();
-    ExactRadiusSet<Real> set{pts, pts[i], static_cast<Index>(i), r2, widened, &list};
-    impl_->tree->findNeighbors(set, pts[i].data(), nanoflann::SearchParams(32, 0, false));
-    sort_list(list.data() + start, list.data() + list.size());
+  // Queries in the tree's leaf order (nanoflann's vAcc): consecutive searches walk the same
+  // branches, which keeps the tree in cache; the builder puts the lists in the caller's order.
+  const auto& leaf_order = impl_->tree->vAcc;
+  builder_.build(pts.size(), out, [&](std::size_t lo, std::size_t hi, OrderedCsrBuilder::Writer& w) {
+    std::vector<Index> list;
+    for (std::size_t s = lo; s < hi; ++s) {
+      const Index i = leaf_order[s];
+      list.clear();
+      ExactRadiusSet<Real> set{pts, pts[i], i, r2, widened, &list};
+      impl_->tree->findNeighbors(set, pts[i].data(), nanoflann::SearchParams(32, 0, false));
+      w.add(i, list.data(), list.data() + list.size());
+    }
   });
 }
 
 template <class Real>
 std::size_t KdTree<Real>::memory_bytes() const {
-  return impl_->tree ? impl_->tree->usedMemory(*impl_->tree) : 0;
+  return (impl_->tree ? impl_->tree->usedMemory(*impl_->tree) : 0) + builder_.memory_bytes();
 }
 
 template class KdTree<float>;
