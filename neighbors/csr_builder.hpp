@@ -85,8 +85,8 @@ class OrderedCsrBuilder {
   // Receives the lists of one block of positions, in any order of points.
   class Writer {
    public:
-    // Records point `id`'s neighbours [first, last) (distinct, unsorted; `first` may be
-    // overwritten), sorted.
+    // Records point `id`'s neighbours [first, last) (distinct, in any order), sorted into the
+    // block's buffer. Not thread-safe: one writer per block, used by one task.
     void add(Index id, const Index* first, const Index* last) {
       const auto k = static_cast<std::size_t>(last - first);
       sort_small_into(first, static_cast<std::ptrdiff_t>(k), buf_.room(k));
