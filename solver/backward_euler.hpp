@@ -6,11 +6,46 @@
 //   K_e = α k_s [d̂d̂ᵀ + max(0, 1 − l0/l)(I − d̂d̂ᵀ)],
 // with the transverse term clamped at zero for compressed springs so the system stays
 // symmetric positive definite and CG applies.
+//
+// The matrix's sparsity is the mesh's: a 3×3 block per point and two per spring. It is built
+// once per topology (BackwardEulerSystem); each step rewrites only the values, and ∂F/∂x v is
+// summed spring by spring without a matrix.
 #pragma once
 
 #include "solver/integrator.hpp"
+#include "solver/mesh/mesh.hpp"
+
+#include <Eigen/SparseCore>
+
+#include <array>
+#include <vector>
 
 namespace softlab {
+
+template <class Real>
+class BackwardEulerSystem {
+ public:
+  using Vector = Eigen::Matrix<Real, Eigen::Dynamic, 1>;
+
+  // Fills A = M − h D − h² K for the body's current positions (rebuilding the pattern only
+  // when the body's springs differ from the last call's) and returns h (F + h K v).
+  Vector assemble(const SoftBody<Real>& body, Real dt);
+
+  [[nodiscard]] const Eigen::SparseMatrix<Real>& matrix() const { return a_; }
+  [[nodiscard]] int pattern_builds() const { return pattern_builds_; }
+
+ private:
+  void build_pattern(std::size_t points, const std::vector<Edge>& edges);
+
+  std::vector<Edge> edges_;     // the springs the pattern was built for
+  std::size_t points_ = 0;
+  Eigen::SparseMatrix<Real> a_;  // compressed, column-major
+  // Value offsets of block (r, c)'s three columns: entry (3r + i, 3c + j) is at offset[j] + i.
+  using BlockAt = std::array<Eigen::Index, 3>;
+  std::vector<BlockAt> diagonal_;            // per point
+  std::vector<std::array<BlockAt, 2>> off_;  // per spring: blocks (a, b) and (b, a)
+  int pattern_builds_ = 0;
+};
 
 template <class Real>
 class BackwardEuler final : public Integrator<Real> {
@@ -24,6 +59,7 @@ class BackwardEuler final : public Integrator<Real> {
 
  private:
   IntegratorSettings settings_;
+  BackwardEulerSystem<Real> system_;
   int iterations_ = 0;
   double error_ = 0;
 };

@@ -1,11 +1,15 @@
 // Each integrator reproduces its formula on a two-point, one-spring system, for two steps
 // (the second step exercises the schemes that remember the previous Δv).
+#include "solver/backward_euler.hpp"
 #include "solver/integrator.hpp"
+#include "solver/mesh/generators.hpp"
 #include "solver/solver_test_util.hpp"
 #include "solver/spring_force.hpp"
 #include "test_util.hpp"
 
 #include <Eigen/Dense>
+
+#include <random>
 
 namespace softlab {
 namespace {
@@ -130,6 +134,67 @@ TEST(Integrators, BackwardEulerSolvesTheLinearisedSystem) {
     s = {s[0] + kDt * v0, s[1] + kDt * v1, v0, v1};
   }
   expect_near(run(IntegratorKind::backward_euler, 2), s, 1e-11);
+}
+
+// The dense system of one deformed, moving mesh body, spring by spring: A = M − h D − h² K and
+// h (F + h K v), with the damping form's D.
+std::pair<Eigen::MatrixXd, Eigen::VectorXd> dense_system(const SoftBody<double>& b, double dt) {
+  const std::size_t n = b.size();
+  const auto dim = Eigen::Index(3 * n);
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(dim, dim), D = Eigen::MatrixXd::Zero(dim, dim);
+  for (std::size_t e = 0; e < b.topology.edges.size(); ++e) {
+    const auto [i, j] = b.topology.edges[e];
+    const Vec3d d = b.x[j] - b.x[i];
+    const double l = d.norm();
+    const Eigen::Matrix3d uu = (d / l) * (d / l).transpose();
+    const Eigen::Matrix3d ke =
+        b.spec.ks * (uu + std::max(0.0, 1 - b.rest_length[e] / l) * (Eigen::Matrix3d::Identity() - uu));
+    const Eigen::Matrix3d de =
+        b.spec.damping == DampingForm::axial ? Eigen::Matrix3d(b.spec.kd * uu) : Eigen::Matrix3d(b.spec.kd * dt * Eigen::Matrix3d::Identity());
+    for (const auto& [r, c, sign] : {std::tuple{i, i, -1.0}, {j, j, -1.0}, {i, j, 1.0}, {j, i, 1.0}}) {
+      K.block<3, 3>(3 * r, 3 * c) += sign * ke;
+      D.block<3, 3>(3 * r, 3 * c) += sign * de;
+    }
+  }
+  const Eigen::MatrixXd A = b.point_mass * Eigen::MatrixXd::Identity(dim, dim) - dt * D - dt * dt * K;
+  const Eigen::Map<const Eigen::VectorXd> f(b.f[0].data(), dim), v(b.v[0].data(), dim);
+  return {A, dt * (f + dt * K * v)};
+}
+
+SoftBody<double> moving_mesh_body(const Mesh& mesh, DampingForm damping, unsigned seed) {
+  BodySpec spec = test::springs_only(kKs, kKd, 2.0);
+  spec.damping = damping;
+  SoftBody<double> b = make_soft_body<double>(spec, mesh, "brute");
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0.0, 0.05);
+  for (auto& x : b.x) x += Vec3d(noise(rng), noise(rng), noise(rng));
+  for (auto& v : b.v) v = Vec3d(noise(rng), noise(rng), noise(rng));
+  for (auto& f : b.f) f = Vec3d(noise(rng), noise(rng), noise(rng));
+  return b;
+}
+
+TEST(Integrators, BackwardEulerSystemMatchesTheDenseSystem) {
+  // One system object over two topologies and back: the pattern is rebuilt when, and only
+  // when, the springs change, and the values are right every time.
+  BackwardEulerSystem<double> system;
+  int builds = 0;
+  for (const auto& [mesh, damping, rebuilt] :
+       {std::tuple{icosphere(1, 0.5), DampingForm::axial, true},
+        {icosphere(1, 0.5), DampingForm::isotropic, false},
+        {uv_sphere(6, 5, 0.5), DampingForm::axial, true},
+        {icosphere(1, 0.5), DampingForm::axial, true}}) {
+    const SoftBody<double> b = moving_mesh_body(mesh, damping, static_cast<unsigned>(builds + 3));
+    const Eigen::VectorXd rhs = system.assemble(b, kDt);
+    builds += rebuilt;
+    EXPECT_EQ(system.pattern_builds(), builds);
+    const auto [A, expect_rhs] = dense_system(b, kDt);
+    const Eigen::MatrixXd got = Eigen::MatrixXd(system.matrix());
+    ASSERT_EQ(got.rows(), A.rows());
+    EXPECT_LT((got - A).cwiseAbs().maxCoeff(), 1e-12 * A.cwiseAbs().maxCoeff());
+    EXPECT_LT((rhs - expect_rhs).cwiseAbs().maxCoeff(), 1e-12 * expect_rhs.cwiseAbs().maxCoeff());
+    // The pattern holds exactly the point and spring blocks.
+    EXPECT_EQ(system.matrix().nonZeros(), Eigen::Index(9 * (b.size() + 2 * b.topology.edges.size())));
+  }
 }
 
 TEST(Integrators, Rk4) {
