@@ -30,6 +30,28 @@ std::vector<Case> error_cases(bool quick) {
   return cases;
 }
 
+BodySpec blob_body(const Blob& blob) {
+  BodySpec b;
+  b.name = blob.name;
+  b.mesh.generator = "icosphere";
+  b.mesh.subdivisions = blob.subdivisions;
+  b.mesh.radius = blob.radius;
+  b.mass = blob.mass;
+  b.ks = blob.ks;
+  b.kd = blob.kd;
+  b.pressure_n = blob.pressure_n;
+  b.weights = blob.weights;
+  return b;
+}
+
+Scene one_body_scene(const char* name, const BodySpec& body) {
+  Scene s;
+  s.name = name;
+  s.bodies.push_back(body);
+  s.gravity = Vec3d::Zero();
+  return s;
+}
+
 template <class Real>
 World<Real> make_case_world(const Case& c, IntegratorKind integrator, double dt, double cg_tolerance) {
   Scene scene;
@@ -38,22 +60,10 @@ World<Real> make_case_world(const Case& c, IntegratorKind integrator, double dt,
       scene = load_scene("default");
       scene.backend = "grid";  // the trajectory is the same with every backend; grid is the fastest
       break;
-    case CaseKind::pressurised_sphere: {
-      scene.name = c.name;
-      BodySpec b;
-      b.name = "sphere";
-      b.mesh.generator = "icosphere";
-      b.mesh.subdivisions = 3;
-      b.mesh.radius = 0.5;
-      b.mass = 1.0;
-      b.ks = 50;
-      b.kd = 0.05;
-      b.pressure_n = 20;
-      b.weights = {1.0, 0.0, 1.0, 0.0};
-      scene.bodies.push_back(b);
-      scene.gravity = Vec3d::Zero();
+    case CaseKind::pressurised_sphere:
+      scene = one_body_scene(c.name.c_str(), blob_body({.name = "sphere", .subdivisions = 3, .kd = 0.05,
+                                                        .pressure_n = 20, .weights = {1.0, 0.0, 1.0, 0.0}}));
       break;
-    }
     case CaseKind::spring_chain: scene.name = c.name; break;
   }
   scene.dt = dt;

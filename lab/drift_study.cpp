@@ -20,20 +20,7 @@ namespace softlab::lab {
 namespace {
 
 World<double> breathing_body(IntegratorKind kind, double dt) {
-  Scene s;
-  s.name = "drift";
-  BodySpec b;
-  b.name = "blob";
-  b.mesh.generator = "icosphere";
-  b.mesh.subdivisions = 2;
-  b.mesh.radius = 0.5;
-  b.mass = 1.0;
-  b.ks = 50;
-  b.kd = 0;
-  b.pressure_n = 2.0;
-  b.weights = {1.0, 0.0, 1.0, 0.0};
-  s.bodies.push_back(b);
-  s.gravity = Vec3d::Zero();
+  Scene s = one_body_scene("drift", blob_body({.pressure_n = 2.0, .weights = {1.0, 0.0, 1.0, 0.0}}));
   s.dt = dt;
   s.integrator = kind;
   s.max_speed = 100.0;

@@ -6,6 +6,7 @@
 // point faster than 20 m/s; the fall reaches 1.4 m/s). The largest stable step is found by
 // bisection on log(dt) between 1e-7 s and 0.1 s, assuming stability is monotone in dt; a step of
 // 0.1 s that is stable is reported as "≥ 0.1".
+#include "lab/cases.hpp"
 #include "lab/csv.hpp"
 #include "lab/run_util.hpp"
 #include "lab/studies.hpp"
@@ -19,19 +20,10 @@ namespace softlab::lab {
 namespace {
 
 Scene blob_scene(double ks, IntegratorKind kind, double dt) {
-  Scene s;
+  Scene s;  // with gravity, on a floor
   s.name = "stability";
-  BodySpec b;
-  b.name = "blob";
-  b.mesh.generator = "icosphere";
-  b.mesh.subdivisions = 2;
-  b.mesh.radius = 0.5;
+  BodySpec b = blob_body({.ks = ks, .kd = 0.05, .pressure_n = 5.0, .weights = {1.0, 0.0, 1.0, 1.0}});
   b.translate = {0, 0.6, 0};
-  b.mass = 1.0;
-  b.ks = ks;
-  b.kd = 0.05;
-  b.pressure_n = 5.0;
-  b.weights = {1.0, 0.0, 1.0, 1.0};
   s.bodies.push_back(b);
   ColliderSpec floor;
   floor.restitution = 0.2;

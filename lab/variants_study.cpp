@@ -1,5 +1,6 @@
 // The seed's variants (DESIGN.md) against the consistent forms, each measured in the quantity it
 // affects. One row per variant and quantity.
+#include "lab/cases.hpp"
 #include "lab/csv.hpp"
 #include "lab/run_util.hpp"
 #include "lab/studies.hpp"
@@ -26,21 +27,11 @@ double angular_momentum_y(const World<double>& w) {
 //   s (s − 1) = 3 N / (k_s Σ l0²)
 // (the stationary point of ½ k_s (s − 1)² Σ l0² − N ln(s³ V0)).
 Scene pressurised(VolumeMode volume, AreaMode area) {
-  Scene s;
-  s.name = "variants";
-  BodySpec b;
-  b.name = "sphere";
-  b.mesh.generator = "icosphere";
-  b.mesh.subdivisions = 3;
-  b.mesh.radius = 0.1;
-  b.mass = 0.05;
-  b.ks = 200;
-  b.kd = 0.05;
-  b.weights = {1.0, 0.0, 1.0, 0.0};
+  BodySpec b = blob_body({.name = "sphere", .subdivisions = 3, .radius = 0.1, .mass = 0.05, .ks = 200,
+                          .kd = 0.05, .weights = {1.0, 0.0, 1.0, 0.0}});
   b.volume = volume;
   b.area = area;
-  s.bodies.push_back(b);
-  s.gravity = Vec3d::Zero();
+  Scene s = one_body_scene("variants", b);
   s.integrator = IntegratorKind::backward_euler;
   s.dt = 1e-3;
   World<double> probe(s);
@@ -59,20 +50,9 @@ double equilibrium_scale(Scene s, long long steps) {
 }
 
 World<double> spinning(DampingForm form, bool spin) {
-  Scene s;
-  s.name = "damping";
-  BodySpec b;
-  b.name = "blob";
-  b.mesh.generator = "icosphere";
-  b.mesh.subdivisions = 2;
-  b.mesh.radius = 0.5;
-  b.mass = 1.0;
-  b.ks = 50;
-  b.kd = 0.5;
+  BodySpec b = blob_body({.kd = 0.5});
   b.damping = form;
-  b.weights = {1.0, 0.0, 0.0, 0.0};
-  s.bodies.push_back(b);
-  s.gravity = Vec3d::Zero();
+  Scene s = one_body_scene("damping", b);
   s.dt = 5e-4;
   World<double> w(s);
   for (auto& body : w.bodies())
