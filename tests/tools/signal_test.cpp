@@ -25,17 +25,22 @@ std::vector<std::string> lines_of(const std::filesystem::path& p) {
   return out;
 }
 
-void stop_a_run_with(int sig) {
-  test::TempDir dir;
-  const auto csv = dir.path() / "run.csv";
-  const auto summary = dir.path() / "run.summary.json";
-  std::vector<std::string> args = {SOFTLAB_BINARY, "run", "default", "--frames", "1000000",
-                                   "--threads", "1", "--csv", csv.string()};
+// Starts the softlab binary with `args` as a child process; its pid, or -1.
+pid_t spawn_softlab(std::vector<std::string> args) {
+  args.insert(args.begin(), SOFTLAB_BINARY);
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, SOFTLAB_BINARY, nullptr, nullptr, argv.data(), environ), 0);
+  return posix_spawn(&pid, SOFTLAB_BINARY, nullptr, nullptr, argv.data(), environ) == 0 ? pid : -1;
+}
+
+void stop_a_run_with(int sig) {
+  test::TempDir dir;
+  const auto csv = dir.path() / "run.csv";
+  const auto summary = dir.path() / "run.summary.json";
+  const pid_t pid = spawn_softlab({"run", "default", "--frames", "1000000", "--threads", "1", "--csv", csv.string()});
+  ASSERT_GT(pid, 0) << "could not start " << SOFTLAB_BINARY;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (lines_of(csv).size() < 12 && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -68,13 +73,9 @@ TEST(StopSignals, ASweepStoppedBySigtermKeepsEveryFinishedRun) {
   test::TempDir dir;
   const auto out = dir.path() / "sweep";
   // Four short runs, then two that would take minutes: SIGTERM comes while the long ones run.
-  std::vector<std::string> args = {SOFTLAB_BINARY, "sweep", "default", "--set", "frames=5,5,5,5,200000,200000",
-                                   "--jobs", "1", "--out", out.string()};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, SOFTLAB_BINARY, nullptr, nullptr, argv.data(), environ), 0);
+  const pid_t pid = spawn_softlab(
+      {"sweep", "default", "--set", "frames=5,5,5,5,200000,200000", "--jobs", "1", "--out", out.string()});
+  ASSERT_GT(pid, 0) << "could not start " << SOFTLAB_BINARY;
   const auto summary = out / "summary.csv";
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   const auto data_rows = [&] {
