@@ -51,8 +51,25 @@ if(SOFTLAB_SANITIZE)
   target_link_options(softlab_options INTERFACE -fsanitize=${SOFTLAB_SANITIZE})
 endif()
 
+# The layers, lowest first; each includes only itself and the layers below it:
+#   neighbors/  search backends and the basic types (points, indices, CSR, errors)
+#   solver/     the model: meshes, scenes, forces, integrators, collisions, the world
+#   run/        running a scene with its outputs: the run loop, CSV, summary, progress, signals
+#   lab/        the accuracy studies and sweeps;  bench/, tools/: the programs;  tests/
+# A library's include directory holds a single link, to its own folder, so `#include
+# "lab/..."` from solver/ does not even compile; tools/check_layers.py (a ctest) checks the
+# same rule on every file's text, tests and scripts included.
+function(softlab_expose_headers target scope folder)
+  set(dir ${PROJECT_BINARY_DIR}/include/${target})
+  get_filename_component(link_name ${folder} NAME)
+  file(MAKE_DIRECTORY ${dir})
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder} ${dir}/${link_name} SYMBOLIC)
+  target_include_directories(${target} ${scope} ${dir})
+endfunction()
+
 add_subdirectory(neighbors)
 add_subdirectory(solver)
+add_subdirectory(run)
 add_subdirectory(lab)
 add_subdirectory(tools/softlab)
 add_subdirectory(tools/render)

@@ -1,7 +1,7 @@
 # Google Benchmark suites, one binary. Names follow suite/what/param:value/... (see README).
 add_executable(softlab_bench main.cpp neighbors_bench.cpp collision_bench.cpp solver_bench.cpp)
-target_include_directories(softlab_bench PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(softlab_bench PRIVATE softlab_solver benchmark::benchmark)
+softlab_expose_headers(softlab_bench PRIVATE bench)
+target_link_libraries(softlab_bench PRIVATE softlab_run benchmark::benchmark)
 
 # The Bullet peer series, when Bullet 3 (Debian libbullet-dev) is installed.
 find_package(Bullet CONFIG QUIET)

@@ -9,6 +9,7 @@
 // Both sides start from the default scene's state and drop onto the floor; the timed steps are
 // the first ones after an untimed warm-up, so both time a body in free fall and early contact.
 #include "bench/bench_registry.hpp"
+#include "run/thread_limit.hpp"
 #include "solver/mesh/generators.hpp"
 #include "solver/scene/scene.hpp"
 #include "solver/world.hpp"
@@ -18,7 +19,6 @@
 #include <BulletSoftBody/btSoftRigidDynamicsWorld.h>
 #include <btBulletDynamicsCommon.h>
 #include <benchmark/benchmark.h>
-#include <tbb/global_control.h>
 
 #include <memory>
 
@@ -73,7 +73,7 @@ void bullet_softbody(benchmark::State& state) {
 
 template <class Real>
 void softlab_sphere(benchmark::State& state, bool sph, int threads) {
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  const ThreadLimit limit(threads);
   Scene scene = load_scene("default");
   scene.backend = "grid";
   if (!sph) scene.bodies[0].weights.beta = 0;

@@ -10,9 +10,9 @@
 #include "bench/bench_points.hpp"
 #include "bench/bench_registry.hpp"
 #include "neighbors/dynamic_grid.hpp"
+#include "run/thread_limit.hpp"
 
 #include <benchmark/benchmark.h>
-#include <tbb/global_control.h>
 
 #include <map>
 #include <memory>
@@ -33,9 +33,9 @@ std::shared_ptr<const std::vector<std::vector<Vec3d>>> box_points(std::size_t n)
 }
 
 void run_collision(benchmark::State& state, std::size_t n, double cell) {
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, kThreads);
+  const ThreadLimit limit(kThreads);
   const auto frames = box_points(n);
-  neighbors::DynamicGrid<double> grid(cell);
+  neighbors::DynamicGrid<double> grid(neighbors::BackendOptions{.dynamic_cell_size = cell});
   std::vector<neighbors::PointPair> pairs;
   grid.build(frames->back(), kThreshold);  // untimed warm-up frame
   grid.query_pairs(kThreshold, pairs);

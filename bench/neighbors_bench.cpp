@@ -13,11 +13,11 @@
 #include "neighbors/distance_kernels.hpp"
 #include "neighbors/kdtree.hpp"
 #include "neighbors/neighbor_search.hpp"
+#include "run/search_timing.hpp"
+#include "run/thread_limit.hpp"
 
 #include <benchmark/benchmark.h>
-#include <tbb/global_control.h>
 
-#include <chrono>
 #include <map>
 #include <memory>
 #include <string>
@@ -27,7 +27,7 @@ namespace {
 
 void run_search(benchmark::State& state, neighbors::NeighborSearch<double>& search,
                 const MovingPoints& m, int threads) {
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  const ThreadLimit limit(threads);
   Csr lists;
   // One untimed frame first: page-faults the index, its scratch and the output in.
   search.build(m.frames.back(), m.radius);
@@ -35,15 +35,10 @@ void run_search(benchmark::State& state, neighbors::NeighborSearch<double>& sear
   std::size_t frame = 0;
   double build_s = 0, query_s = 0;
   for (auto _ : state) {
-    const auto& pts = m.frames[frame++ % m.frames.size()];
-    const auto t0 = std::chrono::steady_clock::now();
-    search.build(pts, m.radius);
-    const auto t1 = std::chrono::steady_clock::now();
-    search.query_all(lists);
-    const auto t2 = std::chrono::steady_clock::now();
+    const SearchTime t = timed_search<double>(search, m.frames[frame++ % m.frames.size()], m.radius, lists);
     benchmark::DoNotOptimize(lists.items.data());
-    build_s += std::chrono::duration<double>(t1 - t0).count();
-    query_s += std::chrono::duration<double>(t2 - t1).count();
+    build_s += t.build;
+    query_s += t.query;
   }
   const double n = static_cast<double>(m.frames[0].size());
   const double it = static_cast<double>(state.iterations());
@@ -74,21 +69,21 @@ void add(const std::string& name, std::string_view backend, std::size_t n, int t
 
 void register_neighbor_benchmarks() {
   // Fig. 4-7: 500 to 6,000 points in steps of 500, every backend.
-  for (std::string_view backend : neighbors::backend_names())
+  for (const neighbors::BackendInfo& info : neighbors::backends())
     for (std::size_t n = 500; n <= 6000; n += 500)
       for (int threads : {1, 2})
-        add("neighbors/" + std::string(backend) + "/points:" + std::to_string(n) + "/threads:" +
+        add("neighbors/" + std::string(info.name) + "/points:" + std::to_string(n) + "/threads:" +
                 std::to_string(threads),
-            backend, n, threads);
+            info.name, n, threads);
   // Scaling to 1,000,000 points for the backends that can (brute and octomap stop earlier).
-  for (std::string_view backend : neighbors::backend_names()) {
-    const std::size_t largest = backend == "brute" ? 20000 : backend == "octomap" ? 100000 : 1000000;
+  for (const neighbors::BackendInfo& info : neighbors::backends()) {
+    const std::size_t largest = info.name == "brute" ? 20000 : info.name == "octomap" ? 100000 : 1000000;
     for (std::size_t n : {20000, 100000, 1000000})
       if (n <= largest)
         for (int threads : {1, 2})
-          add("neighbors/" + std::string(backend) + "/points:" + std::to_string(n) + "/threads:" +
+          add("neighbors/" + std::string(info.name) + "/points:" + std::to_string(n) + "/threads:" +
                   std::to_string(threads),
-              backend, n, threads);
+              info.name, n, threads);
   }
   // nanoflann's leaf size.
   for (std::size_t leaf : {4, 8, 10, 16, 32, 64}) {

@@ -1,14 +1,5 @@
-# The accuracy lab behind `softlab accuracy` (lab/studies.hpp).
-add_library(softlab_lab
-  studies.cpp
-  cases.cpp
-  reference.cpp
-  error_study.cpp
-  stability_study.cpp
-  drift_study.cpp
-  precision_study.cpp
-  variants_study.cpp
-  sweep.cpp
-)
-target_include_directories(softlab_lab PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(softlab_lab PUBLIC softlab_solver softlab_options)
+# The accuracy lab behind `softlab accuracy` (lab/studies.hpp) and `softlab sweep`.
+file(GLOB softlab_lab_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(softlab_lab ${softlab_lab_sources})
+softlab_expose_headers(softlab_lab PUBLIC lab)
+target_link_libraries(softlab_lab PUBLIC softlab_run softlab_options)

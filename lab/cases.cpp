@@ -30,30 +30,8 @@ std::vector<Case> error_cases(bool quick) {
   return cases;
 }
 
-BodySpec blob_body(const Blob& blob) {
-  BodySpec b;
-  b.name = blob.name;
-  b.mesh.generator = "icosphere";
-  b.mesh.subdivisions = blob.subdivisions;
-  b.mesh.radius = blob.radius;
-  b.mass = blob.mass;
-  b.ks = blob.ks;
-  b.kd = blob.kd;
-  b.pressure_n = blob.pressure_n;
-  b.weights = blob.weights;
-  return b;
-}
-
-Scene one_body_scene(const char* name, const BodySpec& body) {
-  Scene s;
-  s.name = name;
-  s.bodies.push_back(body);
-  s.gravity = Vec3d::Zero();
-  return s;
-}
-
 template <class Real>
-World<Real> make_case_world(const Case& c, IntegratorKind integrator, double dt, double cg_tolerance) {
+World<Real> make_case_world(const Case& c, std::string integrator, double dt, double cg_tolerance) {
   Scene scene;
   switch (c.kind) {
     case CaseKind::falling_sphere:
@@ -130,7 +108,7 @@ double mechanical_energy(const World<Real>& w) {
 }
 
 #define SOFTLAB_INSTANTIATE(Real)                                                                \
-  template World<Real> make_case_world<Real>(const Case&, IntegratorKind, double, double);        \
+  template World<Real> make_case_world<Real>(const Case&, std::string, double, double);           \
   template std::vector<Vec3d> positions<Real>(const World<Real>&);                              \
   template double mechanical_energy<Real>(const World<Real>&);
 SOFTLAB_INSTANTIATE(float)

@@ -2,6 +2,7 @@
 // compare across integrators, time steps, precisions and model variants.
 #pragma once
 
+#include "solver/scene/library.hpp"  // blob_body, one_body_scene
 #include "solver/world.hpp"
 
 #include <string>
@@ -28,23 +29,8 @@ struct Case {
 
 // A world for `c` with the given integrator, step and CG tolerance (backward Euler).
 template <class Real>
-[[nodiscard]] World<Real> make_case_world(const Case& c, IntegratorKind integrator, double dt,
+[[nodiscard]] World<Real> make_case_world(const Case& c, std::string integrator, double dt,
                                           double cg_tolerance = 1e-6);
-
-// The lab's test body: an icosphere of one material (no SPH unless weights say so).
-struct Blob {
-  const char* name = "blob";
-  int subdivisions = 2;  // 162 points
-  double radius = 0.5;
-  double mass = 1.0;
-  double ks = 50, kd = 0;
-  double pressure_n = 0;
-  Weights weights{1.0, 0.0, 0.0, 0.0};
-};
-[[nodiscard]] BodySpec blob_body(const Blob& b);
-
-// A scene named `name` holding one body, without gravity or colliders.
-[[nodiscard]] Scene one_body_scene(const char* name, const BodySpec& body);
 
 // Every body's positions, concatenated, in double.
 template <class Real>

@@ -6,7 +6,7 @@
 // E = Σ ½ m v² + α Σ ½ k_s (l − l0)² − γ N ln V (lab/cases.hpp); a scheme that conserves it
 // keeps E, and the breathing body's mean volume, where they started.
 #include "lab/cases.hpp"
-#include "lab/csv.hpp"
+#include "run/csv.hpp"
 #include "lab/run_util.hpp"
 #include "lab/studies.hpp"
 #include "solver/pressure_force.hpp"
@@ -19,7 +19,7 @@ namespace softlab::lab {
 
 namespace {
 
-World<double> breathing_body(IntegratorKind kind, double dt) {
+World<double> breathing_body(std::string kind, double dt) {
   Scene s = one_body_scene("drift", blob_body({.pressure_n = 2.0, .weights = {1.0, 0.0, 1.0, 0.0}}));
   s.dt = dt;
   s.integrator = kind;
@@ -44,15 +44,15 @@ void drift_study(const StudyOptions& o, std::ostream& log) {
       {"initial", "rest shape, 0.3 m/s outward, spinning 1 rad/s about y"},
       {"dt_s", num(dt)},
       {"energy", "kinetic + spring - gamma N ln V"}};
-  CsvFile series(o.out / "drift_series.csv", "drift",
+  CsvFile series = study_csv(o.out / "drift_series.csv", "drift",
                  "integrator,step,time,energy,relative_energy_change,enclosed_volume,relative_volume", context);
-  CsvFile summary(o.out / "drift.csv", "drift",
+  CsvFile summary = study_csv(o.out / "drift.csv", "drift",
                   "integrator,dt,steps,status,steps_done,energy_start,energy_end,max_relative_energy_change,"
                   "end_relative_energy_change,mean_volume_first_tenth,mean_volume_last_tenth,"
                   "volume_drift,ms_per_step,message",
                   context);
   log << "drift: " << steps << " steps of " << dt << " s, undamped breathing body\n";
-  for (IntegratorKind kind : all_integrators()) {
+  for (const std::string& kind : integrator_names()) {
     World<double> w = breathing_body(kind, dt);
     const auto& body = w.bodies()[0];
     const double e0 = mechanical_energy(w);
@@ -62,7 +62,7 @@ void drift_study(const StudyOptions& o, std::ostream& log) {
     double first_sum = 0, last_sum = 0;
     long long first_n = 0, last_n = 0;
     const long long tenth = steps / 10;
-    series.row(join(std::string(to_string(kind)), "0", "0", num(e0), "0", num(v0), "1"));
+    series.row(join(std::string(kind), "0", "0", num(e0), "0", num(v0), "1"));
     const Outcome out = run_steps(w, steps, [&](long long s) {
       if (s % 10 != 0 && s % every != 0) return;
       const double v = enclosed_volume<double>(body.x, body.triangles);
@@ -73,19 +73,19 @@ void drift_study(const StudyOptions& o, std::ostream& log) {
       e_end = e;
       sampled = true;
       max_change = std::max(max_change, std::abs(e - e0) / e0);
-      series.row(join(std::string(to_string(kind)), std::to_string(s), num(w.time()), num(e),
+      series.row(join(std::string(kind), std::to_string(s), num(w.time()), num(e),
                       num((e - e0) / e0), num(v), num(v / v0)));
     });
     const double first = first_n ? first_sum / double(first_n) : std::nan("");
     const double last = !out.blew_up && last_n ? last_sum / double(last_n) : std::nan("");
-    summary.row(join(std::string(to_string(kind)), num(dt), std::to_string(steps), out.status(),
-                     std::to_string(out.steps_done), num(e0), num(out.blew_up ? std::nan("") : e_end),
+    summary.row(join(std::string(kind), num(dt), std::to_string(steps), out.status(),
+                     std::to_string(out.done), num(e0), num(out.blew_up ? std::nan("") : e_end),
                      num(sampled ? max_change : std::nan("")), num(out.blew_up ? std::nan("") : (e_end - e0) / e0), num(first),
-                     num(last), num((last - first) / first), num(out.ms_per_step()), csv_quoted(out.error)));
+                     num(last), num((last - first) / first), num(out.ms_per_advance()), csv_quoted(out.error)));
     char line[200];
     std::snprintf(line, sizeof line,
                   "  %-20s %-9s after %lld steps: energy %+.3e (max |dE/E| %.3e), mean volume %+.3e\n",
-                  std::string(to_string(kind)).c_str(), out.status().c_str(), out.steps_done,
+                  std::string(kind).c_str(), out.status().c_str(), out.done,
                   (e_end - e0) / e0, max_change, (last - first) / first);
     log << line << std::flush;
   }

@@ -1,6 +1,6 @@
 // Error against cost per integrator and time step (the Pareto front of each case).
 #include "lab/cases.hpp"
-#include "lab/csv.hpp"
+#include "run/csv.hpp"
 #include "lab/reference.hpp"
 #include "lab/run_util.hpp"
 #include "lab/studies.hpp"
@@ -13,10 +13,10 @@ namespace softlab::lab {
 namespace {
 
 struct Variant {
-  IntegratorKind kind;
+  std::string kind;
   double cg_tolerance;  // backward Euler only
   [[nodiscard]] std::string label() const {
-    if (kind != IntegratorKind::backward_euler) return std::string(to_string(kind));
+    if (kind != "backward_euler") return std::string(kind);
     char buf[48];
     std::snprintf(buf, sizeof buf, "backward_euler_cg%.0e", cg_tolerance);
     return buf;
@@ -25,8 +25,8 @@ struct Variant {
 
 std::vector<Variant> variants(bool quick) {
   std::vector<Variant> v;
-  for (IntegratorKind k : all_integrators()) {
-    if (k != IntegratorKind::backward_euler) {
+  for (const std::string& k : integrator_names()) {
+    if (k != "backward_euler") {
       v.push_back({k, 0});
       continue;
     }
@@ -42,7 +42,7 @@ void error_study(const StudyOptions& o, std::ostream& log) {
   for (const Case& c : error_cases(o.quick)) {
     log << "error: case " << c.name << " (" << c.duration << " s simulated)\n";
     const Reference& ref = reference_for(c, o.quick, log);
-    CsvFile csv(o.out / ("error_" + c.name + ".csv"), "error",
+    CsvFile csv = study_csv(o.out / ("error_" + c.name + ".csv"), "error",
                 "case,integrator,cg_tolerance,dt,steps,status,rms_error_m,max_error_m,ms_per_step,"
                 "ms_per_simulated_second,steps_done,message",
                 {{"case", c.name},
@@ -56,13 +56,13 @@ void error_study(const StudyOptions& o, std::ostream& log) {
         const Outcome out = run_steps(w, steps);
         PositionError err{std::nan(""), std::nan("")};
         if (!out.blew_up) err = position_error(positions(w), ref.positions);
-        csv.row(join(c.name, var.label(), var.kind == IntegratorKind::backward_euler ? num(var.cg_tolerance) : "",
+        csv.row(join(c.name, var.label(), var.kind == "backward_euler" ? num(var.cg_tolerance) : "",
                      num(dt), std::to_string(steps), out.status(), num(err.rms), num(err.max),
-                     num(out.ms_per_step()), num(out.ms_per_step() / dt), std::to_string(out.steps_done),
+                     num(out.ms_per_advance()), num(out.ms_per_advance() / dt), std::to_string(out.done),
                      csv_quoted(out.error)));
         char line[160];
         std::snprintf(line, sizeof line, "  %-26s dt %-9.3g %-9s rms %-10.3g %.4f ms/step\n",
-                      var.label().c_str(), dt, out.status().c_str(), err.rms, out.ms_per_step());
+                      var.label().c_str(), dt, out.status().c_str(), err.rms, out.ms_per_advance());
         log << line << std::flush;
       }
     }

@@ -15,7 +15,7 @@ const Reference& reference_for(const Case& c, bool quick, std::ostream& log) {
   if (auto it = cache.find(key); it != cache.end()) return it->second;
   log << "  reference for " << c.name << ": rk4, dt = " << dt << " s, " << steps_for(c.duration, dt)
       << " steps ..." << std::flush;
-  World<double> w = make_case_world<double>(c, IntegratorKind::rk4, dt);
+  World<double> w = make_case_world<double>(c, "rk4", dt);
   const Outcome o = run_steps(w, steps_for(c.duration, dt));
   if (o.blew_up) throw SimulationError("the reference run of case '" + c.name + "' blew up: " + o.error);
   log << " " << o.seconds << " s\n";

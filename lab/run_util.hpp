@@ -1,39 +1,18 @@
-// Running a lab world for a number of steps, timed, with a blow-up caught as data.
+// Running a lab world for a number of steps through the one run loop (run/run_loop.hpp):
+// timed, a blow-up caught as data, no stop on signals (a study is short and writes as it goes).
 #pragma once
 
-#include "solver/simulation_error.hpp"
-#include "solver/world.hpp"
+#include "run/run_loop.hpp"
 
-#include <chrono>
-#include <string>
+#include <cmath>
 
 namespace softlab::lab {
 
-struct Outcome {
-  bool blew_up = false;
-  long long steps_done = 0;
-  std::string error;     // the blow-up message
-  double seconds = 0;    // wall time of the steps
-  [[nodiscard]] double ms_per_step() const { return steps_done ? 1e3 * seconds / double(steps_done) : 0.0; }
-  [[nodiscard]] std::string status() const { return blew_up ? "blew_up" : "completed"; }
-};
+using Outcome = LoopOutcome;
 
 template <class Real, class EveryStep>
 Outcome run_steps(World<Real>& w, long long steps, EveryStep&& every_step) {
-  Outcome o;
-  const auto t0 = std::chrono::steady_clock::now();
-  try {
-    for (long long s = 0; s < steps; ++s) {
-      w.step();
-      ++o.steps_done;
-      every_step(o.steps_done);
-    }
-  } catch (const SimulationError& e) {
-    o.blew_up = true;
-    o.error = e.what();
-  }
-  o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return o;
+  return run_loop(w, steps, Advance::step, false, every_step);
 }
 
 template <class Real>

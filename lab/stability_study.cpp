@@ -7,7 +7,7 @@
 // bisection on log(dt) between 1e-7 s and 0.1 s, assuming stability is monotone in dt; a step of
 // 0.1 s that is stable is reported as "≥ 0.1".
 #include "lab/cases.hpp"
-#include "lab/csv.hpp"
+#include "run/csv.hpp"
 #include "lab/run_util.hpp"
 #include "lab/studies.hpp"
 
@@ -19,7 +19,7 @@ namespace softlab::lab {
 
 namespace {
 
-Scene blob_scene(double ks, IntegratorKind kind, double dt) {
+Scene blob_scene(double ks, std::string kind, double dt) {
   Scene s;  // with gravity, on a floor
   s.name = "stability";
   BodySpec b = blob_body({.ks = ks, .kd = 0.05, .pressure_n = 5.0, .weights = {1.0, 0.0, 1.0, 1.0}});
@@ -40,7 +40,7 @@ struct Trial {
   long long steps;
 };
 
-Trial stable_at(double ks, IntegratorKind kind, double dt, double duration) {
+Trial stable_at(double ks, std::string kind, double dt, double duration) {
   const long long steps = std::min<long long>(100000, std::max<long long>(100, std::llround(duration / dt)));
   World<double> w(blob_scene(ks, kind, dt));
   return {!run_steps(w, steps).blew_up, steps};
@@ -55,19 +55,19 @@ void stability_study(const StudyOptions& o, std::ostream& log) {
   if (o.quick) stiffness = {1e2, 1e6};
   else
     for (int e = 1; e <= 9; ++e) stiffness.push_back(std::pow(10.0, e));
-  std::vector<IntegratorKind> kinds;
-  for (IntegratorKind k : all_integrators())
-    if (!o.quick || k == IntegratorKind::symplectic_euler || k == IntegratorKind::backward_euler)
+  std::vector<std::string> kinds;
+  for (const std::string& k : integrator_names())
+    if (!o.quick || k == "symplectic_euler" || k == "backward_euler")
       kinds.push_back(k);
 
-  CsvFile csv(o.out / "stability.csv", "stability",
+  CsvFile csv = study_csv(o.out / "stability.csv", "stability",
               "integrator,ks,max_stable_dt,capped,first_unstable_dt,trials,explicit_estimate_dt",
               {{"body", "icosphere(2), 162 points, r = 0.5 m, 1 kg, kd = 0.05, N = 5, gravity, floor"},
                {"stable", "no blow-up in " + num(duration) + " s simulated (at least 100, at most 100000 steps), max_speed 20 m/s"},
                {"search", "bisection on log(dt) in [1e-7, 0.1] s, " + std::to_string(iterations) + " halvings"},
                {"explicit_estimate_dt", "2 / sqrt(ks * max valence / point mass), the undamped explicit limit"}});
   log << "stability: largest stable dt (s) against k_s (N/m)\n";
-  for (IntegratorKind kind : kinds) {
+  for (std::string kind : kinds) {
     for (double ks : stiffness) {
       const double lo_limit = 1e-7, hi_limit = 0.1;
       double lo = lo_limit, hi = hi_limit;
@@ -82,11 +82,11 @@ void stability_study(const StudyOptions& o, std::ostream& log) {
       const double result = capped ? hi_limit : lo;
       // For reference: the explicit limit of the stiffest point, 2/ω with ω² = k·valence/m.
       const double estimate = 2.0 / std::sqrt(ks * 6.0 / (1.0 / 162.0));
-      csv.row(join(std::string(to_string(kind)), num(ks), num(result), capped ? "yes" : "no",
+      csv.row(join(std::string(kind), num(ks), num(result), capped ? "yes" : "no",
                    capped ? "" : num(hi), std::to_string(trials), num(estimate)));
       char line[128];
       std::snprintf(line, sizeof line, "  %-20s ks %-8.0e max stable dt %s%.3g\n",
-                    std::string(to_string(kind)).c_str(), ks, capped ? ">= " : "", result);
+                    std::string(kind).c_str(), ks, capped ? ">= " : "", result);
       log << line << std::flush;
     }
   }

@@ -13,6 +13,8 @@
 //              difference in the quantity it affects                    → variants.csv
 #pragma once
 
+#include "run/csv.hpp"
+
 #include <filesystem>
 #include <iosfwd>
 #include <span>
@@ -31,8 +33,22 @@ void drift_study(const StudyOptions& o, std::ostream& log);
 void precision_study(const StudyOptions& o, std::ostream& log);
 void variants_study(const StudyOptions& o, std::ostream& log);
 
-[[nodiscard]] std::span<const std::string_view> study_names();
-// Runs one study by name; throws InputError for an unknown name.
-void run_study(std::string_view name, const StudyOptions& o, std::ostream& log);
+// The studies, in the order `all` runs them: {name, function, one-line doc}. Adding a study is
+// its file and one line of this table (lab/studies.cpp).
+struct StudyInfo {
+  std::string_view name;
+  void (*run)(const StudyOptions&, std::ostream&);
+  std::string_view doc;
+};
+[[nodiscard]] std::span<const StudyInfo> studies();
+// The study called `name`; throws InputError naming the known ones (and `all`) otherwise.
+[[nodiscard]] const StudyInfo& find_study(std::string_view name);
+
+// A study's CSV file: its first context line names the study.
+inline CsvFile study_csv(const std::filesystem::path& path, std::string_view study, std::string_view header,
+                         CsvFile::Context context = {}) {
+  context.insert(context.begin(), {"study", std::string(study)});
+  return CsvFile(path, header, context);
+}
 
 }  // namespace softlab::lab

@@ -1,8 +1,9 @@
 #include "lab/sweep.hpp"
 
-#include "lab/csv.hpp"
+#include "run/csv.hpp"
+#include "solver/world.hpp"
 #include "solver/pressure_force.hpp"
-#include "solver/stop_signal.hpp"
+#include "run/stop_signal.hpp"
 
 #include <tbb/task_arena.h>
 
@@ -47,19 +48,12 @@ double rest_volume_of(const Scene& scene) {
 }
 
 std::string summary_row(const SweepRun& r, std::size_t axes) {
-  const RunMeasures& m = r.result.measures;
-  const double v0 = r.rest_volume > 0 ? r.rest_volume : std::nan("");
   std::string row = std::to_string(r.index);
   for (std::size_t k = 0; k < axes; ++k) row.append(",").append(r.assignment[k].value);
   row.append(",");
   row += join(std::string(run_status(r.result)), std::to_string(r.result.frames_done), num(r.result.wall_seconds),
-                    num(r.rest_volume), num(m.volume_end / v0), num(m.volume_min / v0), num(m.volume_max / v0),
-                    num(m.roughness_start), num(m.roughness_end), num(m.roughness_max),
-                    num(m.shape_change_end), num(m.shape_change_max),
-                    std::to_string(m.inside_walls_end), std::to_string(m.inside_walls_max),
-                    std::to_string(m.leaked_end), std::to_string(m.leaked_max), num(m.lowest_end),
-                    num(m.com_y_end), num(m.kinetic_end), csv_quoted(r.csv.filename().string()),
-                    csv_quoted(r.result.error));
+              num(r.rest_volume), summary_fields(r.result.measures, r.rest_volume),
+              csv_quoted(r.csv.filename().string()), csv_quoted(r.result.error));
   return row;
 }
 
@@ -81,9 +75,7 @@ SweepAxis parse_axis(std::string_view text) {
 }
 
 std::string sweep_summary_columns() {
-  return "status,frames_done,wall_seconds,rest_volume,volume_end_rel,volume_min_rel,volume_max_rel,"
-         "roughness_start,roughness_end,roughness_max,shape_change_end,shape_change_max,inside_walls_end,inside_walls_max,leaked_end,"
-         "leaked_max,lowest_end,com_y_end,kinetic_end,csv,error";
+  return "status,frames_done,wall_seconds,rest_volume," + summary_header() + ",csv,error";
 }
 
 std::vector<SweepRun> run_sweep(const SweepOptions& o, std::ostream& log) {
@@ -118,9 +110,9 @@ std::vector<SweepRun> run_sweep(const SweepOptions& o, std::ostream& log) {
   std::string header = "run";
   for (const SweepAxis& a : o.axes) header += "," + a.key;
   header += "," + sweep_summary_columns();
-  std::vector<std::pair<std::string, std::string>> context{{"scene", o.scene}};
+  CsvFile::Context context{{"study", "sweep"}, {"scene", o.scene}};
   for (const Override& f : o.fixed) context.emplace_back("set", f.key + "=" + f.value);
-  CsvFile summary(o.out / "summary.csv", "sweep", header, context);
+  CsvFile summary(o.out / "summary.csv", header, context);
 
   install_stop_handlers();
   std::mutex mutex;
@@ -153,7 +145,7 @@ std::vector<SweepRun> run_sweep(const SweepOptions& o, std::ostream& log) {
       std::snprintf(line, sizeof line, "sweep: %zu/%zu done, %.0f s elapsed, ETA %.0f s | %s: %s, %d frames, V/V0 %.3f\n",
                     done, runs.size(), elapsed, elapsed / double(done) * double(runs.size() - done),
                     r.label.c_str(), std::string(run_status(r.result)).c_str(), r.result.frames_done,
-                    r.rest_volume > 0 ? r.result.measures.volume_end / r.rest_volume : 0.0);
+                    r.rest_volume > 0 ? r.result.measures.end[Measure::enclosed_volume] / r.rest_volume : 0.0);
       log << line << std::flush;
     }
   };

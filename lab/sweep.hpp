@@ -8,7 +8,7 @@
 // and the summary keeps every run that ended, with interrupted ones marked so.
 #pragma once
 
-#include "solver/runner.hpp"
+#include "run/runner.hpp"
 #include "solver/scene/scene.hpp"
 
 #include <filesystem>

@@ -1,7 +1,7 @@
 // The seed's variants (DESIGN.md) against the consistent forms, each measured in the quantity it
 // affects. One row per variant and quantity.
 #include "lab/cases.hpp"
-#include "lab/csv.hpp"
+#include "run/csv.hpp"
 #include "lab/run_util.hpp"
 #include "lab/studies.hpp"
 #include "solver/pressure_force.hpp"
@@ -32,7 +32,7 @@ Scene pressurised(VolumeMode volume, AreaMode area) {
   b.volume = volume;
   b.area = area;
   Scene s = one_body_scene("variants", b);
-  s.integrator = IntegratorKind::backward_euler;
+  s.integrator = "backward_euler";
   s.dt = 1e-3;
   World<double> probe(s);
   double sum_l2 = 0;
@@ -63,13 +63,13 @@ World<double> spinning(DampingForm form, bool spin) {
 
 double internal_energy(const World<double>& w) {  // kinetic + spring
   const FrameStats s = w.stats();
-  return s.kinetic_energy + s.spring_energy;
+  return s[Measure::kinetic_energy] + s[Measure::spring_energy];
 }
 
 }  // namespace
 
 void variants_study(const StudyOptions& o, std::ostream& log) {
-  CsvFile csv(o.out / "variants.csv", "variants",
+  CsvFile csv = study_csv(o.out / "variants.csv", "variants",
               "variant,quantity,unit,consistent,seed,seed_minus_consistent,expected,setup");
   log << "variants: the seed's forms against the consistent ones\n";
   const auto row = [&](const std::string& variant, const std::string& quantity, const std::string& unit,
@@ -140,8 +140,8 @@ void variants_study(const StudyOptions& o, std::ostream& log) {
       for (int f = 0; f < frames; ++f) {
         w.advance_frame();
         const FrameStats st = w.stats();
-        leaked[exact] = std::max(leaked[exact], st.leaked);
-        inside[exact] = std::max(inside[exact], st.inside_walls);
+        leaked[exact] = std::max(leaked[exact], static_cast<std::size_t>(st[Measure::leaked]));
+        inside[exact] = std::max(inside[exact], static_cast<std::size_t>(st[Measure::inside_walls]));
       }
     }
     const std::string setup = "wine_glass case A, " + std::to_string(frames) + " frames, 1,986 points";

@@ -1,15 +1,8 @@
-add_library(softlab_neighbors
-  neighbor_search.cpp
-  brute.cpp
-  octree.cpp
-  octomap_search.cpp
-  spatial_hash.cpp
-  cell_list.cpp
-  compact_grid.cpp
-  kdtree.cpp
-  dynamic_grid.cpp
-)
-target_include_directories(softlab_neighbors PUBLIC ${PROJECT_SOURCE_DIR})
+# Every .cpp here is a backend, its helpers or the table (backends.cpp): globbed, so adding a
+# backend is its file pair and one table line, not an edit here as well.
+file(GLOB softlab_neighbors_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(softlab_neighbors ${softlab_neighbors_sources})
+softlab_expose_headers(softlab_neighbors PUBLIC neighbors)
 target_include_directories(softlab_neighbors SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(softlab_neighbors
   PUBLIC softlab_options Eigen3::Eigen TBB::tbb

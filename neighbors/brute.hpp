@@ -9,12 +9,13 @@ namespace softlab::neighbors {
 template <class Real>
 class BruteForce final : public NeighborSearch<Real> {
  public:
+  explicit BruteForce(const BackendOptions& = {}) {}
   [[nodiscard]] std::string_view name() const override { return "brute"; }
-  void do_query_all(Csr& out) const override;
   [[nodiscard]] std::size_t memory_bytes() const override { return 0; }
 
  protected:
   void do_build() override {}
+  void do_query_all(Csr& out) const override;
 };
 
 }  // namespace softlab::neighbors

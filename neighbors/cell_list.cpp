@@ -28,6 +28,8 @@ void CellList<Real>::build(std::span<const Vec3<Real>> pts, const Vec3d& origin,
                      " x " + std::to_string(dims_[2]) + " cells is too large (limit " +
                      std::to_string(max_cells) + "); use larger cells");
   const std::size_t cells = static_cast<std::size_t>(total);
+  origin_ = origin;
+  inv_cell_ = inv;
 
   std::vector<Index>& cell_of_point = cell_of_point_;
   cell_of_point.resize(n);
@@ -136,6 +138,46 @@ void CellList<Real>::query_pairs(Real threshold, const std::array<int, 3>& reach
   for (const auto& buf : buffers) out.insert(out.end(), buf.begin(), buf.end());
   std::sort(out.begin(), out.end(), [](const PointPair& a, const PointPair& b) {
     return a.i != b.i ? a.i < b.i : a.j < b.j;
+  });
+}
+
+template <class Real>
+void CellList<Real>::query_points(std::span<const Vec3<Real>> queries, Real radius,
+                                  const std::array<int, 3>& reach, Csr& out) const {
+  const Real r2 = radius * radius;
+  const SoaView<Real> soa{xs_.data(), ys_.data(), zs_.data(), ids_.data()};
+  const Index none = std::numeric_limits<Index>::max();  // an outside point is no indexed point
+  build_csr_parallel(queries.size(), out, [&](std::size_t k, std::vector<Index>& list) {
+    const Vec3<Real>& q = queries[k];
+    std::int64_t lo[3], hi[3];
+    for (int a = 0; a < 3; ++a) {
+      // The cell the query would fall in, unclamped (it may lie outside the grid); one far
+      // outside touches no cell, and is decided in double before any cast to an integer.
+      const double c = std::floor((static_cast<double>(q[a]) - origin_[a]) * inv_cell_[a]);
+      if (!(c >= -reach[a] && c <= static_cast<double>(dims_[a] - 1 + reach[a]))) return;
+      const auto ci = static_cast<std::int64_t>(c);
+      lo[a] = std::max<std::int64_t>(ci - reach[a], 0);
+      hi[a] = std::min<std::int64_t>(ci + reach[a], dims_[a] - 1);
+    }
+    std::size_t candidates = 0;
+    for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
+      for (std::int64_t y = lo[1]; y <= hi[1]; ++y) {
+        const std::int64_t row = (z * dims_[1] + y) * dims_[0];
+        candidates += cell_start_[static_cast<std::size_t>(row + hi[0] + 1)] -
+                      cell_start_[static_cast<std::size_t>(row + lo[0])];
+      }
+    const std::size_t start = list.size();
+    list.resize(start + candidates + 16);  // the SIMD kernel stores whole vectors
+    Index* first = list.data() + start;
+    Index* last = first;
+    for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
+      for (std::int64_t y = lo[1]; y <= hi[1]; ++y) {
+        const std::int64_t row = (z * dims_[1] + y) * dims_[0];
+        last = gather_candidates(soa, cell_start_[static_cast<std::size_t>(row + lo[0])],
+                                 cell_start_[static_cast<std::size_t>(row + hi[0] + 1)], q, r2, none, last);
+      }
+    sort_list(first, last);
+    list.resize(static_cast<std::size_t>(last - list.data()));
   });
 }
 

@@ -29,6 +29,10 @@ class CellList {
   // Pairs i < j within `threshold`, sorted; same stencil.
   void query_pairs(Real threshold, const std::array<int, 3>& reach, std::vector<PointPair>& out) const;
 
+  // The indexed points within `radius` of each outside point, ascending; CSR in query order.
+  void query_points(std::span<const Vec3<Real>> queries, Real radius, const std::array<int, 3>& reach,
+                    Csr& out) const;
+
   [[nodiscard]] std::size_t memory_bytes() const;
   [[nodiscard]] const std::array<std::int64_t, 3>& dims() const { return dims_; }
   [[nodiscard]] std::size_t cells() const { return cell_start_.empty() ? 0 : cell_start_.size() - 1; }
@@ -40,6 +44,7 @@ class CellList {
                   Emit&& emit) const;
 
   std::array<std::int64_t, 3> dims_{1, 1, 1};
+  Vec3d origin_ = Vec3d::Zero(), inv_cell_ = Vec3d::Ones();
   std::vector<Index> cell_start_;  // cells + 1 entries
   std::vector<Index> cell_of_;     // cell of each sorted point
   std::vector<Real> xs_, ys_, zs_;  // sorted positions

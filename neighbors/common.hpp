@@ -2,7 +2,7 @@
 #pragma once
 
 #include "neighbors/sort_kernels.hpp"  // sort_list
-#include "solver/types.hpp"
+#include "neighbors/types.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>

@@ -22,14 +22,6 @@ void CompactGrid<Real>::do_build() {
                static_cast<std::size_t>(limit) + 1);
 }
 
-template <class Real>
-void CompactGrid<Real>::query_pairs(Real threshold, std::vector<PointPair>& out) const {
-  if (!(threshold > 0) || !(threshold <= this->radius_))
-    throw InputError("grid: pair threshold must be in (0, radius]");
-  this->check_answer_size();
-  cells_.query_pairs(threshold, {1, 1, 1}, out);
-}
-
 template class CompactGrid<float>;
 template class CompactGrid<double>;
 

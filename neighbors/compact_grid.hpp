@@ -16,14 +16,20 @@ namespace softlab::neighbors {
 template <class Real>
 class CompactGrid final : public NeighborSearch<Real> {
  public:
+  explicit CompactGrid(const BackendOptions& = {}) {}
   [[nodiscard]] std::string_view name() const override { return "grid"; }
-  void do_query_all(Csr& out) const override { cells_.query_all(this->radius_, {1, 1, 1}, out); }
-  void query_pairs(Real threshold, std::vector<PointPair>& out) const override;
   [[nodiscard]] std::size_t memory_bytes() const override { return cells_.memory_bytes(); }
   [[nodiscard]] const CellList<Real>& cells() const { return cells_; }
 
  protected:
   void do_build() override;
+  void do_query_all(Csr& out) const override { cells_.query_all(this->radius_, {1, 1, 1}, out); }
+  void do_query_pairs(Real threshold, std::vector<PointPair>& out) const override {
+    cells_.query_pairs(threshold, {1, 1, 1}, out);
+  }
+  void do_query_points(std::span<const Vec3<Real>> queries, Csr& out) const override {
+    cells_.query_points(queries, this->radius_, {1, 1, 1}, out);
+  }
 
  private:
   CellList<Real> cells_;

@@ -11,7 +11,7 @@
 #pragma once
 
 #include "neighbors/sort_kernels.hpp"
-#include "solver/types.hpp"
+#include "neighbors/types.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>

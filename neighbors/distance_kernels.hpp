@@ -12,7 +12,7 @@
 // `out` must have room for (end − begin) + 16 indices: the SIMD path stores whole vectors.
 #pragma once
 
-#include "solver/types.hpp"
+#include "neighbors/types.hpp"
 
 #include <cstddef>
 

@@ -37,14 +37,6 @@ std::array<int, 3> DynamicGrid<Real>::reach(Real threshold) const {
   return k;
 }
 
-template <class Real>
-void DynamicGrid<Real>::query_pairs(Real threshold, std::vector<PointPair>& out) const {
-  if (!(threshold > 0) || !(threshold <= this->radius_))
-    throw InputError("dynamic_grid: pair threshold must be in (0, radius]");
-  this->check_answer_size();
-  cells_.query_pairs(threshold, reach(threshold), out);
-}
-
 template class DynamicGrid<float>;
 template class DynamicGrid<double>;
 

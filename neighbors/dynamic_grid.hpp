@@ -13,16 +13,21 @@ namespace softlab::neighbors {
 template <class Real>
 class DynamicGrid final : public NeighborSearch<Real> {
  public:
-  explicit DynamicGrid(double cell_size = 0) : fixed_cell_(cell_size) {}
+  explicit DynamicGrid(const BackendOptions& options = {}) : fixed_cell_(options.dynamic_cell_size) {}
   [[nodiscard]] std::string_view name() const override { return "dynamic_grid"; }
-  void do_query_all(Csr& out) const override { cells_.query_all(this->radius_, reach(this->radius_), out); }
-  void query_pairs(Real threshold, std::vector<PointPair>& out) const override;
   [[nodiscard]] std::size_t memory_bytes() const override { return cells_.memory_bytes(); }
   [[nodiscard]] const CellList<Real>& cells() const { return cells_; }
   [[nodiscard]] const Vec3d& cell_size() const { return cell_; }
 
  protected:
   void do_build() override;
+  void do_query_all(Csr& out) const override { cells_.query_all(this->radius_, reach(this->radius_), out); }
+  void do_query_pairs(Real threshold, std::vector<PointPair>& out) const override {
+    cells_.query_pairs(threshold, reach(threshold), out);
+  }
+  void do_query_points(std::span<const Vec3<Real>> queries, Csr& out) const override {
+    cells_.query_points(queries, this->radius_, reach(this->radius_), out);
+  }
 
  private:
   [[nodiscard]] std::array<int, 3> reach(Real threshold) const;

@@ -49,7 +49,8 @@ struct KdTree<Real>::Impl {
 };
 
 template <class Real>
-KdTree<Real>::KdTree(std::size_t leaf_size) : leaf_size_(leaf_size), impl_(std::make_unique<Impl>()) {}
+KdTree<Real>::KdTree(const BackendOptions& options)
+    : leaf_size_(options.kdtree_leaf_size), impl_(std::make_unique<Impl>()) {}
 
 template <class Real>
 KdTree<Real>::~KdTree() = default;

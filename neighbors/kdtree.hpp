@@ -20,14 +20,14 @@ class KdTree final : public NeighborSearch<Real> {
   // 16: 95 ms, 32: 91 ms, 64: 96 ms).
   static constexpr std::size_t kDefaultLeafSize = 32;
 
-  explicit KdTree(std::size_t leaf_size = kDefaultLeafSize);
+  explicit KdTree(const BackendOptions& options = {});
   ~KdTree() override;
   [[nodiscard]] std::string_view name() const override { return "kdtree"; }
-  void do_query_all(Csr& out) const override;
   [[nodiscard]] std::size_t memory_bytes() const override;
 
  protected:
   void do_build() override;
+  void do_query_all(Csr& out) const override;
 
  private:
   struct Impl;

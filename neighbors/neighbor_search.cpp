@@ -1,33 +1,51 @@
 #include "neighbors/neighbor_search.hpp"
 
-#include "neighbors/brute.hpp"
-#include "neighbors/compact_grid.hpp"
-#include "neighbors/dynamic_grid.hpp"
-#include "neighbors/kdtree.hpp"
-#include "neighbors/octomap_search.hpp"
-#include "neighbors/octree.hpp"
-#include "neighbors/spatial_hash.hpp"
+#include "neighbors/csr_builder.hpp"
 
-#include <array>
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 namespace softlab::neighbors {
 
 namespace {
-constexpr std::array<std::string_view, 7> kNames{"brute", "octree", "octomap", "hash",
-                                                 "grid",  "kdtree", "dynamic_grid"};
+
+// Σ over `queries` sampled query points of their hits among `others` sampled indexed points,
+// scaled to all of them: about 260,000 distance tests, gathered once (no division inside).
+template <class Real>
+double sampled_entries(std::span<const Vec3<Real>> queries, std::span<const Vec3<Real>> points, Real radius) {
+  const std::size_t nq = queries.size(), n = points.size();
+  const Real r2 = radius * radius;
+  const std::size_t q_count = std::min<std::size_t>(64, nq), others = std::min<std::size_t>(4096, n);
+  double hits = 0;
+  std::vector<Vec3<Real>> sample(others);
+  for (std::size_t k = 0; k < others; ++k) sample[k] = points[k * n / others];
+  for (std::size_t q = 0; q < q_count; ++q) {
+    const Vec3<Real>& p = queries[q * nq / q_count];
+    std::size_t count = 0;
+    for (const Vec3<Real>& o : sample) count += distance2(p, o) <= r2;
+    hits += static_cast<double>(count);
+  }
+  return hits / static_cast<double>(q_count) * static_cast<double>(n) / static_cast<double>(others) *
+         static_cast<double>(nq);
 }
+
+template <class Real>
+void check_finite(std::string_view who, std::string_view what, std::span<const Vec3<Real>> points) {
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (!points[i].allFinite())
+      throw InputError(std::string(who) + ": " + std::string(what) + " " + std::to_string(i) +
+                       " has a non-finite coordinate");
+}
+
+}  // namespace
 
 template <class Real>
 void NeighborSearch<Real>::build(std::span<const Vec3<Real>> points, Real radius) {
   if (!(radius > 0) || !std::isfinite(radius))
     throw InputError(std::string(name()) + ": radius must be positive and finite (got " +
                      std::to_string(radius) + ")");
-  for (std::size_t i = 0; i < points.size(); ++i)
-    if (!points[i].allFinite())
-      throw InputError(std::string(name()) + ": point " + std::to_string(i) +
-                       " has a non-finite coordinate");
+  check_finite(name(), "point", points);
   points_ = points;
   radius_ = radius;
   do_build();
@@ -38,32 +56,33 @@ double NeighborSearch<Real>::estimated_entries() const {
   const std::size_t n = points_.size();
   const double all = static_cast<double>(n) * static_cast<double>(n > 0 ? n - 1 : 0);
   if (all <= kMaxEntries) return all;  // cannot exceed the limit whatever the radius
-  // Neighbours of up to 64 evenly spaced points among up to 4,096 evenly spaced others,
-  // scaled to the whole set: about 260,000 distance tests.
-  const Real r2 = radius_ * radius_;
-  const std::size_t queries = std::min<std::size_t>(64, n), others = std::min<std::size_t>(4096, n);
-  double hits = 0;
-  std::vector<Vec3<Real>> sample(others);  // gathered once: no division in the inner loop
-  for (std::size_t k = 0; k < others; ++k) sample[k] = points_[k * n / others];
-  for (std::size_t q = 0; q < queries; ++q) {
-    const Vec3<Real>& p = points_[q * n / queries];
-    std::size_t count = 0;
-    for (const Vec3<Real>& o : sample) count += distance2(p, o) <= r2;
-    hits += static_cast<double>(count);
-  }
-  return hits / static_cast<double>(queries) * static_cast<double>(n) / static_cast<double>(others) *
-         static_cast<double>(n);
+  return sampled_entries(points_, points_, radius_);
 }
 
 template <class Real>
 void NeighborSearch<Real>::query_all(Csr& out) const {
-  check_answer_size();
+  check_answer_size(estimated_entries());
   do_query_all(out);
 }
 
 template <class Real>
-void NeighborSearch<Real>::check_answer_size() const {
-  const double estimate = estimated_entries();
+void NeighborSearch<Real>::query_pairs(Real threshold, std::vector<PointPair>& out) const {
+  if (!(threshold > 0) || !(threshold <= radius_))
+    throw InputError(std::string(name()) + ": pair threshold must be in (0, radius]");
+  check_answer_size(estimated_entries());
+  do_query_pairs(threshold, out);
+}
+
+template <class Real>
+void NeighborSearch<Real>::query_points(std::span<const Vec3<Real>> queries, Csr& out) const {
+  check_finite(name(), "query point", queries);
+  const double all = static_cast<double>(queries.size()) * static_cast<double>(points_.size());
+  check_answer_size(all <= kMaxEntries ? all : sampled_entries(queries, points_, radius_));
+  do_query_points(queries, out);
+}
+
+template <class Real>
+void NeighborSearch<Real>::check_answer_size(double estimate) const {
   if (estimate > kMaxEntries)
     throw InputError(std::string(name()) + ": radius " + std::to_string(radius_) + " over " +
                      std::to_string(points_.size()) + " points would give about " +
@@ -73,11 +92,9 @@ void NeighborSearch<Real>::check_answer_size() const {
 }
 
 template <class Real>
-void NeighborSearch<Real>::query_pairs(Real threshold, std::vector<PointPair>& out) const {
-  if (!(threshold > 0) || !(threshold <= radius_))
-    throw InputError(std::string(name()) + ": pair threshold must be in (0, radius]");
+void NeighborSearch<Real>::do_query_pairs(Real threshold, std::vector<PointPair>& out) const {
   Csr lists;
-  query_all(lists);
+  do_query_all(lists);
   out.clear();
   const Real t2 = threshold * threshold;
   for (std::size_t i = 0; i < lists.rows(); ++i)
@@ -85,27 +102,30 @@ void NeighborSearch<Real>::query_pairs(Real threshold, std::vector<PointPair>& o
       if (j > i && distance2(points_[i], points_[j]) <= t2) out.push_back({static_cast<Index>(i), j});
 }
 
-std::span<const std::string_view> backend_names() { return kNames; }
-
 template <class Real>
-std::unique_ptr<NeighborSearch<Real>> make_neighbor_search(std::string_view name,
-                                                           const BackendOptions& options) {
-  if (name == "brute") return std::make_unique<BruteForce<Real>>();
-  if (name == "octree") return std::make_unique<Octree<Real>>();
-  if (name == "octomap") return std::make_unique<OctomapSearch<Real>>();
-  if (name == "hash") return std::make_unique<SpatialHash<Real>>(options.hash_table_size);
-  if (name == "grid") return std::make_unique<CompactGrid<Real>>();
-  if (name == "kdtree") return std::make_unique<KdTree<Real>>(options.kdtree_leaf_size);
-  if (name == "dynamic_grid") return std::make_unique<DynamicGrid<Real>>(options.dynamic_cell_size);
-  std::string names;
-  for (auto n : kNames) names += (names.empty() ? "" : ", ") + std::string(n);
-  throw InputError("unknown neighbour-search backend '" + std::string(name) +
-                   "' (available: " + names + ")");
+void NeighborSearch<Real>::do_query_points(std::span<const Vec3<Real>> queries, Csr& out) const {
+  const Real r2 = radius_ * radius_;
+  build_csr_parallel(queries.size(), out, [&](std::size_t k, std::vector<Index>& list) {
+    const Vec3<Real> q = queries[k];
+    for (std::size_t j = 0; j < points_.size(); ++j)
+      if (distance2(q, points_[j]) <= r2) list.push_back(static_cast<Index>(j));
+  });
 }
 
-template class NeighborSearch<float>;
-template class NeighborSearch<double>;
+const BackendInfo& find_backend(std::string_view name) {
+  return named_entry(backends(), name, "neighbour-search backend");
+}
+
+template <class Real>
+std::unique_ptr<NeighborSearch<Real>> make_neighbor_search(std::string_view name, const BackendOptions& options) {
+  const BackendInfo& backend = find_backend(name);
+  if constexpr (std::is_same_v<Real, float>) return backend.make_float(options);
+  else return backend.make_double(options);
+}
+
 template std::unique_ptr<NeighborSearch<float>> make_neighbor_search<float>(std::string_view, const BackendOptions&);
 template std::unique_ptr<NeighborSearch<double>> make_neighbor_search<double>(std::string_view, const BackendOptions&);
+template class NeighborSearch<float>;
+template class NeighborSearch<double>;
 
 }  // namespace softlab::neighbors

@@ -7,15 +7,18 @@
 //    dx·dx + dy·dy + dz·dz (squared distances, no square root; ties at the radius included).
 //    Every backend answers it bit-for-bit alike, so results are interchangeable.
 //  * Answer: CSR lists (Csr::offsets, Csr::items); each list ascending, no duplicates, no self.
-//    query_pairs() gives the pairs i < j under a threshold <= the build radius, sorted by (i, j).
+//    query_pairs() gives the pairs i < j under a threshold <= the build radius, sorted by (i, j);
+//    query_points() the indexed points near each of a second set of points (the same test).
 //  * Threads: build() and the queries parallelise internally with TBB; the output does not
 //    depend on the number of threads. One object must not be used from two threads at once;
 //    separate objects are independent.
 //  * Cost: one virtual call per build or query, never per point or per neighbour.
+//  * Interface: the public calls are not virtual; they validate, check the answer's size, and
+//    call the protected do_* hooks each backend implements.
 //  * Errors: a radius <= 0 or NaN, or a non-finite point, is refused with InputError.
 #pragma once
 
-#include "solver/types.hpp"
+#include "neighbors/types.hpp"
 
 #include <memory>
 #include <string>
@@ -51,15 +54,19 @@ class NeighborSearch {
   // InputError giving the estimate.
   void query_all(Csr& out) const;
 
+  // Pairs i < j with |p_i − p_j|² <= threshold², threshold in (0, radius], sorted by (i, j).
+  void query_pairs(Real threshold, std::vector<PointPair>& out) const;
+
+  // For each outside point q_k (not indexed: a body's points against a collider's vertices),
+  // the indexed points j with |q_k − p_j|² <= radius², ascending; row k of `out`. Same rounding
+  // as the other queries; a non-finite query point is refused with InputError.
+  void query_points(std::span<const Vec3<Real>> queries, Csr& out) const;
+
   // The most neighbour entries (Σ list lengths) a query may return: 2^31, 8 GiB of indices.
   static constexpr double kMaxEntries = 2147483648.0;
 
-  // An estimate of Σ list lengths for this build (exact for small inputs).
+  // An estimate of Σ list lengths of query_all() for this build (exact for small inputs).
   [[nodiscard]] double estimated_entries() const;
-
-  // Pairs i < j with |p_i − p_j|² <= threshold², threshold in (0, radius]. The default filters
-  // query_all(); backends with a faster way override it.
-  virtual void query_pairs(Real threshold, std::vector<PointPair>& out) const;
 
   // Bytes held by the index (not counting the caller's points or the output).
   [[nodiscard]] virtual std::size_t memory_bytes() const = 0;
@@ -68,18 +75,36 @@ class NeighborSearch {
   [[nodiscard]] std::span<const Vec3<Real>> points() const { return points_; }
 
  protected:
+  // The hooks a backend implements; the public calls above check their input and the answer's
+  // size once, then call these, so no caller can skip a check.
   virtual void do_build() = 0;  // points_ and radius_ are set and valid
   virtual void do_query_all(Csr& out) const = 0;
-  void check_answer_size() const;  // throws when estimated_entries() exceeds kMaxEntries
+  // Default: filters do_query_all(). `threshold` is valid and the answer's size checked.
+  virtual void do_query_pairs(Real threshold, std::vector<PointPair>& out) const;
+  // Default: every query point against every indexed point (exact, O(queries · n)).
+  virtual void do_query_points(std::span<const Vec3<Real>> queries, Csr& out) const;
 
   std::span<const Vec3<Real>> points_;
   Real radius_ = 0;
+
+ private:
+  void check_answer_size(double estimate) const;  // throws when estimate exceeds kMaxEntries
 };
 
-// The backends' names, in the order `softlab list` shows them.
-[[nodiscard]] std::span<const std::string_view> backend_names();
+// The backends, in the order `softlab list` shows them: {name, one-line doc, factories}. Adding
+// a backend is its file pair and one line of this table (neighbors/backends.cpp).
+struct BackendInfo {
+  std::string_view name;
+  std::string_view doc;
+  std::unique_ptr<NeighborSearch<float>> (*make_float)(const BackendOptions&);
+  std::unique_ptr<NeighborSearch<double>> (*make_double)(const BackendOptions&);
+};
+[[nodiscard]] std::span<const BackendInfo> backends();
 
-// Creates a backend by name; throws InputError naming the known ones for an unknown name.
+// The backend called `name`; throws InputError naming the known ones for an unknown name.
+[[nodiscard]] const BackendInfo& find_backend(std::string_view name);
+
+// Creates a backend by name (find_backend's error for an unknown one).
 template <class Real>
 [[nodiscard]] std::unique_ptr<NeighborSearch<Real>> make_neighbor_search(
     std::string_view name, const BackendOptions& options = {});

@@ -21,7 +21,7 @@ struct OctomapSearch<Real>::Impl {
 };
 
 template <class Real>
-OctomapSearch<Real>::OctomapSearch() : impl_(std::make_unique<Impl>()) {}
+OctomapSearch<Real>::OctomapSearch(const BackendOptions&) : impl_(std::make_unique<Impl>()) {}
 
 template <class Real>
 OctomapSearch<Real>::~OctomapSearch() = default;

@@ -14,14 +14,14 @@ namespace softlab::neighbors {
 template <class Real>
 class OctomapSearch final : public NeighborSearch<Real> {
  public:
-  OctomapSearch();
+  explicit OctomapSearch(const BackendOptions& = {});
   ~OctomapSearch() override;
   [[nodiscard]] std::string_view name() const override { return "octomap"; }
-  void do_query_all(Csr& out) const override;
   [[nodiscard]] std::size_t memory_bytes() const override;
 
  protected:
   void do_build() override;
+  void do_query_all(Csr& out) const override;
 
  private:
   struct Impl;

@@ -14,12 +14,13 @@ class Octree final : public NeighborSearch<Real> {
   static constexpr std::size_t kLeafSize = 16;
   static constexpr int kMaxDepth = 21;  // coincident points stop splitting here
 
+  explicit Octree(const BackendOptions& = {}) {}
   [[nodiscard]] std::string_view name() const override { return "octree"; }
-  void do_query_all(Csr& out) const override;
   [[nodiscard]] std::size_t memory_bytes() const override;
 
  protected:
   void do_build() override;
+  void do_query_all(Csr& out) const override;
 
  private:
   struct Node {

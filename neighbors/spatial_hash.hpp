@@ -16,14 +16,14 @@ namespace softlab::neighbors {
 template <class Real>
 class SpatialHash final : public NeighborSearch<Real> {
  public:
-  explicit SpatialHash(int table_size = 0) : requested_ht_(table_size) {}
+  explicit SpatialHash(const BackendOptions& options = {}) : requested_ht_(options.hash_table_size) {}
   [[nodiscard]] std::string_view name() const override { return "hash"; }
-  void do_query_all(Csr& out) const override;
   [[nodiscard]] std::size_t memory_bytes() const override;
   [[nodiscard]] std::int64_t table_size() const { return ht_; }
 
  protected:
   void do_build() override;
+  void do_query_all(Csr& out) const override;
 
  private:
   [[nodiscard]] std::int64_t bucket(std::int64_t cx, std::int64_t cy, std::int64_t cz) const;

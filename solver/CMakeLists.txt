@@ -10,34 +10,12 @@ foreach(scene_file IN LISTS SOFTLAB_SCENE_FILES)
 endforeach()
 configure_file(scene/builtin_scenes.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes.cpp @ONLY)
 
-add_library(softlab_solver
-  mesh/mesh.cpp
-  mesh/mesh_io.cpp
-  mesh/generators.cpp
-  scene/scene.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes.cpp
-  soft_body.cpp
-  spring_force.cpp
-  sph_force.cpp
-  pressure_force.cpp
-  gravity_force.cpp
-  integrator.cpp
-  forward_euler.cpp
-  symplectic_euler.cpp
-  kang_desbrun.cpp
-  simplified_implicit.cpp
-  backward_euler.cpp
-  rk4.cpp
-  collision.cpp
-  mesh_collider.cpp
-  measures.cpp
-  body_collision.cpp
-  gas_control.cpp
-  world.cpp
-  runner.cpp
-  stop_signal.cpp
-)
-target_include_directories(softlab_solver PUBLIC ${PROJECT_SOURCE_DIR})
+# The model's sources, globbed: a force or an integrator is its file pair and one table line.
+file(GLOB softlab_solver_sources CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/mesh/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp)
+add_library(softlab_solver ${softlab_solver_sources} ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes.cpp)
+softlab_expose_headers(softlab_solver PUBLIC solver)
+
 target_compile_definitions(softlab_solver PRIVATE
   SOFTLAB_MESH_DIR="${CMAKE_CURRENT_SOURCE_DIR}/meshes")
 target_link_libraries(softlab_solver

@@ -25,7 +25,7 @@ Collider<Real>::Collider(const ColliderSpec& s)
   translate(m, s.translate);
   try {
     shape = std::make_shared<const MeshShape<Real>>(
-        m, s.exact ? MeshColliderMode::triangles : MeshColliderMode::points, s.threshold, s.depth);
+        m, s.mode, s.threshold, s.depth);
   } catch (const InputError& e) {
     throw InputError("collider '" + s.name + "' (" + s.file.string() + "): " + e.what());
   }

@@ -1,3 +1,5 @@
+// The table of integrators. Adding one: its file pair in this folder, its #include and its
+// line here (the typed tests and `softlab list` read this table).
 #include "solver/integrator.hpp"
 
 #include "solver/backward_euler.hpp"
@@ -7,22 +9,57 @@
 #include "solver/simplified_implicit.hpp"
 #include "solver/symplectic_euler.hpp"
 
+#include <array>
+#include <type_traits>
+
 namespace softlab {
 
-template <class Real>
-std::unique_ptr<Integrator<Real>> make_integrator(IntegratorKind kind, const IntegratorSettings& s) {
-  switch (kind) {
-    case IntegratorKind::forward_euler: return std::make_unique<ForwardEuler<Real>>();
-    case IntegratorKind::symplectic_euler: return std::make_unique<SymplecticEuler<Real>>();
-    case IntegratorKind::kang_desbrun: return std::make_unique<KangDesbrun<Real>>();
-    case IntegratorKind::simplified_implicit: return std::make_unique<SimplifiedImplicit<Real>>();
-    case IntegratorKind::backward_euler: return std::make_unique<BackwardEuler<Real>>(s);
-    case IntegratorKind::rk4: return std::make_unique<Rk4<Real>>();
-  }
-  throw InputError("unknown integrator");
+namespace {
+
+template <template <class> class Scheme, class Real>
+std::unique_ptr<Integrator<Real>> make(const IntegratorSettings& s) {
+  if constexpr (std::is_constructible_v<Scheme<Real>, const IntegratorSettings&>)
+    return std::make_unique<Scheme<Real>>(s);
+  else
+    return std::make_unique<Scheme<Real>>();
 }
 
-template std::unique_ptr<Integrator<float>> make_integrator<float>(IntegratorKind, const IntegratorSettings&);
-template std::unique_ptr<Integrator<double>> make_integrator<double>(IntegratorKind, const IntegratorSettings&);
+template <template <class> class Scheme>
+constexpr IntegratorInfo entry(std::string_view name, std::string_view doc) {
+  return {name, doc, make<Scheme, float>, make<Scheme, double>};
+}
+
+constexpr std::array kIntegrators{
+    entry<ForwardEuler>("forward_euler", "explicit (forward) Euler: position and velocity from the old state"),
+    entry<SymplecticEuler>("symplectic_euler", "semi-implicit Euler, the seed's explicit scheme (Fig. 4-20)"),
+    entry<KangDesbrun>("kang_desbrun", "the seed's implicit approximation (eq. 3.70)"),
+    entry<SimplifiedImplicit>("simplified_implicit", "the seed's simplified implicit scheme (eq. 3.74)"),
+    entry<BackwardEuler>("backward_euler", "linearised backward Euler (Baraff-Witkin), conjugate gradient"),
+    entry<Rk4>("rk4", "classical Runge-Kutta, the accuracy reference"),
+};
+
+}  // namespace
+
+std::span<const IntegratorInfo> integrators() { return kIntegrators; }
+
+std::vector<std::string> integrator_names() {
+  std::vector<std::string> names;
+  for (const IntegratorInfo& i : kIntegrators) names.emplace_back(i.name);
+  return names;
+}
+
+const IntegratorInfo& find_integrator(std::string_view name) {
+  return named_entry(kIntegrators, name, "integrator");
+}
+
+template <class Real>
+std::unique_ptr<Integrator<Real>> make_integrator(std::string_view name, const IntegratorSettings& s) {
+  const IntegratorInfo& info = find_integrator(name);
+  if constexpr (std::is_same_v<Real, float>) return info.make_float(s);
+  else return info.make_double(s);
+}
+
+template std::unique_ptr<Integrator<float>> make_integrator<float>(std::string_view, const IntegratorSettings&);
+template std::unique_ptr<Integrator<double>> make_integrator<double>(std::string_view, const IntegratorSettings&);
 
 }  // namespace softlab

@@ -29,8 +29,21 @@ class Integrator {
   virtual void advance(SoftBody<Real>& body, Real dt, const ForceEval<Real>& eval) = 0;
 };
 
+// The integrators, in the order `softlab list` shows them: {name, one-line doc, factories}.
+// Adding one is its file pair and one line of this table (solver/integrator.cpp).
+struct IntegratorInfo {
+  std::string_view name;
+  std::string_view doc;
+  std::unique_ptr<Integrator<float>> (*make_float)(const IntegratorSettings&);
+  std::unique_ptr<Integrator<double>> (*make_double)(const IntegratorSettings&);
+};
+[[nodiscard]] std::span<const IntegratorInfo> integrators();
+[[nodiscard]] std::vector<std::string> integrator_names();
+// The integrator called `name`; throws InputError naming the known ones otherwise.
+[[nodiscard]] const IntegratorInfo& find_integrator(std::string_view name);
+
 template <class Real>
-[[nodiscard]] std::unique_ptr<Integrator<Real>> make_integrator(IntegratorKind kind,
+[[nodiscard]] std::unique_ptr<Integrator<Real>> make_integrator(std::string_view name,
                                                                 const IntegratorSettings& settings = {});
 
 // The effective spring stiffness the implicit schemes use: α·k_s (the spring force is weighted

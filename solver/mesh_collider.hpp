@@ -16,13 +16,12 @@
 #pragma once
 
 #include "solver/mesh/mesh.hpp"
+#include "solver/scene/scene.hpp"  // MeshColliderMode
 
 #include <memory>
 #include <vector>
 
 namespace softlab {
-
-enum class MeshColliderMode { points, triangles };
 
 template <class Real>
 class MeshShape {

@@ -1,26 +1,40 @@
-// Wall time per phase of a step (seed Fig. 4-20), accumulated over the steps of a frame.
+// Wall time per phase of a step (seed Fig. 4-20), accumulated over the steps of a frame. The
+// one list of phases: PhaseTimes, the CSV's ms_* columns, the sweep and the bench counters are
+// generated from kPhaseNames (as Box2D's b2Profile names its timers once).
 #pragma once
 
+#include <array>
 #include <chrono>
+#include <cstddef>
+#include <string_view>
 
 namespace softlab {
 
-struct PhaseTimes {
-  double neighbors = 0, spring = 0, sph = 0, pressure = 0, gravity = 0, integrate = 0,
-         collide = 0, total = 0;  // seconds
+enum class Phase { neighbors, spring, sph, pressure, gravity, integrate, collide, step };
+inline constexpr std::size_t kPhaseCount = 8;
+inline constexpr std::array<std::string_view, kPhaseCount> kPhaseNames{
+    "neighbors", "spring", "sph", "pressure", "gravity", "integrate", "collide", "step"};
 
+struct PhaseTimes {
+  std::array<double, kPhaseCount> seconds{};
+
+  double& operator[](Phase p) { return seconds[static_cast<std::size_t>(p)]; }
+  double operator[](Phase p) const { return seconds[static_cast<std::size_t>(p)]; }
   PhaseTimes& operator+=(const PhaseTimes& o) {
-    neighbors += o.neighbors; spring += o.spring; sph += o.sph; pressure += o.pressure;
-    gravity += o.gravity; integrate += o.integrate; collide += o.collide; total += o.total;
+    for (std::size_t k = 0; k < kPhaseCount; ++k) seconds[k] += o.seconds[k];
     return *this;
   }
-  [[nodiscard]] double forces() const { return neighbors + spring + sph + pressure + gravity; }
+  // The force phases (neighbours, springs, SPH, pressure, gravity), summed.
+  [[nodiscard]] double forces() const {
+    const auto& s = seconds;
+    return s[0] + s[1] + s[2] + s[3] + s[4];
+  }
 };
 
-// Adds the wall time of its scope to one PhaseTimes field.
+// Adds the wall time of its scope to one phase.
 class ScopedTimer {
  public:
-  explicit ScopedTimer(double& into) : into_(into), start_(std::chrono::steady_clock::now()) {}
+  ScopedTimer(PhaseTimes& times, Phase phase) : into_(times[phase]), start_(std::chrono::steady_clock::now()) {}
   ~ScopedTimer() {
     into_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   }

@@ -11,13 +11,7 @@
 namespace softlab {
 
 Mesh build_mesh(const MeshSource& s, double scale_factor, const Vec3d& offset) {
-  Mesh m;
-  if (s.generator == "uv_sphere") m = uv_sphere(s.segments, s.rings, s.radius);
-  else if (s.generator == "icosphere") m = icosphere(s.subdivisions, s.radius);
-  else if (s.generator == "lung") m = lung_lobe(s.segments, s.rings, s.radius, s.side);
-  else if (s.generator == "floor") m = floor_grid(s.divisions, s.size);
-  else if (!s.generator.empty()) throw InputError("unknown mesh generator '" + s.generator + "'");
-  else m = read_mesh(s.file);
+  Mesh m = s.generator.empty() ? read_mesh(s.file) : find_generator(s.generator).build(s);
   scale(m, scale_factor);
   translate(m, offset);
   return m;

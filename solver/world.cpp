@@ -61,25 +61,25 @@ void World<Real>::forces_into(SoftBody<Real>& body, std::span<const Vec3<Real>> 
   std::fill(f.begin(), f.end(), Vec3<Real>::Zero());
   // F_i = α F_body + β F_fluid + γ F_volume + δ F_gravity                        (3.1)
   {
-    ScopedTimer t(times.spring);
+    ScopedTimer t(times, Phase::spring);
     accumulate_spring_forces<Real>(body, x, v, static_cast<Real>(w.alpha),
                                    static_cast<Real>(scene_.dt), f);
   }
   if (w.beta > 0) {
     {
-      ScopedTimer t(times.neighbors);
+      ScopedTimer t(times, Phase::neighbors);
       find_sph_neighbors(body, x);
     }
-    ScopedTimer t(times.sph);
+    ScopedTimer t(times, Phase::sph);
     compute_sph_density(body, x);
     accumulate_sph_forces<Real>(body, x, v, static_cast<Real>(w.beta), f);
   }
   if (w.gamma > 0 && body.spec.pressure_n > 0) {
-    ScopedTimer t(times.pressure);
+    ScopedTimer t(times, Phase::pressure);
     accumulate_pressure_forces<Real>(body, x, static_cast<Real>(w.gamma), f);
   }
   if (w.delta > 0) {
-    ScopedTimer t(times.gravity);
+    ScopedTimer t(times, Phase::gravity);
     accumulate_gravity_forces<Real>(body, gravity_, static_cast<Real>(w.delta), f);
   }
 }
@@ -112,7 +112,7 @@ void World<Real>::step() {
       body_errors_[k] = msg.str();
     }
     const double advance = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    times.integrate += advance - times.forces();
+    times[Phase::integrate] += advance - times.forces();
   };
   if (nb == 1) advance_body(0);
   else
@@ -124,7 +124,7 @@ void World<Real>::step() {
     step_times_ += body_times_[k];
   }
   {
-    ScopedTimer t(step_times_.collide);
+    ScopedTimer t(step_times_, Phase::collide);
     contacts_ = 0;
     for (SoftBody<Real>& body : bodies_)
       contacts_ += resolve_collisions<Real>(body, std::span<const Collider<Real>>(colliders_));
@@ -132,7 +132,7 @@ void World<Real>::step() {
   }
   ++steps_;
   time_ = static_cast<double>(steps_) * scene_.dt;
-  step_times_.total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  step_times_[Phase::step] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   frame_times_ += step_times_;
   check_state();
 }
@@ -177,33 +177,49 @@ void World<Real>::check_state() const {
 
 template <class Real>
 FrameStats World<Real>::stats() const {
-  FrameStats s;
-  s.time = time_;
-  s.lowest = std::numeric_limits<double>::infinity();
-  double mass = 0;
+  double kinetic = 0, springs = 0, enclosed = 0, bbox = 0, mass = 0, roughness = 0, shape = 0, gas = 0, target = 0;
+  double lowest = std::numeric_limits<double>::infinity();
+  Vec3d com = Vec3d::Zero();
+  std::size_t inside = 0, leaked = 0;
   for (const SoftBody<Real>& b : bodies_) {
     const double m = b.point_mass;
-    s.kinetic_energy += 0.5 * m * deterministic_sum(b.size(), 0.0, [&](std::size_t i) {
+    kinetic += 0.5 * m * deterministic_sum(b.size(), 0.0, [&](std::size_t i) {
       return static_cast<double>(b.v[i].squaredNorm());
     });
-    s.spring_energy += spring_energy<Real>(b, b.x);
-    s.enclosed_volume += static_cast<double>(body_volume<Real>(b, b.x));
-    s.bbox_volume += static_cast<double>(bounding_box_volume<Real>(b.x));
-    s.center_of_mass += m * deterministic_sum(b.size(), Vec3d(Vec3d::Zero()), [&](std::size_t i) {
+    springs += spring_energy<Real>(b, b.x);
+    enclosed += static_cast<double>(body_volume<Real>(b, b.x));
+    bbox += static_cast<double>(bounding_box_volume<Real>(b.x));
+    com += m * deterministic_sum(b.size(), Vec3d(Vec3d::Zero()), [&](std::size_t i) {
       return Vec3d(b.x[i].template cast<double>());
     });
     mass += m * static_cast<double>(b.size());
-    for (const auto& p : b.x) s.lowest = std::min(s.lowest, static_cast<double>(p.y()));
-    s.roughness += surface_roughness<Real>(b) / static_cast<double>(bodies_.size());
-    s.shape_change += shape_change<Real>(b) / static_cast<double>(bodies_.size());
-    s.inside_walls += points_inside_walls<Real>(b, colliders_);
-    s.leaked += points_leaked<Real>(b, colliders_);
-    s.gas_n += b.spec.pressure_n;
+    for (const auto& p : b.x) lowest = std::min(lowest, static_cast<double>(p.y()));
+    roughness += surface_roughness<Real>(b) / static_cast<double>(bodies_.size());
+    shape += shape_change<Real>(b) / static_cast<double>(bodies_.size());
+    inside += points_inside_walls<Real>(b, colliders_);
+    leaked += points_leaked<Real>(b, colliders_);
+    gas += b.spec.pressure_n;
   }
   for (std::size_t k = 0; k < bodies_.size(); ++k)
-    if (bodies_[k].spec.lung.on) s.target_volume += lungs_[k].target * static_cast<double>(bodies_[k].rest_volume);
-  if (mass > 0) s.center_of_mass /= mass;
-  s.contacts = contacts_;
+    if (bodies_[k].spec.lung.on) target += lungs_[k].target * static_cast<double>(bodies_[k].rest_volume);
+  if (mass > 0) com /= mass;
+  FrameStats s;
+  s[Measure::time] = time_;
+  s[Measure::kinetic_energy] = kinetic;
+  s[Measure::spring_energy] = springs;
+  s[Measure::enclosed_volume] = enclosed;
+  s[Measure::bbox_volume] = bbox;
+  s[Measure::com_x] = com.x();
+  s[Measure::com_y] = com.y();
+  s[Measure::com_z] = com.z();
+  s[Measure::lowest_y] = lowest;
+  s[Measure::contacts] = static_cast<double>(contacts_);
+  s[Measure::roughness] = roughness;
+  s[Measure::inside_walls] = static_cast<double>(inside);
+  s[Measure::leaked] = static_cast<double>(leaked);
+  s[Measure::gas_N] = gas;
+  s[Measure::target_volume] = target;
+  s[Measure::shape_change] = shape;
   return s;
 }
 

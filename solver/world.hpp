@@ -3,6 +3,7 @@
 
 #include "solver/body_collision.hpp"
 #include "solver/collision.hpp"
+#include "solver/frame_stats.hpp"
 #include "solver/gas_control.hpp"
 #include "solver/integrator.hpp"
 #include "solver/phase_times.hpp"
@@ -15,24 +16,6 @@
 #include <vector>
 
 namespace softlab {
-
-// Whole-scene measures of one instant (sums over bodies).
-struct FrameStats {
-  double time = 0;
-  double kinetic_energy = 0;   // Σ ½ m v²
-  double spring_energy = 0;    // Σ ½ k_s (l − l0)²
-  double enclosed_volume = 0;  // Σ over bodies of the divergence-theorem volume
-  double bbox_volume = 0;      // Σ over bodies of the bounding-box volume
-  Vec3d center_of_mass = Vec3d::Zero();
-  double lowest = 0;           // smallest y of any point
-  std::size_t contacts = 0;    // points in contact with a collider during the last step
-  double roughness = 0;        // mean over bodies of surface_roughness (solver/measures.hpp)
-  double shape_change = 0;     // mean over bodies of shape_change (solver/measures.hpp)
-  std::size_t inside_walls = 0;  // points inside a mesh collider's solid
-  std::size_t leaked = 0;        // points that passed through a mesh collider's wall
-  double gas_n = 0;              // Σ N of eq. 3.57 (it changes with breathing and lungs)
-  double target_volume = 0;      // Σ over lung bodies of the curve's V_t (solver/gas_control.hpp)
-};
 
 template <class Real>
 class World {

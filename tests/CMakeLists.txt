@@ -4,7 +4,7 @@ include(GoogleTest)
 # One test binary per source folder it mirrors; all share the helpers in test_util.hpp.
 function(softlab_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE softlab_solver GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE softlab_run GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     SOFTLAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -1,5 +1,7 @@
 #include "solver/mesh/generators.hpp"
 
+#include <array>
+
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -129,6 +131,25 @@ Mesh floor_grid(int divisions, double size) {
       m.triangles.push_back({at(i, k), at(i + 1, k + 1), at(i + 1, k)});
     }
   return m;
+}
+
+namespace {
+constexpr std::array<GeneratorInfo, 4> kGenerators{{
+    {"uv_sphere", [](const MeshSource& s) { return uv_sphere(s.segments, s.rings, s.radius); },
+     "UV sphere: segments, rings, radius (the seed's body: 32, 63)"},
+    {"icosphere", [](const MeshSource& s) { return icosphere(s.subdivisions, s.radius); },
+     "subdivided icosahedron: subdivisions, radius (2: the 162-point space blob)"},
+    {"lung", [](const MeshSource& s) { return lung_lobe(s.segments, s.rings, s.radius, s.side); },
+     "a lung-like lobe: segments, rings, radius, side (+1 right, -1 left)"},
+    {"floor", [](const MeshSource& s) { return floor_grid(s.divisions, s.size); },
+     "a square open floor in y = 0: divisions, size"},
+}};
+}  // namespace
+
+std::span<const GeneratorInfo> generators() { return kGenerators; }
+
+const GeneratorInfo& find_generator(std::string_view name) {
+  return named_entry(kGenerators, name, "generator");
 }
 
 }  // namespace softlab

@@ -3,7 +3,36 @@
 
 #include "solver/mesh/mesh.hpp"
 
+#include <filesystem>
+#include <span>
+#include <string>
+#include <string_view>
+
 namespace softlab {
+
+// Where a body's mesh comes from: a generator with its parameters, or a file.
+struct MeshSource {
+  std::string generator;       // a name of generators(); empty for a file
+  std::filesystem::path file;  // resolved against the scene file's folder, then the mesh folder
+  int segments = 32;
+  int rings = 63;
+  int subdivisions = 2;
+  int side = 1;
+  int divisions = 10;
+  double radius = 0.5;
+  double size = 1.0;
+};
+
+// The generators, by name: {name, builder, one-line doc}. Adding one is its function and one
+// line of this table (solver/mesh/generators.cpp).
+struct GeneratorInfo {
+  std::string_view name;
+  Mesh (*build)(const MeshSource&);
+  std::string_view doc;
+};
+[[nodiscard]] std::span<const GeneratorInfo> generators();
+// The generator called `name`; throws InputError naming the known ones otherwise.
+[[nodiscard]] const GeneratorInfo& find_generator(std::string_view name);
 
 // UV sphere of `segments` meridians and `rings` latitude bands, y up, outward winding:
 // 2 + segments·(rings − 1) points, 2·segments·(rings − 1) triangles. The seed's soft body is

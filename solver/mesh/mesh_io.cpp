@@ -490,14 +490,14 @@ void write_file_atomic(const std::filesystem::path& file, std::string_view conte
   const std::filesystem::path tmp = file.string() + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(file.string() + ": cannot be opened for writing");
+    if (!out) throw IoError(file.string() + ": cannot be opened for writing");
     out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
     out.flush();
-    if (!out) throw InputError(file.string() + ": write failed (disk full?)");
+    if (!out) throw IoError(file.string() + ": write failed (disk full?)");
   }
   std::error_code ec;
   std::filesystem::rename(tmp, file, ec);
-  if (ec) throw InputError(file.string() + ": cannot rename temporary file: " + ec.message());
+  if (ec) throw IoError(file.string() + ": cannot rename temporary file: " + ec.message());
 }
 
 void write_obj(const std::filesystem::path& file, std::span<const Vec3d> points,

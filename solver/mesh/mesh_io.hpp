@@ -51,7 +51,7 @@ void write_obj(const std::filesystem::path& file, std::span<const Vec3d> points,
 void write_ply(const std::filesystem::path& file, std::span<const Vec3d> points,
                std::span<const Triangle> triangles, bool binary = true);
 
-// Writes `contents` to `file` atomically (temporary file + rename).
+// Writes `contents` to `file` atomically (temporary file + rename); IoError when it cannot.
 void write_file_atomic(const std::filesystem::path& file, std::string_view contents);
 
 }  // namespace softlab

@@ -2,7 +2,10 @@
 // (see solver/scenes/*.toml for commented examples). All values are SI units; y is up.
 #pragma once
 
+#include "solver/mesh/generators.hpp"  // MeshSource
 #include "solver/types.hpp"
+
+#include <array>
 
 #include <cstdint>
 #include <filesystem>
@@ -18,31 +21,7 @@ enum class DampingForm { axial, isotropic };            // eq. 2.4 along the spr
 enum class SphPressureForm { symmetric, seed_difference };  // Müller (L_i+L_j)/2ρ_j | eq. 3.54 as printed
 enum class VolumeMode { enclosed, bounding_box };       // divergence theorem | eq. 3.57's B
 enum class AreaMode { third, full };                    // area/3 per corner | whole area per corner
-enum class IntegratorKind {
-  forward_euler,
-  symplectic_euler,
-  kang_desbrun,         // eq. 3.70
-  simplified_implicit,  // eq. 3.74
-  backward_euler,       // linearised (Baraff–Witkin), Eigen conjugate gradient
-  rk4,                  // classical Runge–Kutta, the accuracy reference
-};
 
-[[nodiscard]] std::string_view to_string(IntegratorKind k);
-[[nodiscard]] std::optional<IntegratorKind> integrator_from_string(std::string_view s);
-[[nodiscard]] std::span<const IntegratorKind> all_integrators();
-
-// Where a body's or collider's mesh comes from: a file, or a generator with its parameters.
-struct MeshSource {
-  std::string generator;       // "uv_sphere", "icosphere", "lung", "floor"; empty for a file
-  std::filesystem::path file;  // resolved against the scene file's folder, then the mesh folder
-  int segments = 32;
-  int rings = 63;
-  int subdivisions = 2;
-  int side = 1;
-  int divisions = 10;
-  double radius = 0.5;
-  double size = 1.0;
-};
 
 struct Weights {  // eq. 3.1
   double alpha = 1.0;  // body control (mass-spring), α > 0
@@ -53,6 +32,9 @@ struct Weights {  // eq. 3.1
 
 struct BodySpec {
   std::string name = "body";
+  // copies = [nx, ny, nz] with spacing: a lattice of identical bodies (lattice_copies()).
+  std::array<int, 3> copies{1, 1, 1};
+  Vec3d spacing = Vec3d::Ones();
   MeshSource mesh;
   Vec3d translate = Vec3d::Zero();
   double scale = 1.0;
@@ -80,7 +62,7 @@ struct BodySpec {
     double n_min = 0, n_max = 0;
     std::uint64_t seed = 1;
   } breathing;
-  // The lungs' pressure–volume constraint (seed chapter 6; solver/lung_constraint.hpp).
+  // The lungs' pressure–volume constraint (seed chapter 6; solver/gas_control.hpp).
   struct Lung {
     bool on = false;
     double a = 1.0, b = 1.0, d = 4.0;         // V/V_rest = a + b / (1 + e^{−(P − c)/d})
@@ -92,8 +74,12 @@ struct BodySpec {
   } lung;
 };
 
+// How a mesh collider meets soft points (solver/mesh_collider.hpp): the seed's vertex points,
+// or the exact solid of its triangles.
+enum class MeshColliderMode { points, triangles };
+
 struct ColliderSpec {
-  enum class Kind { plane, sphere, mesh };
+  enum class Kind { plane, sphere, mesh };  // in the order of collider_types()
   Kind kind = Kind::plane;
   std::string name = "collider";
   Vec3d point = Vec3d::Zero();   // plane: a point on it
@@ -106,7 +92,7 @@ struct ColliderSpec {
   std::filesystem::path file;
   double scale = 1.0;
   Vec3d translate = Vec3d::Zero();
-  bool exact = true;              // mode: "triangles" (exact solid) or "points" (the seed's)
+  MeshColliderMode mode = MeshColliderMode::triangles;
   double threshold = 0.01;        // points: contact distance to a mesh vertex, m
   double depth = 0.05;            // triangles: deepest a point can get into a wall in one step, m
   double restitution = 0.0;       // fraction of the approaching normal speed returned
@@ -119,8 +105,8 @@ struct Scene {
   double dt = 1e-3;          // time step in s
   int frames = 1000;         // frames to run
   int substeps = 1;          // time steps per frame
-  IntegratorKind integrator = IntegratorKind::symplectic_euler;
-  std::string backend = "brute";  // neighbour search for SPH
+  std::string integrator = "symplectic_euler";  // a name of integrators() (solver/integrator.hpp)
+  std::string backend = "brute";  // neighbour search for SPH: a name of neighbors::backends()
   Vec3d gravity{0.0, -9.81, 0.0};
   double max_speed = 1e3;    // a point faster than this (m/s) stops the run as a blow-up
   // Contacts between bodies (solver/body_collision.hpp): 0 turns them off.
@@ -134,13 +120,18 @@ struct Scene {
   std::filesystem::path source;  // the file it came from (empty for a built-in text)
 };
 
+// The collider types a scene's `type` names, indexed by ColliderSpec::Kind.
+[[nodiscard]] std::span<const Choice> collider_types();
+
+// The bodies a spec with copies = [nx, ny, nz] stands for: x fastest, then y, then z, each
+// moved by its lattice offset and named NAME_K; at most `limit` of them. One body without copies.
+[[nodiscard]] std::vector<BodySpec> lattice_copies(const BodySpec& spec, std::size_t limit = SIZE_MAX);
+
 // One `key=value` change to a scene, applied to its TOML before validation, so a bad key or
 // value is refused with the same message as in a file. Keys:
-//   short names   alpha beta gamma delta mass ks kd damping h k mu rho0 pressure_form N volume
-//                 area (every body), dt frames substeps integrator backend max_speed
-//                 contact_distance (simulation), collider_mode (every mesh collider's mode)
+//   short names   the --set names of the schema (solver/scene/schema.hpp, softlab list --keys)
 //   dotted paths  simulation.dt, body.spring.ks, collider.restitution, ... ("body" and
-//                 "collider" address every entry)
+//                 "collider" address every entry; a collider key only the colliders it applies to)
 //   case=NAME     the assignments of the scene's [case.NAME] table (e.g. Table 5-1's A–F)
 //   preset=NAME   the weights (α, β, γ, δ) of a published model (presets(), seed 3.3)
 struct Override {

@@ -78,24 +78,24 @@ TEST(SeedFindings, WineGlassPressureKeepsVolumeAndNoPressureCollapsesLikeCloth) 
 
 TEST(SeedFindings, PointCollidersLeakAndExactCollidersDoNot) {
   const Sweep s("wine_glass", {parse_axis("collider_mode=points,triangles")}, 1500, {{"case", "A"}});
-  const RunMeasures& points = s["collider_mode=points"].result.measures;
-  const RunMeasures& exact = s["collider_mode=triangles"].result.measures;
-  EXPECT_GT(points.leaked_max, 100u);   // the blob falls through the 290 glass vertices
-  EXPECT_GT(points.inside_walls_max, 50u);
-  EXPECT_EQ(exact.leaked_max, 0u);
-  EXPECT_EQ(exact.inside_walls_max, 0u);
-  EXPECT_GT(points.com_y_end + 1.0, 0.0);  // it fell, but not through the table
+  const MeasureTrack& points = s["collider_mode=points"].result.measures;
+  const MeasureTrack& exact = s["collider_mode=triangles"].result.measures;
+  EXPECT_GT(points.max[Measure::leaked], 100.0);  // the blob falls through the 290 glass vertices
+  EXPECT_GT(points.max[Measure::inside_walls], 50.0);
+  EXPECT_EQ(exact.max[Measure::leaked], 0.0);
+  EXPECT_EQ(exact.max[Measure::inside_walls], 0.0);
+  EXPECT_GT(points.end[Measure::com_y] + 1.0, 0.0);  // it fell, but not through the table
 }
 
 TEST(SeedFindings, FaceBloatsMoreWithMoreGas) {
   const Sweep s("face", {parse_axis("case=A,B,C")}, 1000);
-  const double a = s["case=A"].result.measures.volume_end / s["case=A"].rest_volume;
-  const double b = s["case=B"].result.measures.volume_end / s["case=B"].rest_volume;
-  const double c = s["case=C"].result.measures.volume_end / s["case=C"].rest_volume;
+  const double a = s["case=A"].result.measures.end[Measure::enclosed_volume] / s["case=A"].rest_volume;
+  const double b = s["case=B"].result.measures.end[Measure::enclosed_volume] / s["case=B"].rest_volume;
+  const double c = s["case=C"].result.measures.end[Measure::enclosed_volume] / s["case=C"].rest_volume;
   EXPECT_GT(a, 1.05);
   EXPECT_GT(b, 1.1 * a);
   EXPECT_GT(c, 1.1 * b);
-  EXPECT_GT(s["case=C"].result.measures.shape_change_end, s["case=A"].result.measures.shape_change_end);
+  EXPECT_GT(s["case=C"].result.measures.end[Measure::shape_change], s["case=A"].result.measures.end[Measure::shape_change]);
 }
 
 // Volume relative to rest at the end of each exhalation (frames 400, 800, ...).

@@ -14,10 +14,10 @@ namespace softlab::lab {
 namespace {
 
 // Position error of `kind` on the spring chain after 0.125 s, against RK4 at 2^-15 s.
-double chain_error(IntegratorKind kind, double dt) {
+double chain_error(std::string kind, double dt) {
   const Case c{"spring_chain", CaseKind::spring_chain, 0.125, {dt}, dt};
   static const std::vector<Vec3d> reference = [&] {
-    World<double> w = make_case_world<double>(c, IntegratorKind::rk4, std::ldexp(1.0, -15));
+    World<double> w = make_case_world<double>(c, "rk4", std::ldexp(1.0, -15));
     EXPECT_FALSE(run_steps(w, steps_for(c.duration, std::ldexp(1.0, -15))).blew_up);
     return positions(w);
   }();
@@ -27,15 +27,15 @@ double chain_error(IntegratorKind kind, double dt) {
 }
 
 TEST(Lab, Rk4ErrorFallsAtFourthOrder) {
-  const double ratio = chain_error(IntegratorKind::rk4, std::ldexp(1.0, -8)) /
-                       chain_error(IntegratorKind::rk4, std::ldexp(1.0, -9));
+  const double ratio = chain_error("rk4", std::ldexp(1.0, -8)) /
+                       chain_error("rk4", std::ldexp(1.0, -9));
   EXPECT_GT(ratio, 12.0);  // 2^4 = 16 in the limit
   EXPECT_LT(ratio, 20.0);
 }
 
 TEST(Lab, SymplecticEulerErrorFallsAtFirstOrder) {
-  const double ratio = chain_error(IntegratorKind::symplectic_euler, std::ldexp(1.0, -10)) /
-                       chain_error(IntegratorKind::symplectic_euler, std::ldexp(1.0, -11));
+  const double ratio = chain_error("symplectic_euler", std::ldexp(1.0, -10)) /
+                       chain_error("symplectic_euler", std::ldexp(1.0, -11));
   EXPECT_GT(ratio, 1.6);  // 2 in the limit
   EXPECT_LT(ratio, 2.5);
 }
@@ -44,15 +44,15 @@ TEST(Lab, MechanicalEnergyIsConservedByTheForcesThemselves) {
   // RK4 at a small step follows the exact flow closely, so the undamped, gravity-free
   // pressurised sphere must keep E = kinetic + spring − γ N ln V to high accuracy.
   Case c = error_cases(false)[1];
-  World<double> w = make_case_world<double>(c, IntegratorKind::rk4, 1e-4);
+  World<double> w = make_case_world<double>(c, "rk4", 1e-4);
   for (auto& b : w.bodies()) b.spec.kd = 0;
   const double e0 = mechanical_energy(w);
   ASSERT_FALSE(run_steps(w, 500).blew_up);
   EXPECT_NEAR(mechanical_energy(w), e0, 1e-7 * std::abs(e0));
-  EXPECT_GT(w.stats().kinetic_energy, 1e-3);  // it moved: the gas pushed it outward
+  EXPECT_GT(w.stats()[Measure::kinetic_energy], 1e-3);  // it moved: the gas pushed it outward
 }
 
-Scene stiff_blob(double ks, IntegratorKind kind, double dt) {
+Scene stiff_blob(double ks, std::string kind, double dt) {
   Scene s;
   BodySpec b;
   b.mesh.generator = "icosphere";
@@ -74,11 +74,11 @@ Scene stiff_blob(double ks, IntegratorKind kind, double dt) {
 
 TEST(Lab, BackwardEulerStaysStableWhereSymplecticEulerBlowsUp) {
   // k_s = 1e6 N/m on 6 g points: the explicit limit is about 3e-5 s; try 1e-2 s.
-  World<double> explicit_world(stiff_blob(1e6, IntegratorKind::symplectic_euler, 1e-2));
+  World<double> explicit_world(stiff_blob(1e6, "symplectic_euler", 1e-2));
   const Outcome e = run_steps(explicit_world, 200);
   EXPECT_TRUE(e.blew_up);
   EXPECT_NE(e.error.find("blow-up at frame"), std::string::npos) << e.error;
-  World<double> implicit_world(stiff_blob(1e6, IntegratorKind::backward_euler, 1e-2));
+  World<double> implicit_world(stiff_blob(1e6, "backward_euler", 1e-2));
   EXPECT_FALSE(run_steps(implicit_world, 200).blew_up);
 }
 
@@ -120,13 +120,14 @@ TEST(Lab, VariantsMoveTheirQuantityAsTheModelPredicts) {
 }
 
 TEST(Lab, UnknownStudyIsRefusedByName) {
-  std::ostringstream log;
   try {
-    run_study("stabilty", {}, log);
+    (void)find_study("stabilty");
     FAIL() << "accepted an unknown study";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("unknown study 'stabilty'"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("stability, drift"), std::string::npos) << "names the studies";
   }
+  for (const StudyInfo& s : studies()) EXPECT_EQ(&find_study(s.name), &s);
 }
 
 }  // namespace

@@ -70,7 +70,7 @@ TEST(Sweep, RunsTheProductAndEachRunMatchesARunAlone) {
     EXPECT_EQ(without_timings(test::read_text(alone.csv)), without_timings(test::read_text(r.csv))) << r.label;
   }
   // More gas, more volume: the summary's measures follow the parameters.
-  EXPECT_LT(runs[0].result.measures.volume_max, runs[2].result.measures.volume_max);
+  EXPECT_LT(runs[0].result.measures.max[Measure::enclosed_volume], runs[2].result.measures.max[Measure::enclosed_volume]);
 }
 
 TEST(Sweep, ABlownUpRunKeepsItsRowsAndTheOthersFinish) {

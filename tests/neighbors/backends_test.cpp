@@ -41,6 +41,39 @@ Csr brute_lists(const std::vector<Vec3<Real>>& pts, Real radius) {
   return out;
 }
 
+// Outside points near the indexed ones (moved by a fraction of the radius, or exactly on them),
+// just beyond their box on every side, and far away: query_points against a brute-force loop.
+template <class Real>
+void expect_points_query_as_brute(const NeighborSearch<Real>& search, const std::vector<Vec3<Real>>& pts, Real r) {
+  std::vector<Vec3<Real>> queries;
+  const std::size_t n = pts.size();
+  for (std::size_t k = 0; k < std::min<std::size_t>(n, 200); ++k) {
+    const Vec3<Real>& p = pts[k * n / std::min<std::size_t>(n, 200)];
+    const double a = static_cast<double>(k);
+    queries.push_back(p);
+    queries.push_back(p + (r * Vec3d(0.7 * std::sin(a), 0.5 * std::cos(a), -0.4).cast<Real>()));
+  }
+  Vec3<Real> lo = Vec3<Real>::Zero(), hi = Vec3<Real>::Zero();
+  if (n) lo = hi = pts[0];
+  for (const auto& p : pts) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  queries.push_back(hi + Vec3<Real>::Constant(Real(0.9) * r));
+  queries.push_back(lo - Vec3<Real>::Constant(Real(0.9) * r));
+  queries.push_back(lo - Vec3<Real>::Constant(Real(1e6) * r));
+  queries.push_back(hi + Vec3<Real>(Real(3) * r, Real(0), Real(0)));
+  Csr got;
+  search.query_points(queries, got);
+  ASSERT_EQ(got.rows(), queries.size()) << search.name();
+  const Real r2 = r * r;
+  for (std::size_t q = 0; q < queries.size(); ++q) {
+    std::vector<Index> want;
+    for (std::size_t j = 0; j < n; ++j)
+      if (distance2(queries[q], pts[j]) <= r2) want.push_back(static_cast<Index>(j));
+    const auto row = got.row(q);
+    ASSERT_EQ(std::vector<Index>(row.begin(), row.end()), want)
+        << search.name() << " (" << sizeof(Real) * 8 << "-bit), outside point " << q;
+  }
+}
+
 template <class Real>
 void expect_same_as_brute(std::string_view backend, const std::vector<Vec3d>& input, double radius,
                           const BackendOptions& options = {}) {
@@ -71,6 +104,7 @@ void expect_same_as_brute(std::string_view backend, const std::vector<Vec3d>& in
         if (j > i && distance2(pts[i], pts[j]) <= t2) want.push_back({static_cast<Index>(i), j});
     ASSERT_EQ(pairs, want) << backend << " pairs at " << t;
   }
+  expect_points_query_as_brute<Real>(*search, pts, static_cast<Real>(radius));
 }
 
 void expect_all(std::string_view backend, const std::vector<Vec3d>& pts, double radius,
@@ -179,12 +213,34 @@ TEST_P(Backend, BadArgumentsAreRefused) {
   EXPECT_GE(s->memory_bytes(), 0u);
 }
 
-INSTANTIATE_TEST_SUITE_P(All, Backend, ::testing::ValuesIn(backend_names().begin(), backend_names().end()),
+TEST_P(Backend, NonFiniteOutsidePointsAreRefused) {
+  auto s = make_neighbor_search<double>(GetParam());
+  const std::vector<Vec3d> pts = uniform(50, 1.0, 16);
+  s->build(pts, 0.2);
+  std::vector<Vec3d> queries(3, Vec3d(0.5, 0.5, 0.5));
+  queries[2].z() = std::numeric_limits<double>::infinity();
+  Csr out;
+  test::expect_input_error([&] { s->query_points(queries, out); }, {std::string(GetParam()), "query point 2", "non-finite"});
+}
+
+// Every backend of the table, by name: a backend added to neighbors/backends.cpp is tested here.
+std::vector<std::string_view> backend_names() {
+  std::vector<std::string_view> names;
+  for (const BackendInfo& b : backends()) names.push_back(b.name);
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(All, Backend, ::testing::ValuesIn(backend_names()),
                          [](const ::testing::TestParamInfo<std::string_view>& p) { return std::string(p.param); });
 
 TEST(Backends, UnknownNamesAreRefusedListingTheKnownOnes) {
   test::expect_input_error([] { (void)make_neighbor_search<double>("bvh"); }, {"bvh", "brute", "grid", "kdtree"});
-  EXPECT_EQ(backend_names().size(), 7u);
+  EXPECT_EQ(backends().size(), 7u);
+  for (const BackendInfo& b : backends()) {
+    EXPECT_EQ(make_neighbor_search<float>(b.name)->name(), b.name);
+    EXPECT_EQ(make_neighbor_search<double>(b.name)->name(), b.name);
+    EXPECT_FALSE(b.doc.empty()) << b.name;
+  }
 }
 
 TEST(SpatialHash, AnyTableSizeIsExact) {

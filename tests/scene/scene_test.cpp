@@ -69,7 +69,7 @@ friction = 0.1
   EXPECT_EQ(s.dt, 0.002);
   EXPECT_EQ(s.frames, 7);
   EXPECT_EQ(s.substeps, 3);
-  EXPECT_EQ(s.integrator, IntegratorKind::kang_desbrun);
+  EXPECT_EQ(s.integrator, "kang_desbrun");
   EXPECT_EQ(s.gravity, Vec3d(0, 0, -1));
   const BodySpec& b = s.bodies.at(0);
   EXPECT_EQ(b.translate, Vec3d(1, 2, 3));
@@ -227,7 +227,7 @@ TEST(SceneOverrides, ShortKeysReachEveryBody) {
     EXPECT_EQ(b.ks, 1e4);
   }
   EXPECT_EQ(s.dt, 0.002);
-  EXPECT_EQ(s.integrator, IntegratorKind::rk4);
+  EXPECT_EQ(s.integrator, "rk4");
 }
 
 TEST(SceneOverrides, DottedPathsAndIntegersWork) {
@@ -240,8 +240,8 @@ TEST(SceneOverrides, DottedPathsAndIntegersWork) {
 
 TEST(SceneOverrides, ColliderModeChangesOnlyMeshColliders) {
   const Scene s = with({{"collider_mode", "triangles"}});
-  EXPECT_TRUE(s.colliders[1].exact);
-  EXPECT_FALSE(with({}).colliders[1].exact);
+  EXPECT_EQ(s.colliders[1].mode, MeshColliderMode::triangles);
+  EXPECT_EQ(with({}).colliders[1].mode, MeshColliderMode::points);
 }
 
 TEST(SceneOverrides, BadKeysAndValuesAreRefusedLikeTheFile) {

@@ -1,7 +1,7 @@
 // The solver against analytic answers, each with its tolerance stated.
 #include "solver/integrator.hpp"
 #include "solver/pressure_force.hpp"
-#include "solver/solver_test_util.hpp"
+#include "solver/scene/library.hpp"
 #include "solver/spring_force.hpp"
 #include "solver/world.hpp"
 #include "test_util.hpp"
@@ -19,8 +19,8 @@ struct SpringPair {
   std::unique_ptr<Integrator<double>> integ;
   ForceEval<double> eval;
 
-  SpringPair(double ks, double kd, double point_mass, double stretch, IntegratorKind kind)
-      : body(make_spring_body<double>(test::springs_only(ks, kd, 2 * point_mass),
+  SpringPair(double ks, double kd, double point_mass, double stretch, std::string kind)
+      : body(make_spring_body<double>(springs_only(ks, kd, 2 * point_mass),
                                       {{0, 0, 0}, {1, 0, 0}}, {{0, 1}}, "brute")),
         integ(make_integrator<double>(kind)) {
     body.x[1].x() += stretch;
@@ -49,7 +49,7 @@ std::vector<double> upward_crossings(SpringPair& s, double dt, int steps) {
 TEST(Analytic, SpringPeriodWithinOnePercentWithSymplecticEuler) {
   const double ks = 100.0, m = 1.0;
   const double period = 2 * std::numbers::pi / std::sqrt(ks / (m / 2));  // 0.444 s
-  SpringPair s(ks, 0.0, m, 0.1, IntegratorKind::symplectic_euler);
+  SpringPair s(ks, 0.0, m, 0.1, "symplectic_euler");
   const auto t = upward_crossings(s, 1e-4, 20000);
   ASSERT_GE(t.size(), 3u);
   const double measured = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
@@ -60,7 +60,7 @@ TEST(Analytic, SpringDampingRatioFromTheLogarithmicDecrement) {
   // Axial damping: ζ = k_d / (2 √(k_s μ)). Successive peaks shrink by exp(−2πζ/√(1−ζ²)).
   const double ks = 100.0, m = 1.0, kd = 1.0;
   const double zeta = kd / (2 * std::sqrt(ks * m / 2));  // 0.0707
-  SpringPair s(ks, kd, m, 0.1, IntegratorKind::rk4);
+  SpringPair s(ks, kd, m, 0.1, "rk4");
   std::vector<double> peaks;
   double a = s.extension(), b = a;
   for (int n = 0; n < 40000 && peaks.size() < 4; ++n) {
@@ -77,12 +77,12 @@ TEST(Analytic, SpringDampingRatioFromTheLogarithmicDecrement) {
 }
 
 TEST(Analytic, FreeFallMatchesHalfGTSquared) {
-  BodySpec spec = test::springs_only(0.0, 0.0, 1.0);
+  BodySpec spec = springs_only(0.0, 0.0, 1.0);
   spec.weights.delta = 1.0;
   spec.translate = {0, 10, 0};
-  for (IntegratorKind kind : {IntegratorKind::symplectic_euler, IntegratorKind::rk4,
-                              IntegratorKind::forward_euler}) {
-    Scene scene = test::icosphere_scene(1, 0.1, spec);
+  for (std::string kind : {"symplectic_euler", "rk4",
+                              "forward_euler"}) {
+    Scene scene = icosphere_scene(1, 0.1, spec);
     scene.dt = 1e-3;
     scene.integrator = kind;
     World<double> w(scene);
@@ -92,13 +92,13 @@ TEST(Analytic, FreeFallMatchesHalfGTSquared) {
     const double t = steps * scene.dt, g = 9.81;
     const double y = w.bodies()[0].x[0].y();
     const double exact = y0 - 0.5 * g * t * t;
-    if (kind == IntegratorKind::rk4) {
-      EXPECT_NEAR(y, exact, 1e-9) << to_string(kind);  // exact for constant acceleration
+    if (kind == "rk4") {
+      EXPECT_NEAR(y, exact, 1e-9) << kind;  // exact for constant acceleration
     } else {
       // First-order schemes: y_n = y0 − g h² n(n ± 1)/2, off by ½ g h t from the exact curve.
-      const double sign = kind == IntegratorKind::symplectic_euler ? 1.0 : -1.0;
-      EXPECT_NEAR(y, y0 - g * scene.dt * scene.dt * steps * (steps + sign) / 2, 1e-9) << to_string(kind);
-      EXPECT_NEAR(y, exact, 0.5 * g * scene.dt * t * 1.0001) << to_string(kind);
+      const double sign = kind == "symplectic_euler" ? 1.0 : -1.0;
+      EXPECT_NEAR(y, y0 - g * scene.dt * scene.dt * steps * (steps + sign) / 2, 1e-9) << kind;
+      EXPECT_NEAR(y, exact, 0.5 * g * scene.dt * t * 1.0001) << kind;
     }
   }
 }
@@ -108,10 +108,10 @@ TEST(Analytic, PressurisedSphereSettlesAtTheIdealGasEquilibriumRadius) {
   // by s³. The energy ½ k_s (s − 1)² Σ l0² − N ln(s³ V0) is stationary where
   //   s (s − 1) = 3 N / (k_s Σ l0²).
   const double ks = 200.0, radius = 0.1;
-  BodySpec spec = test::springs_only(ks, 0.05, 0.05);
+  BodySpec spec = springs_only(ks, 0.05, 0.05);
   spec.weights.gamma = 1.0;
-  Scene scene = test::icosphere_scene(3, radius, spec);
-  scene.integrator = IntegratorKind::backward_euler;  // implicit damping settles it quickly
+  Scene scene = icosphere_scene(3, radius, spec);
+  scene.integrator = "backward_euler";  // implicit damping settles it quickly
   scene.dt = 1e-3;
   // Choose N for s = 1.1.
   {
@@ -126,7 +126,7 @@ TEST(Analytic, PressurisedSphereSettlesAtTheIdealGasEquilibriumRadius) {
   for (int n = 0; n < 600; ++n) w.step();
   const double s = std::cbrt(enclosed_volume<double>(b.x, b.triangles) / v0);
   EXPECT_NEAR(s, 1.1, 0.005 * 1.1);  // the icosphere is not perfectly uniform: 0.14 % seen
-  EXPECT_LT(w.stats().kinetic_energy, 1e-8);  // it has settled
+  EXPECT_LT(w.stats()[Measure::kinetic_energy], 1e-8);  // it has settled
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
 // The solver at the extremes: every case either runs stably or stops through the blow-up
 // detector with its message — never a crash, a hang, or a non-finite number in the CSV.
-#include "solver/runner.hpp"
+#include "run/runner.hpp"
 #include "solver/simulation_error.hpp"
-#include "solver/solver_test_util.hpp"
+#include "solver/scene/library.hpp"
 #include "solver/world.hpp"
 #include "test_util.hpp"
 
@@ -36,13 +36,13 @@ RunResult run_checked(const Scene& scene, int frames) {
   return r;
 }
 
-Scene blob(double ks, double dt, IntegratorKind kind) {
-  BodySpec spec = test::springs_only(ks, 0.05, 1.0);
+Scene blob(double ks, double dt, std::string kind) {
+  BodySpec spec = springs_only(ks, 0.05, 1.0);
   spec.weights = {1.0, 0.5, 1.0, 1.0};
   spec.pressure_n = 2.0;
   spec.sph_h = 0.15;
   spec.sph_k = 0.1;
-  Scene s = test::icosphere_scene(2, 0.5, spec);
+  Scene s = icosphere_scene(2, 0.5, spec);
   s.bodies[0].translate = {0, 0.6, 0};
   s.colliders.push_back(ColliderSpec{});
   s.dt = dt;
@@ -54,20 +54,20 @@ Scene blob(double ks, double dt, IntegratorKind kind) {
 TEST(Extremes, StiffnessUpToOneBillion) {
   for (double ks : {1e7, 1e9}) {
     // Far beyond the explicit limit: the detector stops it at once, naming the point.
-    const RunResult e = run_checked(blob(ks, 5e-4, IntegratorKind::symplectic_euler), 50);
+    const RunResult e = run_checked(blob(ks, 5e-4, "symplectic_euler"), 50);
     EXPECT_TRUE(e.failed) << ks;
     EXPECT_NE(e.error.find("point"), std::string::npos) << e.error;
     // The linearised implicit scheme runs it.
-    const RunResult i = run_checked(blob(ks, 5e-4, IntegratorKind::backward_euler), 50);
+    const RunResult i = run_checked(blob(ks, 5e-4, "backward_euler"), 50);
     EXPECT_FALSE(i.failed) << ks << ": " << i.error;
   }
 }
 
 TEST(Extremes, TimeStepOfATenthOfASecondWithEveryIntegrator) {
-  for (IntegratorKind kind : all_integrators()) {
+  for (const std::string& kind : integrator_names()) {
     const RunResult r = run_checked(blob(50, 0.1, kind), 30);
-    SCOPED_TRACE(std::string(to_string(kind)) + (r.failed ? ": " + r.error : ": ran"));
-    if (kind == IntegratorKind::backward_euler) {
+    SCOPED_TRACE(std::string(kind) + (r.failed ? ": " + r.error : ": ran"));
+    if (kind == "backward_euler") {
       EXPECT_FALSE(r.failed);
     }
   }
@@ -76,7 +76,7 @@ TEST(Extremes, TimeStepOfATenthOfASecondWithEveryIntegrator) {
 TEST(Extremes, MassesSpanningSixOrdersOfMagnitude) {
   // A 1 g body and a 1 t body with stiffness and gas scaled by their mass: the same
   // accelerations, so the two must move alike to rounding, side by side in one scene.
-  Scene s = blob(100, 5e-4, IntegratorKind::symplectic_euler);
+  Scene s = blob(100, 5e-4, "symplectic_euler");
   BodySpec& light = s.bodies[0];
   light.weights.beta = 0;  // SPH forces do not scale linearly with mass
   light.name = "light";
@@ -101,13 +101,13 @@ TEST(Extremes, MassesSpanningSixOrdersOfMagnitude) {
   for (std::size_t i = 0; i < a.size(); ++i)
     worst = std::max(worst, (b.x[i] - Vec3d(2, 0, 0) - a.x[i]).norm());
   EXPECT_LT(worst, 1e-9);
-  EXPECT_LT(w.stats().center_of_mass.y(), 0.6 - 0.04);  // they fell: ½ g t² = 4.9 cm in 0.1 s
+  EXPECT_LT(w.stats()[Measure::com_y], 0.6 - 0.04);  // they fell: ½ g t² = 4.9 cm in 0.1 s
 }
 
 TEST(Extremes, ABodyOfOnePoint) {
   // As a mesh it has no triangle, hence no surface: refused, naming the file.
   const test::TempDir dir;
-  BodySpec spec = test::springs_only(10, 0, 1);
+  BodySpec spec = springs_only(10, 0, 1);
   spec.name = "dot";
   spec.mesh.file = dir.file("dot.obj", "v 0 1 0\n");
   Scene s;
@@ -126,7 +126,7 @@ TEST(Extremes, ABodyOfOnePoint) {
 TEST(Extremes, CoincidentPointsAndZeroLengthSprings) {
   // A closed mesh whose two points sit on one spot: the spring between them has rest length 0
   // and no direction, and SPH sees a neighbour at distance 0.
-  Scene s = blob(100, 5e-4, IntegratorKind::symplectic_euler);
+  Scene s = blob(100, 5e-4, "symplectic_euler");
   Mesh m = build_mesh(s.bodies[0].mesh, 1.0, s.bodies[0].translate);
   m.points[1] = m.points[0];
   std::vector<SoftBody<double>> bodies;
@@ -140,7 +140,7 @@ TEST(Extremes, CoincidentPointsAndZeroLengthSprings) {
 TEST(Extremes, AFlatBodyWithPressureIsRefusedWithItsMessage) {
   // An open sheet closed by its boundary cap encloses nothing: P = N / V is undefined from the
   // start, so the scene is refused before it runs, naming the body.
-  BodySpec spec = test::springs_only(10, 0.1, 1);
+  BodySpec spec = springs_only(10, 0.1, 1);
   spec.name = "sheet";
   spec.weights.gamma = 1;
   spec.pressure_n = 1;
@@ -150,7 +150,7 @@ TEST(Extremes, AFlatBodyWithPressureIsRefusedWithItsMessage) {
   s.bodies.push_back(spec);
   test::expect_input_error([&] { World<double> w(s); }, {"body 'sheet'", "flat", "volume 0"});
   // A body that goes flat while running stops with the message, keeping its rows.
-  Scene squashed = blob(50, 5e-4, IntegratorKind::symplectic_euler);
+  Scene squashed = blob(50, 5e-4, "symplectic_euler");
   squashed.bodies[0].weights = {1.0, 0.0, 1.0, 0.0};
   squashed.bodies[0].scale = 1.0;
   squashed.bodies[0].velocity = {0, 0, 0};
@@ -166,7 +166,7 @@ TEST(Extremes, AFlatBodyWithPressureIsRefusedWithItsMessage) {
 }
 
 TEST(Extremes, SphWithNoNeighboursInRangeChangesNothing) {
-  Scene with = blob(100, 5e-4, IntegratorKind::symplectic_euler);
+  Scene with = blob(100, 5e-4, "symplectic_euler");
   with.bodies[0].sph_h = 1e-4;  // far below the point spacing: every point is alone
   Scene without = with;
   without.bodies[0].weights.beta = 0;

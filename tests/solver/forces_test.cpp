@@ -2,7 +2,7 @@
 #include "solver/mesh/generators.hpp"
 #include "solver/pressure_force.hpp"
 #include "solver/simulation_error.hpp"
-#include "solver/solver_test_util.hpp"
+#include "solver/scene/library.hpp"
 #include "solver/sph_force.hpp"
 #include "solver/spring_force.hpp"
 #include "solver/world.hpp"
@@ -15,7 +15,7 @@ namespace {
 
 // A UV sphere body with every internal force on, deformed and moving randomly.
 SoftBody<double> deformed_sphere(SphPressureForm form, DampingForm damping) {
-  BodySpec spec = test::springs_only(80.0, 0.3, 1.0);
+  BodySpec spec = springs_only(80.0, 0.3, 1.0);
   spec.weights = {1.0, 1.0, 1.0, 0.0};
   spec.sph_h = 0.12;
   spec.sph_k = 200.0;
@@ -73,7 +73,7 @@ TEST(InternalForces, SumToZeroForEveryTermAndForm) {
 }
 
 TEST(InternalForces, SpringEndsGetExactlyOppositeForces) {
-  BodySpec spec = test::springs_only(10.0, 0.5, 2.0);
+  BodySpec spec = springs_only(10.0, 0.5, 2.0);
   SoftBody<double> b = make_spring_body<double>(spec, {{0, 0, 0}, {1, 0, 0}}, {{0, 1}}, "brute");
   b.x[1] = {1.3, 0.2, -0.1};
   b.v[0] = {0.1, 0.2, 0.3};
@@ -85,7 +85,7 @@ TEST(InternalForces, SpringEndsGetExactlyOppositeForces) {
 
 TEST(Pressure, PushesEveryPointOutward) {
   for (auto volume : {VolumeMode::enclosed, VolumeMode::bounding_box}) {
-    BodySpec spec = test::springs_only(1.0, 0.0, 1.0);
+    BodySpec spec = springs_only(1.0, 0.0, 1.0);
     spec.weights.gamma = 1.0;
     spec.pressure_n = 2.0;
     spec.volume = volume;
@@ -100,7 +100,7 @@ TEST(Pressure, PushesEveryPointOutward) {
 TEST(Pressure, TotalNormalForceIsPressureTimesArea) {
   // Σ_i F_i·x̂_i ≈ P · A for a fine sphere with the area/3 rule; the seed's full-area rule
   // gives three times that.
-  BodySpec spec = test::springs_only(1.0, 0.0, 1.0);
+  BodySpec spec = springs_only(1.0, 0.0, 1.0);
   spec.weights.gamma = 1.0;
   spec.pressure_n = 2.0;
   SoftBody<double> b = make_soft_body<double>(spec, icosphere(4, 1.0), "brute");
@@ -119,7 +119,7 @@ TEST(Pressure, TotalNormalForceIsPressureTimesArea) {
 }
 
 TEST(Pressure, AFlatBodyStopsWithAClearMessage) {
-  BodySpec spec = test::springs_only(1.0, 0.0, 1.0);
+  BodySpec spec = springs_only(1.0, 0.0, 1.0);
   spec.name = "flat";
   spec.weights.gamma = 1.0;
   spec.pressure_n = 1.0;
@@ -144,7 +144,7 @@ TEST(Volumes, EnclosedAndBoundingBoxOfAUnitCubeLikeSphere) {
 }
 
 TEST(Sph, DensityIncludesTheSelfContribution) {
-  BodySpec spec = test::springs_only(0.0, 0.0, 2.0);
+  BodySpec spec = springs_only(0.0, 0.0, 2.0);
   spec.weights.beta = 1.0;
   spec.sph_h = 0.5;
   spec.sph_rho0 = 0.0;
@@ -164,7 +164,7 @@ TEST(Sph, DensityOfARegularLatticeMatchesItsSum) {
   for (int i = -3; i <= 3; ++i)
     for (int j = -3; j <= 3; ++j)
       for (int k = -3; k <= 3; ++k) pts.push_back(a * Vec3d(i, j, k));
-  BodySpec spec = test::springs_only(0.0, 0.0, 343.0);  // 1 kg per point
+  BodySpec spec = springs_only(0.0, 0.0, 343.0);  // 1 kg per point
   spec.weights.beta = 1.0;
   spec.sph_h = h;
   spec.sph_rho0 = 0.0;
@@ -178,7 +178,7 @@ TEST(Sph, DensityOfARegularLatticeMatchesItsSum) {
 }
 
 TEST(Sph, TwoPointsUnderPositivePressureRepel) {
-  BodySpec spec = test::springs_only(0.0, 0.0, 2.0);
+  BodySpec spec = springs_only(0.0, 0.0, 2.0);
   spec.weights.beta = 1.0;
   spec.sph_h = 1.0;
   spec.sph_k = 3.0;
@@ -200,7 +200,7 @@ TEST(Sph, TwoPointsUnderPositivePressureRepel) {
 }
 
 TEST(Sph, ViscosityDampsRelativeVelocity) {
-  BodySpec spec = test::springs_only(0.0, 0.0, 2.0);
+  BodySpec spec = springs_only(0.0, 0.0, 2.0);
   spec.weights.beta = 1.0;
   spec.sph_h = 1.0;
   spec.sph_k = 0.0;
@@ -216,21 +216,21 @@ TEST(Sph, ViscosityDampsRelativeVelocity) {
 }
 
 TEST(Weights, AZeroWeightTermIsNotComputed) {
-  BodySpec spec = test::springs_only(10.0, 0.1, 1.0);
+  BodySpec spec = springs_only(10.0, 0.1, 1.0);
   spec.weights = {1.0, 0.0, 0.0, 1.0};
-  Scene s = test::icosphere_scene(2, 0.2, spec);
+  Scene s = icosphere_scene(2, 0.2, spec);
   World<double> w(s);
   w.step();
   EXPECT_EQ(w.bodies()[0].search, nullptr);  // β = 0: no neighbour search at all
   EXPECT_EQ(w.bodies()[0].neighbors.items.size(), 0u);
-  EXPECT_EQ(w.frame_times().neighbors, 0.0);
-  EXPECT_EQ(w.frame_times().sph, 0.0);
-  EXPECT_EQ(w.frame_times().pressure, 0.0);
-  EXPECT_GT(w.frame_times().gravity, 0.0);
+  EXPECT_EQ(w.frame_times()[Phase::neighbors], 0.0);
+  EXPECT_EQ(w.frame_times()[Phase::sph], 0.0);
+  EXPECT_EQ(w.frame_times()[Phase::pressure], 0.0);
+  EXPECT_GT(w.frame_times()[Phase::gravity], 0.0);
 }
 
 TEST(Gravity, IsMassTimesG) {
-  BodySpec spec = test::springs_only(0.0, 0.0, 4.0);
+  BodySpec spec = springs_only(0.0, 0.0, 4.0);
   SoftBody<double> b = make_spring_body<double>(spec, {{0, 0, 0}, {1, 0, 0}}, {}, "brute");
   std::vector<Vec3d> f(2, Vec3d::Zero());
   accumulate_gravity_forces<double>(b, Vec3d(0, -9.81, 0), 0.5, f);

@@ -3,7 +3,7 @@
 #include "solver/backward_euler.hpp"
 #include "solver/integrator.hpp"
 #include "solver/mesh/generators.hpp"
-#include "solver/solver_test_util.hpp"
+#include "solver/scene/library.hpp"
 #include "solver/spring_force.hpp"
 #include "test_util.hpp"
 
@@ -30,7 +30,7 @@ std::array<Vec3d, 2> force(const State& s) {
 State initial() { return {Vec3d(0, 0, 0), Vec3d(1.3, 0.2, 0), Vec3d(0.1, 0, 0.2), Vec3d(-0.3, 0.5, 0)}; }
 
 SoftBody<double> pair_body(const State& s) {
-  SoftBody<double> b = make_spring_body<double>(test::springs_only(kKs, kKd, 2 * kM),
+  SoftBody<double> b = make_spring_body<double>(springs_only(kKs, kKd, 2 * kM),
                                                 {{0, 0, 0}, {1, 0, 0}}, {{0, 1}}, "brute");
   b.x = {s[0], s[1]};
   b.v = {s[2], s[3]};
@@ -38,7 +38,7 @@ SoftBody<double> pair_body(const State& s) {
 }
 
 // Runs the library's integrator for two steps.
-State run(IntegratorKind kind, int steps) {
+State run(std::string kind, int steps) {
   SoftBody<double> b = pair_body(initial());
   auto integ = make_integrator<double>(kind, {1e-14, 1000});
   const ForceEval<double> eval = [&b](std::span<const Vec3d> x, std::span<const Vec3d> v, std::span<Vec3d> f) {
@@ -61,7 +61,7 @@ TEST(Integrators, ForwardEuler) {
     const auto f = force(s);
     s = {s[0] + kDt * s[2], s[1] + kDt * s[3], s[2] + kDt * f[0] / kM, s[3] + kDt * f[1] / kM};
   }
-  expect_near(run(IntegratorKind::forward_euler, 2), s, 1e-14);
+  expect_near(run("forward_euler", 2), s, 1e-14);
 }
 
 TEST(Integrators, SymplecticEuler) {
@@ -71,7 +71,7 @@ TEST(Integrators, SymplecticEuler) {
     const Vec3d v0 = s[2] + kDt * f[0] / kM, v1 = s[3] + kDt * f[1] / kM;
     s = {s[0] + kDt * v0, s[1] + kDt * v1, v0, v1};
   }
-  expect_near(run(IntegratorKind::symplectic_euler, 2), s, 1e-14);
+  expect_near(run("symplectic_euler", 2), s, 1e-14);
 }
 
 TEST(Integrators, KangDesbrunEq370) {
@@ -88,7 +88,7 @@ TEST(Integrators, KangDesbrunEq370) {
     prev0 = dv0;
     prev1 = dv1;
   }
-  expect_near(run(IntegratorKind::kang_desbrun, 2), s, 1e-14);
+  expect_near(run("kang_desbrun", 2), s, 1e-14);
 }
 
 TEST(Integrators, SimplifiedImplicitEq374) {
@@ -107,7 +107,7 @@ TEST(Integrators, SimplifiedImplicitEq374) {
     prev[0] = dv[0];
     prev[1] = dv[1];
   }
-  expect_near(run(IntegratorKind::simplified_implicit, 2), s, 1e-14);
+  expect_near(run("simplified_implicit", 2), s, 1e-14);
 }
 
 TEST(Integrators, BackwardEulerSolvesTheLinearisedSystem) {
@@ -133,7 +133,7 @@ TEST(Integrators, BackwardEulerSolvesTheLinearisedSystem) {
     const Vec3d v0 = s[2] + dv.head<3>(), v1 = s[3] + dv.tail<3>();
     s = {s[0] + kDt * v0, s[1] + kDt * v1, v0, v1};
   }
-  expect_near(run(IntegratorKind::backward_euler, 2), s, 1e-11);
+  expect_near(run("backward_euler", 2), s, 1e-11);
 }
 
 // The dense system of one deformed, moving mesh body, spring by spring: A = M − h D − h² K and
@@ -162,7 +162,7 @@ std::pair<Eigen::MatrixXd, Eigen::VectorXd> dense_system(const SoftBody<double>&
 }
 
 SoftBody<double> moving_mesh_body(const Mesh& mesh, DampingForm damping, unsigned seed) {
-  BodySpec spec = test::springs_only(kKs, kKd, 2.0);
+  BodySpec spec = springs_only(kKs, kKd, 2.0);
   spec.damping = damping;
   SoftBody<double> b = make_soft_body<double>(spec, mesh, "brute");
   std::mt19937 rng(seed);
@@ -213,15 +213,17 @@ TEST(Integrators, Rk4) {
                 k4 = deriv(add(s, kDt, k3));
     for (int i = 0; i < 4; ++i) s[i] += kDt / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
   }
-  expect_near(run(IntegratorKind::rk4, 2), s, 1e-13);
+  expect_near(run("rk4", 2), s, 1e-13);
 }
 
 TEST(Integrators, AllAreListedAndConstructible) {
-  for (IntegratorKind k : all_integrators()) {
-    const auto integ = make_integrator<float>(k);
-    EXPECT_EQ(integ->name(), to_string(k));
-    EXPECT_EQ(integrator_from_string(to_string(k)), k);
+  for (const IntegratorInfo& i : integrators()) {
+    EXPECT_EQ(make_integrator<float>(i.name)->name(), i.name);
+    EXPECT_EQ(make_integrator<double>(i.name)->name(), i.name);
+    EXPECT_EQ(&find_integrator(i.name), &i);
+    EXPECT_FALSE(i.doc.empty()) << i.name;
   }
+  test::expect_input_error([] { (void)find_integrator("leapfrog"); }, {"unknown integrator 'leapfrog'", "rk4"});
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 #include "solver/mesh_collider.hpp"
 #include "solver/measures.hpp"
 #include "solver/pressure_force.hpp"
-#include "solver/solver_test_util.hpp"
+#include "solver/scene/library.hpp"
 #include "solver/world.hpp"
 #include "test_util.hpp"
 
@@ -95,7 +95,7 @@ Mesh open_sphere() {
 }
 
 TEST(OpenMeshCaps, CloseTheVolumeAndKeepForcesBalancedAndConservative) {
-  BodySpec spec = test::springs_only(10, 0, 1);
+  BodySpec spec = springs_only(10, 0, 1);
   spec.weights.gamma = 1;
   spec.pressure_n = 2;
   const Mesh m = open_sphere();
@@ -126,7 +126,7 @@ TEST(OpenMeshCaps, CloseTheVolumeAndKeepForcesBalancedAndConservative) {
 }
 
 TEST(BodyContacts, ConserveMomentumAndKeepBodiesApart) {
-  BodySpec a = test::springs_only(200, 0.1, 1);
+  BodySpec a = springs_only(200, 0.1, 1);
   a.weights = {1.0, 0.0, 0.0, 0.0};
   a.mesh.generator = "icosphere";
   a.mesh.subdivisions = 2;
@@ -153,7 +153,7 @@ TEST(BodyContacts, ConserveMomentumAndKeepBodiesApart) {
   std::size_t touched = 0;
   for (int n = 0; n < 1600; ++n) {
     w.step();
-    touched = std::max(touched, w.stats().contacts);
+    touched = std::max(touched, static_cast<std::size_t>(w.stats()[Measure::contacts]));
   }
   EXPECT_GT(touched, 0u);
   EXPECT_LT((momentum() - p0).norm(), 1e-10);
@@ -187,7 +187,7 @@ TEST(Breathing, RedrawsWithinTheRangeEveryPeriodReproducibly) {
 }
 
 TEST(LungConstraint, FollowsTheSigmoidPressureVolumeCurve) {
-  BodySpec spec = test::springs_only(50, 0.05, 1);
+  BodySpec spec = springs_only(50, 0.05, 1);
   spec.weights.gamma = 1;
   spec.lung.on = true;
   spec.lung.frames_per_phase = 10;

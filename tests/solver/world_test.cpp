@@ -1,8 +1,8 @@
 #include "neighbors/neighbor_search.hpp"
-#include "solver/runner.hpp"
+#include "run/runner.hpp"
 #include "solver/scene/builtin_scenes.hpp"
 #include "solver/simulation_error.hpp"
-#include "solver/solver_test_util.hpp"
+#include "solver/scene/library.hpp"
 #include "solver/world.hpp"
 #include "test_util.hpp"
 
@@ -24,12 +24,12 @@ std::uint64_t hash_after(const Scene& scene, int frames, int threads) {
 
 TEST(Determinism, OneAndTwoThreadsGiveIdenticalBits) {
   Scene scene = load_scene("default");
-  for (IntegratorKind kind : all_integrators()) {
+  for (const std::string& kind : integrator_names()) {
     scene.integrator = kind;
-    const int frames = kind == IntegratorKind::rk4 || kind == IntegratorKind::backward_euler ? 8 : 25;
-    EXPECT_EQ(hash_after<double>(scene, frames, 1), hash_after<double>(scene, frames, 2)) << to_string(kind);
+    const int frames = kind == "rk4" || kind == "backward_euler" ? 8 : 25;
+    EXPECT_EQ(hash_after<double>(scene, frames, 1), hash_after<double>(scene, frames, 2)) << kind;
   }
-  scene.integrator = IntegratorKind::symplectic_euler;
+  scene.integrator = "symplectic_euler";
   EXPECT_EQ(hash_after<float>(scene, 25, 1), hash_after<float>(scene, 25, 2));
   // And the same run twice gives the same bits.
   EXPECT_EQ(hash_after<double>(scene, 25, 2), hash_after<double>(scene, 25, 2));
@@ -43,14 +43,14 @@ TEST(Determinism, DifferentRunsDiffer) {
 }
 
 Scene exploding_scene() {
-  BodySpec spec = test::springs_only(1e7, 0.0, 0.01);
+  BodySpec spec = springs_only(1e7, 0.0, 0.01);
   spec.name = "stiff";
   spec.weights.delta = 1.0;
   spec.velocity = {0, -1, 0};
-  Scene scene = test::icosphere_scene(2, 0.1, spec);
+  Scene scene = icosphere_scene(2, 0.1, spec);
   scene.dt = 0.01;  // far beyond the explicit stability limit for k_s = 1e7
   scene.frames = 100;
-  scene.integrator = IntegratorKind::forward_euler;
+  scene.integrator = "forward_euler";
   ColliderSpec floor;
   floor.point = {0, -0.1, 0};
   scene.colliders.push_back(floor);
@@ -70,8 +70,8 @@ TEST(BlowUp, StopsNamingFramePointAndQuantity) {
 }
 
 TEST(BlowUp, NaNIsReportedAsNotFinite) {
-  BodySpec spec = test::springs_only(1.0, 0.0, 1.0);
-  World<double> w(test::icosphere_scene(1, 0.1, spec));
+  BodySpec spec = springs_only(1.0, 0.0, 1.0);
+  World<double> w(icosphere_scene(1, 0.1, spec));
   w.bodies()[0].v[3].x() = std::numeric_limits<double>::quiet_NaN();
   try {
     w.step();
@@ -95,7 +95,7 @@ TEST(Runner, ABlownUpRunKeepsEveryRowWrittenSoFar) {
   std::vector<std::string> rows;
   while (std::getline(in, line)) rows.push_back(line);
   ASSERT_EQ(rows.size(), static_cast<std::size_t>(r.frames_done) + 2);  // header + frame 0 + done
-  EXPECT_EQ(rows[0], csv_header());
+  EXPECT_EQ(rows[0], frame_csv_header());
   for (std::size_t k = 1; k < rows.size(); ++k) {
     EXPECT_EQ(rows[k].find("nan"), std::string::npos) << rows[k];
     EXPECT_EQ(rows[k].rfind(std::to_string(k - 1) + ",", 0), 0u) << rows[k];
@@ -136,11 +136,11 @@ TEST(Collision, TheFallingSphereRestsOnTheFloor) {
   double lowest = 1e9;
   for (int f = 0; f < 900; ++f) {
     w.advance_frame();
-    lowest = std::min(lowest, w.stats().lowest);
+    lowest = std::min(lowest, w.stats()[Measure::lowest_y]);
   }
   EXPECT_GE(lowest, -1e-12);  // never below the plane after collision handling
   EXPECT_LT(lowest, 1e-6);    // and it did reach it
-  EXPECT_GT(w.stats().contacts, 0u);
+  EXPECT_GT(w.stats()[Measure::contacts], 0.0);
 }
 
 }  // namespace
@@ -159,7 +159,8 @@ TEST(Backends, TheSolverFollowsTheSameTrajectoryWithEveryBackend) {
   ASSERT_GT(scene.bodies[0].weights.beta, 0);
   std::uint64_t reference = 0;
   std::size_t neighbours = 0;
-  for (std::string_view backend : neighbors::backend_names()) {
+  for (const neighbors::BackendInfo& info : neighbors::backends()) {
+    const std::string_view backend = info.name;
     scene.backend = std::string(backend);
     World<double> w(scene);
     for (int f = 0; f < 40; ++f) w.advance_frame();

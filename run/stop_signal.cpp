@@ -1,4 +1,4 @@
-#include "solver/stop_signal.hpp"
+#include "run/stop_signal.hpp"
 
 #include <atomic>
 #include <csignal>

@@ -1,9 +1,10 @@
-// Runs a scene frame by frame: progress, a per-frame CSV flushed row by row, optional mesh
-// frames, and a clean stop with every row kept when the simulation blows up.
+// Runs a scene frame by frame through the run loop, with its outputs as sinks: the per-frame
+// CSV (flushed row by row), mesh frames, the progress line and the summary JSON. A blow-up
+// stops the run with every row kept; Ctrl-C or SIGTERM ends it after a whole frame.
 #pragma once
 
+#include "run/frame_table.hpp"
 #include "solver/scene/scene.hpp"
-#include "solver/world.hpp"
 
 #include <cstdint>
 #include <filesystem>
@@ -25,15 +26,6 @@ struct RunOptions {
   bool stop_on_signal = true;        // SIGINT/SIGTERM end the run after the current frame
 };
 
-// What a run's rows add up to (the sweep's summary row).
-struct RunMeasures {
-  double volume_start = 0, volume_end = 0, volume_min = 0, volume_max = 0;  // enclosed, m³
-  double roughness_start = 0, roughness_end = 0, roughness_max = 0;
-  double shape_change_end = 0, shape_change_max = 0;
-  double lowest_end = 0, com_y_end = 0, kinetic_end = 0;
-  std::size_t inside_walls_end = 0, inside_walls_max = 0, leaked_end = 0, leaked_max = 0;
-};
-
 struct RunResult {
   int frames_done = 0;
   int frames_requested = 0;
@@ -42,11 +34,8 @@ struct RunResult {
   std::string error;          // the blow-up message when failed
   double wall_seconds = 0;
   std::uint64_t state_hash = 0;
-  RunMeasures measures;
+  MeasureTrack measures;      // first, last, smallest and largest of each measure over the frames
 };
-
-// The CSV header the runner writes (one row per frame, frame 0 = the initial state).
-[[nodiscard]] std::string csv_header();
 
 // "completed", "interrupted" or "blew_up".
 [[nodiscard]] std::string_view run_status(const RunResult& r);

@@ -1,5 +1,6 @@
-// A CSV file for the lab's results: `# key: value` context lines, a header, then rows flushed
-// one by one so an interrupted study keeps everything it measured.
+// The one CSV writer (a run's frames, a sweep's summary, the lab's studies): `# key: value`
+// context lines, a header, then rows flushed one by one so an interrupted run or study keeps
+// everything it measured. A file that cannot be written is an IoError naming it.
 #pragma once
 
 #include "solver/types.hpp"
@@ -12,19 +13,21 @@
 #include <utility>
 #include <vector>
 
-namespace softlab::lab {
+namespace softlab {
 
 class CsvFile {
  public:
-  CsvFile(const std::filesystem::path& path, std::string_view study, std::string_view header,
-          const std::vector<std::pair<std::string, std::string>>& context = {})
+  using Context = std::vector<std::pair<std::string, std::string>>;
+
+  CsvFile(const std::filesystem::path& path, std::string_view header, const Context& context = {})
       : path_(path) {
-    if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-    file_ = std::fopen(path.string().c_str(), "w");
-    if (!file_) throw InputError(path.string() + ": cannot be opened for writing");
-    std::fprintf(file_, "# study: %s\n", std::string(study).c_str());
+    std::error_code ec;
+    if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
+    file_ = ec ? nullptr : std::fopen(path.string().c_str(), "w");
+    if (!file_) throw IoError(path.string() + ": cannot be opened for writing");
     for (const auto& [k, v] : context) std::fprintf(file_, "# %s: %s\n", k.c_str(), v.c_str());
     std::fprintf(file_, "%s\n", std::string(header).c_str());
+    flush();
   }
   CsvFile(const CsvFile&) = delete;
   CsvFile& operator=(const CsvFile&) = delete;
@@ -33,14 +36,27 @@ class CsvFile {
   }
 
   // One row, already formatted (fields joined by commas).
-  void row(const std::string& line) {
-    std::fprintf(file_, "%s\n", line.c_str());
-    if (std::fflush(file_) != 0 || std::ferror(file_))
-      throw InputError(path_.string() + ": write failed (disk full?)");
+  void row(std::string_view line) {
+    std::fwrite(line.data(), 1, line.size(), file_);
+    std::fputc('\n', file_);
+    flush();
+  }
+  // Closes the file; an error that only shows now (a full disk) is an IoError too.
+  void close() {
+    if (!file_) return;
+    const bool failed = std::fflush(file_) != 0 || std::ferror(file_) != 0;
+    const bool close_failed = std::fclose(file_) != 0;
+    file_ = nullptr;
+    if (failed || close_failed) throw IoError(path_.string() + ": write failed (disk full?)");
   }
   [[nodiscard]] const std::filesystem::path& path() const { return path_; }
 
  private:
+  void flush() {
+    if (std::fflush(file_) != 0 || std::ferror(file_))
+      throw IoError(path_.string() + ": write failed (disk full?)");
+  }
+
   std::filesystem::path path_;
   std::FILE* file_ = nullptr;
 };
@@ -71,4 +87,4 @@ std::string join(const T&... fields) {
   return out;
 }
 
-}  // namespace softlab::lab
+}  // namespace softlab

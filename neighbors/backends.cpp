@@ -1,0 +1,42 @@
+// The table of backends. Adding one: its file pair in this folder, its #include and its line
+// here (and its name in tests/neighbors' typed suite, which reads this table).
+#include "neighbors/brute.hpp"
+#include "neighbors/compact_grid.hpp"
+#include "neighbors/dynamic_grid.hpp"
+#include "neighbors/kdtree.hpp"
+#include "neighbors/octomap_search.hpp"
+#include "neighbors/octree.hpp"
+#include "neighbors/spatial_hash.hpp"
+
+#include <array>
+
+namespace softlab::neighbors {
+
+namespace {
+
+template <template <class> class Backend>
+constexpr BackendInfo entry(std::string_view name, std::string_view doc) {
+  return {name, doc,
+          [](const BackendOptions& o) -> std::unique_ptr<NeighborSearch<float>> {
+            return std::make_unique<Backend<float>>(o);
+          },
+          [](const BackendOptions& o) -> std::unique_ptr<NeighborSearch<double>> {
+            return std::make_unique<Backend<double>>(o);
+          }};
+}
+
+constexpr std::array kBackends{
+    entry<BruteForce>("brute", "the seed's AABB method: every point against every other; the reference"),
+    entry<Octree>("octree", "the seed's point octree, box-against-box descent (4.1.2)"),
+    entry<OctomapSearch>("octomap", "the same query through OctoMap 1.9 voxel keys"),
+    entry<SpatialHash>("hash", "the seed's partitioning and hashing (4.1-4.4): 2h cells, HT^3 buckets"),
+    entry<CompactGrid>("grid", "compact cell list, SIMD distance kernel and list sort: the fast one"),
+    entry<KdTree>("kdtree", "nanoflann 1.4.3 kd-tree, queries in leaf order"),
+    entry<DynamicGrid>("dynamic_grid", "the seed's collision grid (4.3): NP = cbrt(N) cells per axis"),
+};
+
+}  // namespace
+
+std::span<const BackendInfo> backends() { return kBackends; }
+
+}  // namespace softlab::neighbors

@@ -1,0 +1,80 @@
+// The basic types of the lowest layer: points, indices, CSR lists and the input error. Every
+// layer above (solver/, run/, lab/, bench/, tools/) uses them; this folder includes nothing of
+// theirs (tests/layers_test.py checks it).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>  // cross products
+
+#include <cstdint>
+#include <span>
+#include <stdexcept>
+#include <iterator>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace softlab {
+
+// The numeric core is written once and instantiated for float and double, so the accuracy lab
+// can compare both in one binary (DESIGN.md, "Numbers and units").
+template <class Real>
+using Vec3 = Eigen::Matrix<Real, 3, 1>;  // 12 or 24 bytes, no alignment requirement
+using Vec3d = Vec3<double>;
+
+using Index = std::uint32_t;
+
+// Compressed sparse rows: the items of row i are items[offsets[i] .. offsets[i+1]).
+struct Csr {
+  std::vector<Index> offsets{0};
+  std::vector<Index> items;
+
+  [[nodiscard]] std::size_t rows() const { return offsets.size() - 1; }
+  [[nodiscard]] std::span<const Index> row(std::size_t i) const {
+    return {items.data() + offsets[i], items.data() + offsets[i + 1]};
+  }
+  [[nodiscard]] std::size_t row_size(std::size_t i) const { return offsets[i + 1] - offsets[i]; }
+};
+
+// Every error a user can cause (a file, a scene field, an argument) is reported as this, with a
+// message that names the file and line or the field. softlab exits with status 1 on it.
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A file that could not be written (disk full, an unwritable folder): not the user's input, so
+// its own kind and its own exit status (5), with a message naming the file.
+class IoError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// "a, b, c": the names of a table's entries ({name, ...}), for "expected one of" messages.
+template <class Table>
+[[nodiscard]] std::string joined_names(const Table& table, std::string_view separator = ", ") {
+  std::string out;
+  for (const auto& entry : table) {
+    if (!out.empty()) out += separator;
+    out += entry.name;
+  }
+  return out;
+}
+
+// The entry of `table` called `name`, or nullptr.
+template <class Table>
+[[nodiscard]] auto find_named(const Table& table, std::string_view name) -> decltype(&*std::begin(table)) {
+  for (const auto& entry : table)
+    if (entry.name == name) return &entry;
+  return nullptr;
+}
+
+// The entry called `name`; throws InputError "unknown WHAT 'name' (expected one of: ...)".
+template <class Table>
+[[nodiscard]] const auto& named_entry(const Table& table, std::string_view name, std::string_view what) {
+  if (const auto* entry = find_named(table, name)) return *entry;
+  throw InputError("unknown " + std::string(what) + " '" + std::string(name) +
+                   "' (expected one of: " + joined_names(table) + ")");
+}
+
+}  // namespace softlab

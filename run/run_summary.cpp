@@ -1,0 +1,28 @@
+#include "run/run_summary.hpp"
+
+#include "solver/mesh/mesh_io.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+
+namespace softlab {
+
+void write_run_summary(const std::filesystem::path& file, const Scene& scene, const RunResult& r,
+                       std::string_view status) {
+  char hash[32];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(r.state_hash));
+  nlohmann::ordered_json j;
+  j["scene"] = scene.name;
+  j["status"] = status;
+  j["frames_done"] = r.frames_done;
+  j["frames_requested"] = r.frames_requested;
+  j["interrupted_by_signal"] = r.interrupted_by;
+  j["wall_seconds"] = r.wall_seconds;
+  j["state_hash"] = hash;
+  j["error"] = r.error;
+  // Replacement characters for bytes that are not UTF-8 (a scene name from a hostile file).
+  write_file_atomic(file, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+}
+
+}  // namespace softlab

@@ -1,0 +1,15 @@
+// A run's status file (CSV_STEM.summary.json), written with nlohmann-json and renamed into
+// place, so a reader never sees half of one.
+#pragma once
+
+#include "run/runner.hpp"
+
+#include <filesystem>
+#include <string_view>
+
+namespace softlab {
+
+void write_run_summary(const std::filesystem::path& file, const Scene& scene, const RunResult& r,
+                       std::string_view status);
+
+}  // namespace softlab

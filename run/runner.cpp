@@ -1,0 +1,179 @@
+#include "run/runner.hpp"
+
+#include "run/csv.hpp"
+#include "run/run_loop.hpp"
+#include "run/run_summary.hpp"
+#include "run/stop_signal.hpp"
+#include "run/thread_limit.hpp"
+#include "solver/mesh/mesh_io.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <iomanip>
+#include <memory>
+#include <optional>
+#include <ostream>
+#include <unistd.h>
+
+namespace softlab {
+
+namespace {
+
+// One output of a run: told of the start (frame 0), of every finished frame with its measures
+// (computed once per frame for every sink), and of the end.
+template <class Real>
+class FrameSink {
+ public:
+  virtual ~FrameSink() = default;
+  virtual void start(const World<Real>&, const FrameStats&) {}
+  virtual void frame(const World<Real>& world, int frame, const FrameStats& s) = 0;
+  virtual void finish(const World<Real>&, const RunResult&) {}
+};
+
+template <class Real>
+class CsvSink final : public FrameSink<Real> {
+ public:
+  explicit CsvSink(const std::filesystem::path& path) : csv_(path, frame_csv_header()) {}
+  void start(const World<Real>&, const FrameStats& s) override { csv_.row(frame_csv_row(0, s, {})); }
+  void frame(const World<Real>& w, int frame, const FrameStats& s) override {
+    csv_.row(frame_csv_row(frame, s, w.frame_times()));
+  }
+  void finish(const World<Real>&, const RunResult&) override { csv_.close(); }  // before the summary says "done"
+
+ private:
+  CsvFile csv_;
+};
+
+template <class Real>
+class MeshFrameSink final : public FrameSink<Real> {
+ public:
+  explicit MeshFrameSink(const RunOptions& o) : o_(o) {}
+  void start(const World<Real>& w, const FrameStats&) override {
+    std::error_code ec;
+    std::filesystem::create_directories(o_.frames_dir, ec);
+    if (ec) throw IoError(o_.frames_dir.string() + ": cannot create the frames folder (" + ec.message() + ")");
+    write(w, 0);
+  }
+  void frame(const World<Real>& w, int frame, const FrameStats&) override {
+    if (o_.every > 0 && frame % o_.every == 0) write(w, frame);
+  }
+
+ private:
+  void write(const World<Real>& world, long long frame) const {
+    for (std::size_t k = 0; k < world.bodies().size(); ++k) {
+      const auto& b = world.bodies()[k];
+      std::vector<Vec3d> pts(b.size());
+      for (std::size_t i = 0; i < b.size(); ++i) pts[i] = b.x[i].template cast<double>();
+      char name[64];
+      std::snprintf(name, sizeof name, "frame_%06lld_body%zu.", frame, k);
+      const auto path = o_.frames_dir / (std::string(name) + o_.frame_format);
+      if (o_.frame_format == "ply") write_ply(path, pts, b.triangles);
+      else write_obj(path, pts, b.triangles);
+    }
+  }
+  const RunOptions& o_;
+};
+
+// The progress line: rewritten in place on a terminal, one line per tenth of the run otherwise.
+template <class Real>
+class ProgressSink final : public FrameSink<Real> {
+ public:
+  ProgressSink(std::ostream& log, int frames) : log_(log), frames_(frames), tty_(isatty(STDERR_FILENO) != 0) {}
+  void start(const World<Real>&, const FrameStats&) override { start_ = last_ = std::chrono::steady_clock::now(); }
+  void frame(const World<Real>&, int frame, const FrameStats& s) override {
+    const auto now = std::chrono::steady_clock::now();
+    const bool decile = frame * 10 >= next_decile_ * frames_;
+    if (!((tty_ && now - last_ > std::chrono::milliseconds(200)) || (!tty_ && decile) || frame == frames_)) return;
+    last_ = now;
+    while (frame * 10 >= next_decile_ * frames_ && next_decile_ <= 10) ++next_decile_;
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    log_ << (tty_ ? "\r" : "") << "frame " << frame << "/" << frames_ << " (" << (100 * frame / frames_)
+         << "%)  t=" << std::setprecision(4) << s[Measure::time] << " s  KE=" << s[Measure::kinetic_energy]
+         << " J  V=" << s[Measure::enclosed_volume] << " m^3  low=" << s[Measure::lowest_y] << " m  "
+         << std::setprecision(3) << 1e3 * elapsed / frame << " ms/frame  ETA " << std::setprecision(2)
+         << elapsed / frame * (frames_ - frame) << " s" << (tty_ ? "   " : "\n") << std::flush;
+  }
+  void finish(const World<Real>&, const RunResult&) override {
+    if (tty_) log_ << "\n";
+  }
+
+ private:
+  std::ostream& log_;
+  int frames_;
+  bool tty_;
+  int next_decile_ = 1;
+  std::chrono::steady_clock::time_point start_, last_;
+};
+
+template <class Real>
+class SummarySink final : public FrameSink<Real> {
+ public:
+  SummarySink(std::filesystem::path file, const Scene& scene, const RunResult& r)
+      : file_(std::move(file)), scene_(scene) {
+    write_run_summary(file_, scene_, r, "running");
+  }
+  void frame(const World<Real>&, int, const FrameStats&) override {}
+  void finish(const World<Real>&, const RunResult& r) override { write_run_summary(file_, scene_, r, run_status(r)); }
+
+ private:
+  std::filesystem::path file_;
+  const Scene& scene_;
+};
+
+template <class Real>
+void describe(std::ostream& log, const Scene& scene, const World<Real>& world, int frames, bool single) {
+  std::size_t points = 0;
+  for (const auto& b : world.bodies()) points += b.size();
+  log << "softlab: scene '" << scene.name << "': " << world.bodies().size() << " body(ies), " << points
+      << " points, " << frames << " frames of " << scene.substeps << " x " << scene.dt << " s, integrator "
+      << scene.integrator << ", backend " << scene.backend << ", " << (single ? "float" : "double") << "\n";
+}
+
+template <class Real>
+RunResult run(const Scene& scene, const RunOptions& o, std::ostream& log) {
+  RunResult result;
+  if (o.stop_on_signal) install_stop_handlers();
+  const ThreadLimit limit(o.threads);
+  const int frames = o.frames >= 0 ? o.frames : scene.frames;
+  result.frames_requested = frames;
+
+  World<Real> world(scene);
+  std::vector<std::unique_ptr<FrameSink<Real>>> sinks;  // in the order they are told of a frame
+  if (!o.summary.empty()) sinks.push_back(std::make_unique<SummarySink<Real>>(o.summary, scene, result));
+  if (!o.csv.empty()) sinks.push_back(std::make_unique<CsvSink<Real>>(o.csv));
+  if (!o.frames_dir.empty()) sinks.push_back(std::make_unique<MeshFrameSink<Real>>(o));
+  if (o.progress) sinks.push_back(std::make_unique<ProgressSink<Real>>(log, frames));
+  const FrameStats initial = world.stats();
+  for (auto& s : sinks) s->start(world, initial);
+  result.measures.add(initial);
+  describe(log, scene, world, frames, o.single_precision);
+
+  const LoopOutcome loop = run_loop(world, frames, Advance::frame, o.stop_on_signal, [&](long long frame) {
+    const FrameStats s = world.stats();
+    result.measures.add(s);
+    for (auto& sink : sinks) sink->frame(world, static_cast<int>(frame), s);
+  });
+  result.frames_done = static_cast<int>(loop.done);
+  result.failed = loop.blew_up;
+  result.error = loop.error;
+  result.interrupted_by = loop.interrupted_by;
+  result.wall_seconds = loop.seconds;
+  result.state_hash = world.state_hash();
+  // The summary goes last: the CSV is closed before it says the run is over.
+  for (auto it = sinks.rbegin(); it != sinks.rend(); ++it) (*it)->finish(world, result);
+  return result;
+}
+
+}  // namespace
+
+std::string_view run_status(const RunResult& r) {
+  if (r.failed) return "blew_up";
+  if (r.interrupted_by) return "interrupted";
+  return "completed";
+}
+
+RunResult run_scene(const Scene& scene, const RunOptions& options, std::ostream& log) {
+  return options.single_precision ? run<float>(scene, options, log) : run<double>(scene, options, log);
+}
+
+}  // namespace softlab

@@ -1,0 +1,38 @@
+// The sub-commands of `softlab`: one function per command declares its options on its CLI11
+// sub-app and returns what runs it. The table in main.cpp names each once, with its help line.
+#pragma once
+
+#include "solver/scene/scene.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace softlab::cli {
+
+using Handler = std::function<int()>;
+
+struct Command {
+  std::string_view name;
+  std::string_view doc;
+  Handler (*add)(CLI::App& sub);
+};
+
+Handler add_list(CLI::App& sub);
+Handler add_run(CLI::App& sub);
+Handler add_neighbors(CLI::App& sub);
+Handler add_sweep(CLI::App& sub);
+Handler add_accuracy(CLI::App& sub);
+
+// --preset NAME and --set KEY=VALUE, in the order they apply.
+[[nodiscard]] std::vector<Override> overrides_of(const std::vector<std::string>& set, const std::string& preset);
+
+// The --threads option every command that computes takes.
+void add_threads_option(CLI::App& sub, int& threads);
+// --precision float|double.
+void add_precision_option(CLI::App& sub, std::string& precision);
+
+}  // namespace softlab::cli

@@ -1,0 +1,101 @@
+// softlab run: one scene, its CSV, summary and mesh frames.
+#include "commands.hpp"
+#include "neighbors/neighbor_search.hpp"
+#include "run/runner.hpp"
+#include "solver/integrator.hpp"
+#include "solver/scene/schema.hpp"
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+namespace softlab::cli {
+
+namespace {
+
+struct RunArgs {
+  std::string scene = "default";
+  int frames = -1;
+  int threads = 0;
+  std::string csv;
+  bool no_csv = false;
+  std::string frames_out;
+  int every = 10;
+  std::string format = "obj";
+  std::string backend;
+  std::string integrator;
+  std::string precision = "double";
+  std::string summary;
+  std::vector<std::string> set;
+  std::string preset;
+};
+
+RunOptions options_of(const RunArgs& a, const Scene& scene) {
+  RunOptions o;
+  o.frames = a.frames;
+  o.threads = a.threads;
+  o.single_precision = a.precision == "float";
+  if (!a.no_csv) o.csv = a.csv.empty() ? scene.name + ".csv" : a.csv;
+  if (!a.summary.empty()) o.summary = a.summary;
+  else if (!o.csv.empty()) o.summary = o.csv.parent_path() / (o.csv.stem().string() + ".summary.json");
+  o.frames_dir = a.frames_out;
+  o.every = a.every;
+  o.frame_format = a.format;
+  return o;
+}
+
+int run_command(const RunArgs& a) {
+  Scene scene = load_scene(a.scene, overrides_of(a.set, a.preset));
+  const auto option = [](const char* name, auto&& find) {  // the option's name in front of the table's message
+    try {
+      return std::string(find().name);
+    } catch (const InputError& e) {
+      throw InputError(std::string(name) + ": " + e.what());
+    }
+  };
+  if (!a.backend.empty()) scene.backend = option("--backend", [&] { return neighbors::find_backend(a.backend); });
+  if (!a.integrator.empty()) scene.integrator = option("--integrator", [&] { return find_integrator(a.integrator); });
+  const RunOptions o = options_of(a, scene);
+  const RunResult r = run_scene(scene, o, std::cerr);
+  std::printf("frames: %d\nwall time: %.3f s (%.3f ms/frame)\nstate hash: %016llx\n", r.frames_done,
+              r.wall_seconds, r.frames_done ? 1e3 * r.wall_seconds / r.frames_done : 0.0,
+              static_cast<unsigned long long>(r.state_hash));
+  if (!o.csv.empty()) std::printf("csv: %s\n", o.csv.string().c_str());
+  if (!o.summary.empty()) std::printf("summary: %s (%s)\n", o.summary.string().c_str(), std::string(run_status(r)).c_str());
+  if (r.interrupted_by) {
+    std::fprintf(stderr, "softlab: interrupted by signal %d after frame %d; the CSV holds every finished frame\n",
+                 r.interrupted_by, r.frames_done);
+    return 128 + r.interrupted_by;
+  }
+  if (r.failed) {
+    std::fprintf(stderr, "softlab: simulation stopped: %s\n", r.error.c_str());
+    if (!o.csv.empty())
+      std::fprintf(stderr, "softlab: the %d finished frame(s) are kept in %s\n", r.frames_done, o.csv.string().c_str());
+    return 3;
+  }
+  return 0;
+}
+
+}  // namespace
+
+Handler add_run(CLI::App& sub) {
+  auto a = std::make_shared<RunArgs>();
+  sub.add_option("scene", a->scene, "Scene file (.toml) or built-in scene name")->capture_default_str();
+  sub.add_option("--frames", a->frames, "Frames to run (default: the scene's)");
+  add_threads_option(sub, a->threads);
+  sub.add_option("--csv", a->csv, "Per-frame CSV output (default: SCENE_NAME.csv; softlab list --columns)");
+  sub.add_flag("--no-csv", a->no_csv, "Do not write a CSV");
+  sub.add_option("--frames-out", a->frames_out, "Folder for mesh frames (OBJ or PLY)");
+  sub.add_option("--every", a->every, "Write a mesh frame every K frames")->capture_default_str()->check(CLI::PositiveNumber);
+  sub.add_option("--format", a->format, "Mesh frame format")->capture_default_str()->check(CLI::IsMember({"obj", "ply"}));
+  sub.add_option("--backend", a->backend, "Neighbour-search backend (overrides the scene; softlab list)");
+  sub.add_option("--integrator", a->integrator, "Integrator (overrides the scene; softlab list)");
+  add_precision_option(sub, a->precision);
+  sub.add_option("--summary", a->summary, "Run status JSON (default: beside the CSV, CSV_STEM.summary.json)");
+  sub.add_option("--set", a->set, "KEY=VALUE: change the scene (repeatable). Keys: " + short_key_names() +
+                                      ", dotted paths, case=NAME, preset=NAME (softlab list --keys)");
+  sub.add_option("--preset", a->preset, "A published model's weights (softlab list)");
+  return [a] { return run_command(*a); };
+}
+
+}  // namespace softlab::cli
