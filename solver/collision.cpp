@@ -33,11 +33,17 @@ Collider<Real>::Collider(const ColliderSpec& s)
 
 template <class Real>
 Real Collider<Real>::distance(const Vec3<Real>& x, Vec3<Real>& n) const {
+  if (kind == ColliderSpec::Kind::mesh) return shape->distance(x, n);
+  return distance(x, n, {});
+}
+
+template <class Real>
+Real Collider<Real>::distance(const Vec3<Real>& x, Vec3<Real>& n, std::span<const Index> near) const {
   if (kind == ColliderSpec::Kind::plane) {
     n = normal;
     return normal.dot(x - point);
   }
-  if (kind == ColliderSpec::Kind::mesh) return shape->distance(x, n);
+  if (kind == ColliderSpec::Kind::mesh) return shape->distance(x, n, near);
   const Vec3<Real> d = x - center;
   const Real len = d.norm();
   n = len > Real(0) ? Vec3<Real>(d / len) : Vec3<Real>::UnitY();
@@ -51,14 +57,15 @@ Real Collider<Real>::distance(const Vec3<Real>& x, Vec3<Real>& n) const {
 
 template <class Real>
 std::size_t resolve_collisions(SoftBody<Real>& body, std::span<const Collider<Real>> colliders) {
-  if (colliders.empty()) return 0;
-  return deterministic_sum(body.size(), std::size_t(0), [&](std::size_t i) -> std::size_t {
-    std::size_t contacts = 0;
-    for (const Collider<Real>& c : colliders) {
+  std::size_t total = 0;
+  Csr near;  // a points-mode mesh collider's vertices near each point, found in one query
+  for (const Collider<Real>& c : colliders) {
+    const bool vertices = c.kind == ColliderSpec::Kind::mesh && c.shape->mode() == MeshColliderMode::points;
+    if (vertices) c.shape->near_vertices(body.x, near);
+    total += deterministic_sum(body.size(), std::size_t(0), [&](std::size_t i) -> std::size_t {
       Vec3<Real> n;
-      const Real s = c.distance(body.x[i], n);
-      if (!(s < Real(0))) continue;
-      ++contacts;
+      const Real s = c.distance(body.x[i], n, vertices ? near.row(i) : std::span<const Index>{});
+      if (!(s < Real(0))) return 0;
       body.x[i] -= s * n;  // back onto the surface
       Vec3<Real>& v = body.v[i];
       const Real vn = v.dot(n);
@@ -70,9 +77,10 @@ std::size_t resolve_collisions(SoftBody<Real>& body, std::span<const Collider<Re
             vt_len > Real(0) ? std::max(Real(0), Real(1) - c.friction * dvn / vt_len) : Real(0);
         v = keep * vt - c.restitution * vn * n;
       }
-    }
-    return contacts;
-  });
+      return 1;
+    });
+  }
+  return total;
 }
 
 template struct Collider<float>;

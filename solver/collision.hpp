@@ -29,11 +29,14 @@ struct Collider {
   // Loads and places a mesh collider's file (throws InputError naming it).
   explicit Collider(const ColliderSpec& s);
   // Signed distance to the surface (negative inside) and the outward normal at the closest point.
+  // `near`: a points-mode mesh collider's vertices near x (MeshShape::near_vertices).
+  [[nodiscard]] Real distance(const Vec3<Real>& x, Vec3<Real>& normal_out, std::span<const Index> near) const;
   [[nodiscard]] Real distance(const Vec3<Real>& x, Vec3<Real>& normal_out) const;
 };
 
-// Resolves every point of the body against every collider (independent per point, parallel).
-// Returns the number of points that were in contact.
+// Resolves every point of the body against every collider, one collider after the other (each
+// point meets them in the scene's order; independent per point, parallel). Returns the number
+// of contacts (a point touching two colliders counts twice).
 template <class Real>
 std::size_t resolve_collisions(SoftBody<Real>& body, std::span<const Collider<Real>> colliders);
 

@@ -157,10 +157,10 @@ MeshShape<Real>::MeshShape(const Mesh& mesh, MeshColliderMode mode, double thres
     hi = mesh.points[tri[0]].cwiseMax(mesh.points[tri[1]]).cwiseMax(mesh.points[tri[2]]);
   };
   fill(tri_grid_, std::max(range, threshold), nt, tri_box);
-  if (mode == MeshColliderMode::points)
-    fill(vertex_grid_, threshold, mesh.points.size(), [&](std::size_t v, Vec3d& lo, Vec3d& hi) {
-      lo = hi = mesh.points[v];
-    });
+  if (mode == MeshColliderMode::points) {
+    vertex_index_ = neighbors::make_neighbor_search<Real>("grid");
+    vertex_index_->build(vertices_, threshold_);
+  }
 
   // Triangles by their shadow on the xz plane.
   {
@@ -220,11 +220,32 @@ Real MeshShape<Real>::signed_to_triangles(const V3& x, V3* normal) const {
 }
 
 template <class Real>
+void MeshShape<Real>::near_vertices(std::span<const V3> x, Csr& out) const {
+  if (!vertex_index_) throw std::logic_error("near_vertices() is for a points-mode mesh collider");
+  // A non-finite point is a blow-up that World's state check reports right after the collision
+  // pass (with its frame, body and point); until then it, and this pass, meet no vertex.
+  if (!std::all_of(x.begin(), x.end(), [](const V3& p) { return p.allFinite(); })) {
+    out.offsets.assign(x.size() + 1, 0);
+    out.items.clear();
+    return;
+  }
+  vertex_index_->query_points(x, out);
+}
+
+template <class Real>
 Real MeshShape<Real>::distance(const V3& x, V3& normal) const {
+  if (mode_ == MeshColliderMode::triangles) return signed_to_triangles(x, &normal);
+  Csr near;
+  near_vertices(std::span<const V3>(&x, 1), near);
+  return distance(x, normal, near.row(0));
+}
+
+template <class Real>
+Real MeshShape<Real>::distance(const V3& x, V3& normal, std::span<const Index> near) const {
   if (mode_ == MeshColliderMode::triangles) return signed_to_triangles(x, &normal);
   Real best = std::numeric_limits<Real>::infinity();
   V3 best_v = V3::Zero();
-  for (Index v : vertex_grid_.cell_items(x)) {
+  for (Index v : near) {  // ascending: the first of equally near vertices wins
     const Real d2 = (x - vertices_[v]).squaredNorm();
     if (d2 < best) best = d2, best_v = vertices_[v];
   }

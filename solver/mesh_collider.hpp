@@ -9,14 +9,18 @@
 //              pseudonormal of the closest feature (Bærentzen & Aanæs 2005), which is exact
 //              for a closed, consistently wound mesh.
 //
-// Both answer distance queries from a uniform grid built once (the collider does not move):
-// every triangle, or every vertex ball, is entered in each cell its box (grown by the query
-// range) overlaps, so a query reads one cell. Read-only after construction: any number of
-// threads may query it at once.
+// Triangles answer distance queries from a uniform grid built once (the collider does not
+// move): every triangle is entered in each cell its box (grown by the query range) overlaps, so
+// a query reads one cell. Vertices are indexed once by the `grid` neighbour-search backend,
+// and a body's points find theirs in one query_points() call per step (near_vertices()).
+// Distance queries are read-only: any number of threads may run them at once; near_vertices()
+// is one call at a time per shape.
 #pragma once
 
 #include "solver/mesh/mesh.hpp"
 #include "solver/scene/scene.hpp"  // MeshColliderMode
+
+#include "neighbors/neighbor_search.hpp"
 
 #include <memory>
 #include <vector>
@@ -33,9 +37,15 @@ class MeshShape {
   // open or inconsistently wound mesh in triangles mode.
   MeshShape(const Mesh& mesh, MeshColliderMode mode, double threshold, double range);
 
-  // points: distance to the nearest vertex minus the threshold; triangles: signed distance to
-  // the surface (negative inside). `normal` gets the direction to push along. Beyond the query
-  // range the result is only a positive lower bound, and `normal` is unset.
+  // points mode: the vertices within the threshold of each point, row k for x[k], ascending.
+  void near_vertices(std::span<const V3> x, Csr& out) const;
+
+  // points: distance to the nearest vertex minus the threshold (`near`: x's row of
+  // near_vertices()); triangles: signed distance to the surface (negative inside; `near` is not
+  // used). `normal` gets the direction to push along. Beyond the query range the result is
+  // only a positive lower bound, and `normal` is unset.
+  [[nodiscard]] Real distance(const V3& x, V3& normal, std::span<const Index> near) const;
+  // The same for one point, finding its near vertices itself (tests, tools; not per step).
   [[nodiscard]] Real distance(const V3& x, V3& normal) const;
 
   // Exact signed distance to the triangles (negative inside the solid), whatever the mode:
@@ -73,7 +83,8 @@ class MeshShape {
   Real threshold_, range_, skin_ = 0;
   std::vector<Tri> tris_;
   std::vector<V3> vertices_;
-  Grid tri_grid_, vertex_grid_;
+  Grid tri_grid_;
+  std::unique_ptr<neighbors::NeighborSearch<Real>> vertex_index_;  // points mode
   // Triangles by their xz shadow, for the upward ray.
   V3 xz_origin_;
   Real xz_cell_ = 1;

@@ -21,7 +21,8 @@ softlab_test(solver_tests
   solver/integrator_test.cpp
   solver/world_test.cpp
   solver/extremes_test.cpp
-  solver/scene_physics_test.cpp)
+  solver/scene_physics_test.cpp
+  solver/reference_test.cpp)
 softlab_test(lab_tests lab/accuracy_test.cpp lab/sweep_test.cpp)
 target_link_libraries(lab_tests PRIVATE softlab_lab)
 # The seed's findings: minutes of simulation, so not under the sanitizers (label experiments).
@@ -29,6 +30,12 @@ add_executable(experiments_tests experiments/findings_test.cpp)
 target_link_libraries(experiments_tests PRIVATE softlab_lab GTest::gtest GTest::gtest_main)
 target_include_directories(experiments_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(experiments_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS experiments)
+
+# The layers (README "Layout"): no include crosses one the wrong way; the checker finds planted ones.
+find_program(SOFTLAB_PYTHON python3 REQUIRED)
+add_test(NAME layers.includes COMMAND ${SOFTLAB_PYTHON} ${PROJECT_SOURCE_DIR}/tools/check_layers.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(layers.includes PROPERTIES PASS_REGULAR_EXPRESSION "check_layers: 0 include")
+add_test(NAME layers.self_test COMMAND ${SOFTLAB_PYTHON} ${PROJECT_SOURCE_DIR}/tools/check_layers.py --self-test)
 
 # The command-line tool, end to end: the README's main job in miniature.
 add_test(NAME cli.list COMMAND softlab list)
