@@ -58,6 +58,22 @@ add_test(NAME cli.neighbors_bad_file COMMAND softlab neighbors ${CMAKE_CURRENT_S
 set_tests_properties(cli.neighbors_bad_file PROPERTIES PASS_REGULAR_EXPRESSION "bad_points.csv:3: bad number")
 add_test(NAME cli.neighbors_bad_radius COMMAND softlab neighbors ${CMAKE_CURRENT_SOURCE_DIR}/data/points.csv --radius -1)
 set_tests_properties(cli.neighbors_bad_radius PROPERTIES PASS_REGULAR_EXPRESSION "radius must be positive")
+add_test(NAME cli.list_keys COMMAND softlab list --keys)
+set_tests_properties(cli.list_keys PROPERTIES
+  PASS_REGULAR_EXPRESSION "body.spring.ks +ks +number +N/m +100 +stiffness per spring")
+add_test(NAME cli.list_columns COMMAND softlab list --columns)
+set_tests_properties(cli.list_columns PROPERTIES PASS_REGULAR_EXPRESSION "contacts.*ms_neighbors.*roughness")
+# Errors by kind: a full disk and an unwritable folder are I/O failures (exit 5), not bad input.
+function(softlab_expect_exit name status regex)
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCMD=${ARGN}" -DSTATUS=${status} "-DREGEX=${regex}"
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/expect_exit.cmake)
+endfunction()
+softlab_expect_exit(cli.io_error_disk_full 5 "I/O error: /dev/full: write failed"
+  $<TARGET_FILE:softlab> run default --frames 2 --csv /dev/full --summary ${CMAKE_CURRENT_BINARY_DIR}/full.summary.json)
+softlab_expect_exit(cli.io_error_unwritable_folder 5 "I/O error: /proc/softlab/x.csv: cannot be opened"
+  $<TARGET_FILE:softlab> run default --frames 2 --csv /proc/softlab/x.csv --summary ${CMAKE_CURRENT_BINARY_DIR}/x.summary.json)
+softlab_expect_exit(cli.bad_input_exit 1 "bad_alpha.toml:[0-9]+: body.0..weights.alpha"
+  $<TARGET_FILE:softlab> run ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_alpha.toml)
 add_test(NAME cli.help COMMAND softlab run --help)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "--frames.*--threads.*--csv")
 

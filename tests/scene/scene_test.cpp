@@ -1,5 +1,6 @@
 #include "solver/scene/builtin_scenes.hpp"
 #include "solver/scene/scene.hpp"
+#include "solver/scene/schema.hpp"
 #include "test_util.hpp"
 
 #include <fstream>
@@ -302,5 +303,85 @@ TEST(SceneValidation, MeshCollidersNeedAFile) {
   expect_input_error([] { (void)parse(kBody + "[[collider]]\ntype = \"mesh\"\n"); }, {"collider[0].file", "missing"});
   expect_input_error([] { (void)parse(kBody + "[[collider]]\ntype = \"mesh\"\nfile = \"nope.obj\"\n"); }, {"nope.obj", "not found"});
 }
+}  // namespace
+}  // namespace softlab
+
+namespace softlab {
+namespace {
+
+// The comment text of a TOML line (after the first '#' outside a string), trimmed; "" if none.
+std::string comment_of(const std::string& line, std::size_t from = 0) {
+  bool quoted = false;
+  for (std::size_t k = from; k < line.size(); ++k) {
+    if (line[k] == '"') quoted = !quoted;
+    if (line[k] == '#' && !quoted) {
+      const std::size_t start = line.find_first_not_of(' ', k + 1);
+      return start == std::string::npos ? "" : line.substr(start);
+    }
+  }
+  return "";
+}
+
+TEST(Schema, DefaultTomlCommentsAreTheSchemasOwn) {
+  const std::string text = test::read_text(std::string(SOFTLAB_SOURCE_DIR) + "/solver/scenes/default.toml");
+  std::istringstream in(text);
+  std::string section, line;
+  int keys = 0;
+  for (int number = 1; std::getline(in, line); ++number) {
+    const std::string where = "default.toml:" + std::to_string(number) + ": " + line;
+    std::string code = line;
+    if (code.rfind("# ", 0) == 0 && code.find(" = ") != std::string::npos) code = code.substr(2);  // a key left out
+    else if (code.empty() || code[0] == '#') continue;
+    std::string path;
+    if (code[0] == '[') {
+      section = code.substr(code.find_first_not_of('['), code.find(']') - code.find_first_not_of('['));
+      path = section;
+    } else {
+      const std::string key = code.substr(0, code.find(' '));
+      path = section.empty() ? key : section + "." + key;
+    }
+    const KeyInfo* k = find_scene_key(path);
+    ASSERT_NE(k, nullptr) << where << " (no such key in the schema)";
+    EXPECT_EQ(comment_of(code, code[0] == '[' ? code.find(']') : code.find(" = ")), key_comment(*k)) << where;
+    ++keys;
+  }
+  EXPECT_GE(keys, 35);
+}
+
+TEST(Schema, EveryKeyIsReadAndItsShortNameReachesIt) {
+  for (const KeyInfo& k : scene_keys()) {
+    EXPECT_FALSE(k.doc.empty()) << k.path;
+    if (k.short_name.empty()) continue;
+    EXPECT_EQ(expand_short_key(k.short_name), k.path);
+    EXPECT_NE(short_key_names().find(std::string(k.short_name)), std::string::npos) << k.short_name;
+  }
+  // The defaults a listing shows are the code's: a scene without the key gets that value.
+  const Scene s = parse_scene("[[body]]\nmesh = { generator = \"icosphere\" }\n", "s.toml", ".");
+  EXPECT_EQ(find_scene_key("simulation.dt")->default_text, "0.001");
+  EXPECT_EQ(s.dt, 0.001);
+  EXPECT_EQ(find_scene_key("body.spring.ks")->default_text, "100");
+  EXPECT_EQ(s.bodies[0].ks, 100.0);
+  EXPECT_EQ(find_scene_key("simulation.backend")->default_text, "\"" + s.backend + "\"");
+}
+
+TEST(SceneValidation, BackendNamesAreCheckedWhenTheSceneIsRead) {
+  // Even with β = 0, where the SPH backend is never built: a typo is refused with its line.
+  const std::string body = "[[body]]\nmesh = { generator = \"icosphere\" }\n";
+  test::expect_input_error([&] { (void)parse_scene("[simulation]\nbackend = \"gird\"\n" + body, "s.toml", "."); },
+                           {"s.toml:2:", "simulation.backend", "unknown neighbour-search backend 'gird'", "grid"});
+  test::expect_input_error(
+      [&] { (void)parse_scene("[simulation]\ncontact_backend = \"kd\"\n" + body, "s.toml", "."); },
+      {"s.toml:2:", "simulation.contact_backend", "'kd'", "dynamic_grid"});
+  test::expect_input_error([&] { (void)parse_scene(body, "s.toml", ".", std::vector<Override>{{"backend", "x"}}); },
+                           {"simulation.backend", "'x'", "(with backend=x)"});
+}
+
+TEST(SceneValidation, ColliderKeysOfAnotherTypeAreRefused) {
+  const std::string body = "[[body]]\nmesh = { generator = \"icosphere\" }\n";
+  test::expect_input_error(
+      [&] { (void)parse_scene(body + "[[collider]]\ntype = \"sphere\"\nnormal = [0, 1, 0]\n", "s.toml", "."); },
+      {"s.toml:5:", "collider[0].normal", "unknown key"});
+}
+
 }  // namespace
 }  // namespace softlab

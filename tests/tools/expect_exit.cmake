@@ -1,0 +1,10 @@
+# Runs CMD (a ;-list) and checks its exit status is STATUS and its output (stdout + stderr)
+# matches REGEX: ctest's own properties check one or the other, not both.
+execute_process(COMMAND ${CMD} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT status STREQUAL STATUS)
+  message(FATAL_ERROR "exit status ${status}, expected ${STATUS}\n${out}${err}")
+endif()
+if(NOT "${out}${err}" MATCHES "${REGEX}")
+  message(FATAL_ERROR "output does not match '${REGEX}':\n${out}${err}")
+endif()
+message(STATUS "exit ${status} as expected: ${err}")
