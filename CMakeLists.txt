@@ -57,7 +57,7 @@ endif()
 #   run/        running a scene with its outputs: the run loop, CSV, summary, progress, signals
 #   lab/        the accuracy studies and sweeps;  bench/, tools/: the programs;  tests/
 # A library's include directory holds a single link, to its own folder, so `#include
-# "lab/..."` from solver/ does not even compile; tools/check_layers.py (a ctest) checks the
+# "lab/..."` from solver/ does not even compile; tools/check_structure.py (a ctest) checks the
 # same rule on every file's text, tests and scripts included.
 function(softlab_expose_headers target scope folder)
   set(dir ${PROJECT_BINARY_DIR}/include/${target})

@@ -8,6 +8,7 @@
 #include "solver/sph_force.hpp"
 
 #include <cmath>
+#include <functional>
 #include <cstdio>
 #include <ostream>
 
@@ -66,13 +67,93 @@ double internal_energy(const World<double>& w) {  // kinetic + spring
   return s[Measure::kinetic_energy] + s[Measure::spring_energy];
 }
 
+// One row of the study: a variant's quantity under the consistent form and the seed's.
+using Row = std::function<void(const std::string& variant, const std::string& quantity, const std::string& unit,
+                               double consistent, double seed, const std::string& expected, const std::string& setup)>;
+
+// SPH pressure: Müller's symmetric (L_i + L_j)/2 against the printed (L_i − L_j). A centrally
+// symmetric body hides the difference, so the forces are compared on the default sphere
+// after it has hit the floor and lost its symmetry: the net SPH force should be zero.
+void sph_form_variant(const Row& row) {
+  World<double> w(load_scene("default", std::vector<Override>{{"backend", "grid"}}));
+  (void)run_steps(w, 800);  // 0.4 s: it has bounced off the floor
+  auto& body = w.bodies()[0];
+  const auto imbalance = [&](SphPressureForm form) {
+    body.spec.sph_form = form;
+    std::vector<Vec3d> f(body.size(), Vec3d::Zero());
+    find_sph_neighbors<double>(body, body.x);
+    compute_sph_density<double>(body, body.x);
+    accumulate_sph_forces<double>(body, body.x, body.v, 1.0, f);
+    Vec3d sum = Vec3d::Zero();
+    double total = 0;
+    for (const auto& fi : f) sum += fi, total += fi.norm();
+    return total > 0 ? sum.norm() / total : 0.0;
+  };
+  row("sph_pressure_form", "net SPH force / sum of |SPH forces|", "1", imbalance(SphPressureForm::symmetric),
+      imbalance(SphPressureForm::seed_difference), "0 (internal forces cancel)",
+      "default sphere after 800 steps (it has hit the floor)");
+}
+
+// volume: enclosed against bounding box; area: a third against the whole
+void volume_variants(const StudyOptions& o, const Row& row) {
+  const double analytic = 1.1;
+  const long long steps = o.quick ? 200 : 1500;
+  const double enclosed = equilibrium_scale(pressurised(VolumeMode::enclosed, AreaMode::third), steps);
+  const double bbox = equilibrium_scale(pressurised(VolumeMode::bounding_box, AreaMode::third), steps);
+  const double full = equilibrium_scale(pressurised(VolumeMode::enclosed, AreaMode::full), steps);
+  const std::string setup = "icosphere(3), r = 0.1 m, ks = 200, N for s = 1.1, backward Euler " + num(1e-3 * double(steps)) + " s";
+  row("volume_mode", "equilibrium size s = cbrt(V/V0)", "1", enclosed, bbox, num(analytic) + " (ideal-gas balance)", setup);
+  row("pressure_area", "equilibrium size s = cbrt(V/V0)", "1", enclosed, full, num(analytic) + " (ideal-gas balance)", setup);
+}
+
+// damping: along the spring (eq. 2.4) against isotropic k_d h (v_j − v_i) (eq. 3.51)
+void damping_variants(const StudyOptions& o, const Row& row) {
+  const long long steps = o.quick ? 400 : 4000;
+  World<double> a = spinning(DampingForm::axial, true), b = spinning(DampingForm::isotropic, true);
+  const double la = angular_momentum_y(a), lb = angular_momentum_y(b);
+  (void)run_steps(a, steps);
+  (void)run_steps(b, steps);
+  const std::string t = num(double(steps) * 5e-4);
+  row("damping_form", "angular momentum kept after " + t + " s", "1", angular_momentum_y(a) / la,
+      angular_momentum_y(b) / lb, "1 (damping must not brake a rigid spin)",
+      "icosphere(2) spinning 2 rad/s, ks = 50, kd = 0.5, dt = 5e-4");
+  World<double> c = spinning(DampingForm::axial, false), d = spinning(DampingForm::isotropic, false);
+  const double ec = internal_energy(c), ed = internal_energy(d);
+  (void)run_steps(c, steps);
+  (void)run_steps(d, steps);
+  row("damping_form", "breathing energy kept after " + t + " s", "1", internal_energy(c) / ec,
+      internal_energy(d) / ed, "< 1 (vibration is damped)",
+      "icosphere(2) breathing at 0.3 m/s, ks = 50, kd = 0.5, dt = 5e-4");
+}
+
+// colliders: the seed's point glass against the exact one (Table 5-1 A, wine glass)
+void collider_variants(const StudyOptions& o, const Row& row) {
+  const int frames = o.quick ? 800 : 1500;
+  std::size_t leaked[2] = {0, 0}, inside[2] = {0, 0};
+  for (int exact = 0; exact < 2; ++exact) {
+    World<double> w(load_scene("wine_glass", std::vector<Override>{
+                                                 {"case", "A"}, {"collider_mode", exact ? "triangles" : "points"}}));
+    for (int f = 0; f < frames; ++f) {
+      w.advance_frame();
+      const FrameStats st = w.stats();
+      leaked[exact] = std::max(leaked[exact], static_cast<std::size_t>(st[Measure::leaked]));
+      inside[exact] = std::max(inside[exact], static_cast<std::size_t>(st[Measure::inside_walls]));
+    }
+  }
+  const std::string setup = "wine_glass case A, " + std::to_string(frames) + " frames, 1,986 points";
+  row("collider_mode", "most points leaked through the glass", "points", double(leaked[1]), double(leaked[0]),
+      "0 (an exact solid lets nothing through)", setup);
+  row("collider_mode", "most points inside the glass wall", "points", double(inside[1]), double(inside[0]),
+      "0", setup);
+}
+
 }  // namespace
 
 void variants_study(const StudyOptions& o, std::ostream& log) {
   CsvFile csv = study_csv(o.out / "variants.csv", "variants",
-              "variant,quantity,unit,consistent,seed,seed_minus_consistent,expected,setup");
+                          "variant,quantity,unit,consistent,seed,seed_minus_consistent,expected,setup");
   log << "variants: the seed's forms against the consistent ones\n";
-  const auto row = [&](const std::string& variant, const std::string& quantity, const std::string& unit,
+  const Row row = [&](const std::string& variant, const std::string& quantity, const std::string& unit,
                        double consistent, double seed, const std::string& expected, const std::string& setup) {
     csv.row(join(variant, quantity, unit, num(consistent), num(seed), num(seed - consistent),
                  csv_quoted(expected), csv_quoted(setup)));
@@ -81,75 +162,10 @@ void variants_study(const StudyOptions& o, std::ostream& log) {
                   quantity.c_str(), consistent, seed);
     log << line << std::flush;
   };
-
-  {  // SPH pressure: Müller's symmetric (L_i + L_j)/2 against the printed (L_i − L_j). A centrally
-     // symmetric body hides the difference, so the forces are compared on the default sphere
-     // after it has hit the floor and lost its symmetry: the net SPH force should be zero.
-    World<double> w(load_scene("default", std::vector<Override>{{"backend", "grid"}}));
-    (void)run_steps(w, 800);  // 0.4 s: it has bounced off the floor
-    auto& body = w.bodies()[0];
-    const auto imbalance = [&](SphPressureForm form) {
-      body.spec.sph_form = form;
-      std::vector<Vec3d> f(body.size(), Vec3d::Zero());
-      find_sph_neighbors<double>(body, body.x);
-      compute_sph_density<double>(body, body.x);
-      accumulate_sph_forces<double>(body, body.x, body.v, 1.0, f);
-      Vec3d sum = Vec3d::Zero();
-      double total = 0;
-      for (const auto& fi : f) sum += fi, total += fi.norm();
-      return total > 0 ? sum.norm() / total : 0.0;
-    };
-    row("sph_pressure_form", "net SPH force / sum of |SPH forces|", "1", imbalance(SphPressureForm::symmetric),
-        imbalance(SphPressureForm::seed_difference), "0 (internal forces cancel)",
-        "default sphere after 800 steps (it has hit the floor)");
-  }
-  {  // volume: enclosed against bounding box; area: a third against the whole
-    const double analytic = 1.1;
-    const long long steps = o.quick ? 200 : 1500;
-    const double enclosed = equilibrium_scale(pressurised(VolumeMode::enclosed, AreaMode::third), steps);
-    const double bbox = equilibrium_scale(pressurised(VolumeMode::bounding_box, AreaMode::third), steps);
-    const double full = equilibrium_scale(pressurised(VolumeMode::enclosed, AreaMode::full), steps);
-    const std::string setup = "icosphere(3), r = 0.1 m, ks = 200, N for s = 1.1, backward Euler " + num(1e-3 * double(steps)) + " s";
-    row("volume_mode", "equilibrium size s = cbrt(V/V0)", "1", enclosed, bbox, num(analytic) + " (ideal-gas balance)", setup);
-    row("pressure_area", "equilibrium size s = cbrt(V/V0)", "1", enclosed, full, num(analytic) + " (ideal-gas balance)", setup);
-  }
-  {  // damping: along the spring (eq. 2.4) against isotropic k_d h (v_j − v_i) (eq. 3.51)
-    const long long steps = o.quick ? 400 : 4000;
-    World<double> a = spinning(DampingForm::axial, true), b = spinning(DampingForm::isotropic, true);
-    const double la = angular_momentum_y(a), lb = angular_momentum_y(b);
-    (void)run_steps(a, steps);
-    (void)run_steps(b, steps);
-    const std::string t = num(double(steps) * 5e-4);
-    row("damping_form", "angular momentum kept after " + t + " s", "1", angular_momentum_y(a) / la,
-        angular_momentum_y(b) / lb, "1 (damping must not brake a rigid spin)",
-        "icosphere(2) spinning 2 rad/s, ks = 50, kd = 0.5, dt = 5e-4");
-    World<double> c = spinning(DampingForm::axial, false), d = spinning(DampingForm::isotropic, false);
-    const double ec = internal_energy(c), ed = internal_energy(d);
-    (void)run_steps(c, steps);
-    (void)run_steps(d, steps);
-    row("damping_form", "breathing energy kept after " + t + " s", "1", internal_energy(c) / ec,
-        internal_energy(d) / ed, "< 1 (vibration is damped)",
-        "icosphere(2) breathing at 0.3 m/s, ks = 50, kd = 0.5, dt = 5e-4");
-  }
-  {  // colliders: the seed's point glass against the exact one (Table 5-1 A, wine glass)
-    const int frames = o.quick ? 800 : 1500;
-    std::size_t leaked[2] = {0, 0}, inside[2] = {0, 0};
-    for (int exact = 0; exact < 2; ++exact) {
-      World<double> w(load_scene("wine_glass", std::vector<Override>{
-                                                   {"case", "A"}, {"collider_mode", exact ? "triangles" : "points"}}));
-      for (int f = 0; f < frames; ++f) {
-        w.advance_frame();
-        const FrameStats st = w.stats();
-        leaked[exact] = std::max(leaked[exact], static_cast<std::size_t>(st[Measure::leaked]));
-        inside[exact] = std::max(inside[exact], static_cast<std::size_t>(st[Measure::inside_walls]));
-      }
-    }
-    const std::string setup = "wine_glass case A, " + std::to_string(frames) + " frames, 1,986 points";
-    row("collider_mode", "most points leaked through the glass", "points", double(leaked[1]), double(leaked[0]),
-        "0 (an exact solid lets nothing through)", setup);
-    row("collider_mode", "most points inside the glass wall", "points", double(inside[1]), double(inside[0]),
-        "0", setup);
-  }
+  sph_form_variant(row);
+  volume_variants(o, row);
+  damping_variants(o, row);
+  collider_variants(o, row);
   log << "  -> " << csv.path().string() << "\n";
 }
 

@@ -15,24 +15,18 @@ namespace softlab::neighbors {
 namespace {
 
 template <template <class> class Backend>
-constexpr BackendInfo entry(std::string_view name, std::string_view doc) {
-  return {name, doc,
-          [](const BackendOptions& o) -> std::unique_ptr<NeighborSearch<float>> {
-            return std::make_unique<Backend<float>>(o);
-          },
-          [](const BackendOptions& o) -> std::unique_ptr<NeighborSearch<double>> {
-            return std::make_unique<Backend<double>>(o);
-          }};
+constexpr BackendInfo backend(std::string_view name, std::string_view doc) {
+  return entry<NeighborSearch, BackendOptions, Backend>(name, doc);
 }
 
 constexpr std::array kBackends{
-    entry<BruteForce>("brute", "the seed's AABB method: every point against every other; the reference"),
-    entry<Octree>("octree", "the seed's point octree, box-against-box descent (4.1.2)"),
-    entry<OctomapSearch>("octomap", "the same query through OctoMap 1.9 voxel keys"),
-    entry<SpatialHash>("hash", "the seed's partitioning and hashing (4.1-4.4): 2h cells, HT^3 buckets"),
-    entry<CompactGrid>("grid", "compact cell list, SIMD distance kernel and list sort: the fast one"),
-    entry<KdTree>("kdtree", "nanoflann 1.4.3 kd-tree, queries in leaf order"),
-    entry<DynamicGrid>("dynamic_grid", "the seed's collision grid (4.3): NP = cbrt(N) cells per axis"),
+    backend<BruteForce>("brute", "the seed's AABB method: every point against every other; the reference"),
+    backend<Octree>("octree", "the seed's point octree, box-against-box descent (4.1.2)"),
+    backend<OctomapSearch>("octomap", "the same query through OctoMap 1.9 voxel keys"),
+    backend<SpatialHash>("hash", "the seed's partitioning and hashing (4.1-4.4): 2h cells, HT^3 buckets"),
+    backend<CompactGrid>("grid", "compact cell list, SIMD distance kernel and list sort: the fast one"),
+    backend<KdTree>("kdtree", "nanoflann 1.4.3 kd-tree, queries in leaf order"),
+    backend<DynamicGrid>("dynamic_grid", "the seed's collision grid (4.3): NP = cbrt(N) cells per axis"),
 };
 
 }  // namespace

@@ -3,7 +3,6 @@
 #include "neighbors/csr_builder.hpp"
 
 #include <cmath>
-#include <type_traits>
 #include <vector>
 
 namespace softlab::neighbors {
@@ -118,9 +117,7 @@ const BackendInfo& find_backend(std::string_view name) {
 
 template <class Real>
 std::unique_ptr<NeighborSearch<Real>> make_neighbor_search(std::string_view name, const BackendOptions& options) {
-  const BackendInfo& backend = find_backend(name);
-  if constexpr (std::is_same_v<Real, float>) return backend.make_float(options);
-  else return backend.make_double(options);
+  return find_backend(name).make<Real>(options);
 }
 
 template std::unique_ptr<NeighborSearch<float>> make_neighbor_search<float>(std::string_view, const BackendOptions&);

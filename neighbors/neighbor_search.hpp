@@ -18,6 +18,7 @@
 //  * Errors: a radius <= 0 or NaN, or a non-finite point, is refused with InputError.
 #pragma once
 
+#include "neighbors/factory_table.hpp"
 #include "neighbors/types.hpp"
 
 #include <memory>
@@ -93,12 +94,7 @@ class NeighborSearch {
 
 // The backends, in the order `softlab list` shows them: {name, one-line doc, factories}. Adding
 // a backend is its file pair and one line of this table (neighbors/backends.cpp).
-struct BackendInfo {
-  std::string_view name;
-  std::string_view doc;
-  std::unique_ptr<NeighborSearch<float>> (*make_float)(const BackendOptions&);
-  std::unique_ptr<NeighborSearch<double>> (*make_double)(const BackendOptions&);
-};
+using BackendInfo = FactoryEntry<NeighborSearch, BackendOptions>;
 [[nodiscard]] std::span<const BackendInfo> backends();
 
 // The backend called `name`; throws InputError naming the known ones for an unknown name.

@@ -1,6 +1,6 @@
 // The basic types of the lowest layer: points, indices, CSR lists and the input error. Every
 // layer above (solver/, run/, lab/, bench/, tools/) uses them; this folder includes nothing of
-// theirs (tests/layers_test.py checks it).
+// theirs (tools/check_structure.py checks it).
 #pragma once
 
 #include <Eigen/Core>

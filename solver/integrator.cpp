@@ -10,32 +10,23 @@
 #include "solver/symplectic_euler.hpp"
 
 #include <array>
-#include <type_traits>
 
 namespace softlab {
 
 namespace {
 
-template <template <class> class Scheme, class Real>
-std::unique_ptr<Integrator<Real>> make(const IntegratorSettings& s) {
-  if constexpr (std::is_constructible_v<Scheme<Real>, const IntegratorSettings&>)
-    return std::make_unique<Scheme<Real>>(s);
-  else
-    return std::make_unique<Scheme<Real>>();
-}
-
 template <template <class> class Scheme>
-constexpr IntegratorInfo entry(std::string_view name, std::string_view doc) {
-  return {name, doc, make<Scheme, float>, make<Scheme, double>};
+constexpr IntegratorInfo scheme(std::string_view name, std::string_view doc) {
+  return entry<Integrator, IntegratorSettings, Scheme>(name, doc);
 }
 
 constexpr std::array kIntegrators{
-    entry<ForwardEuler>("forward_euler", "explicit (forward) Euler: position and velocity from the old state"),
-    entry<SymplecticEuler>("symplectic_euler", "semi-implicit Euler, the seed's explicit scheme (Fig. 4-20)"),
-    entry<KangDesbrun>("kang_desbrun", "the seed's implicit approximation (eq. 3.70)"),
-    entry<SimplifiedImplicit>("simplified_implicit", "the seed's simplified implicit scheme (eq. 3.74)"),
-    entry<BackwardEuler>("backward_euler", "linearised backward Euler (Baraff-Witkin), conjugate gradient"),
-    entry<Rk4>("rk4", "classical Runge-Kutta, the accuracy reference"),
+    scheme<ForwardEuler>("forward_euler", "explicit (forward) Euler: position and velocity from the old state"),
+    scheme<SymplecticEuler>("symplectic_euler", "semi-implicit Euler, the seed's explicit scheme (Fig. 4-20)"),
+    scheme<KangDesbrun>("kang_desbrun", "the seed's implicit approximation (eq. 3.70)"),
+    scheme<SimplifiedImplicit>("simplified_implicit", "the seed's simplified implicit scheme (eq. 3.74)"),
+    scheme<BackwardEuler>("backward_euler", "linearised backward Euler (Baraff-Witkin), conjugate gradient"),
+    scheme<Rk4>("rk4", "classical Runge-Kutta, the accuracy reference"),
 };
 
 }  // namespace
@@ -54,9 +45,7 @@ const IntegratorInfo& find_integrator(std::string_view name) {
 
 template <class Real>
 std::unique_ptr<Integrator<Real>> make_integrator(std::string_view name, const IntegratorSettings& s) {
-  const IntegratorInfo& info = find_integrator(name);
-  if constexpr (std::is_same_v<Real, float>) return info.make_float(s);
-  else return info.make_double(s);
+  return find_integrator(name).make<Real>(s);
 }
 
 template std::unique_ptr<Integrator<float>> make_integrator<float>(std::string_view, const IntegratorSettings&);

@@ -3,6 +3,7 @@
 // `eval` for the composite force (3.1) at whatever states it needs.
 #pragma once
 
+#include "neighbors/factory_table.hpp"
 #include "solver/scene/scene.hpp"
 #include "solver/soft_body.hpp"
 
@@ -31,12 +32,7 @@ class Integrator {
 
 // The integrators, in the order `softlab list` shows them: {name, one-line doc, factories}.
 // Adding one is its file pair and one line of this table (solver/integrator.cpp).
-struct IntegratorInfo {
-  std::string_view name;
-  std::string_view doc;
-  std::unique_ptr<Integrator<float>> (*make_float)(const IntegratorSettings&);
-  std::unique_ptr<Integrator<double>> (*make_double)(const IntegratorSettings&);
-};
+using IntegratorInfo = FactoryEntry<Integrator, IntegratorSettings>;
 [[nodiscard]] std::span<const IntegratorInfo> integrators();
 [[nodiscard]] std::vector<std::string> integrator_names();
 // The integrator called `name`; throws InputError naming the known ones otherwise.

@@ -76,6 +76,25 @@ std::span<const Index> MeshShape<Real>::Grid::cell_items(const V3& x) const {
   return {items.data() + offsets[idx], items.data() + offsets[idx + 1]};
 }
 
+namespace {
+
+// Per-cell lists joined into CSR.
+void flatten(const std::vector<std::vector<Index>>& lists, std::vector<Index>& offsets, std::vector<Index>& items) {
+  offsets.assign(1, 0);
+  for (const auto& l : lists) {
+    items.insert(items.end(), l.begin(), l.end());
+    offsets.push_back(Index(items.size()));
+  }
+}
+
+void triangle_box(const Mesh& mesh, std::size_t t, Vec3d& lo, Vec3d& hi) {
+  const auto& tri = mesh.triangles[t];
+  lo = mesh.points[tri[0]].cwiseMin(mesh.points[tri[1]]).cwiseMin(mesh.points[tri[2]]);
+  hi = mesh.points[tri[0]].cwiseMax(mesh.points[tri[1]]).cwiseMax(mesh.points[tri[2]]);
+}
+
+}  // namespace
+
 template <class Real>
 MeshShape<Real>::MeshShape(const Mesh& mesh, MeshColliderMode mode, double threshold, double range)
     : mode_(mode), threshold_(static_cast<Real>(threshold)), range_(static_cast<Real>(range)) {
@@ -89,7 +108,22 @@ MeshShape<Real>::MeshShape(const Mesh& mesh, MeshColliderMode mode, double thres
     if (signed_volume(mesh) <= 0)
       throw InputError("mesh collider: the closed mesh is wound inward (negative volume); flip its faces");
   }
-  // Pseudonormals in double: faces, edges (sum of the two faces), vertices (angle-weighted).
+  build_triangles(mesh);
+  for (const auto& p : mesh.points) vertices_.push_back(p.cast<Real>());
+  const Aabb box = bounds(mesh.points);
+  skin_ = static_cast<Real>(1e-6 * (box.hi - box.lo).norm());
+  build_triangle_grid(mesh, std::max(range, threshold));
+  if (mode == MeshColliderMode::points) {
+    vertex_index_ = neighbors::make_neighbor_search<Real>("grid");
+    vertex_index_->build(vertices_, threshold_);
+  }
+  build_xz_grid(mesh);
+}
+
+// The triangles with their pseudonormals, computed in double: faces, edges (sum of the two
+// faces), vertices (angle-weighted).
+template <class Real>
+void MeshShape<Real>::build_triangles(const Mesh& mesh) {
   const std::size_t nt = mesh.triangles.size();
   std::vector<Vec3d> face_n(nt);
   std::vector<Vec3d> vertex_n(mesh.points.size(), Vec3d::Zero());
@@ -122,70 +156,52 @@ MeshShape<Real>::MeshShape(const Mesh& mesh, MeshColliderMode mode, double thres
       T.vertex_normal[k] = unit(vertex_n[tri[k]]);
     }
   }
-  for (const auto& p : mesh.points) vertices_.push_back(p.cast<Real>());
+}
 
-  // The query grids: each entry goes into every cell its grown box overlaps.
+// The distance query grid: each triangle goes into every cell its box, grown by `grow`, overlaps.
+template <class Real>
+void MeshShape<Real>::build_triangle_grid(const Mesh& mesh, double grow) {
   const Aabb box = bounds(mesh.points);
-  skin_ = static_cast<Real>(1e-6 * (box.hi - box.lo).norm());
-  const auto fill = [&](Grid& g, double grow, std::size_t count, auto&& entry_box) {
-    const Vec3d lo = box.lo - Vec3d::Constant(grow), hi = box.hi + Vec3d::Constant(grow);
-    size_grid(lo, hi, grow / 2, 64, g.origin, g.cell, g.n, 3);
-    const std::size_t cells = std::size_t(g.n[0]) * g.n[1] * g.n[2];
-    std::vector<std::vector<Index>> lists(cells);
-    for (std::size_t e = 0; e < count; ++e) {
-      Vec3d elo, ehi;
-      entry_box(e, elo, ehi);
-      int c0[3], c1[3];
-      for (int d = 0; d < 3; ++d) {
-        c0[d] = std::clamp(int(std::floor((elo[d] - grow - g.origin[d]) / g.cell)), 0, g.n[d] - 1);
-        c1[d] = std::clamp(int(std::floor((ehi[d] + grow - g.origin[d]) / g.cell)), 0, g.n[d] - 1);
-      }
-      for (int z = c0[2]; z <= c1[2]; ++z)
-        for (int y = c0[1]; y <= c1[1]; ++y)
-          for (int x = c0[0]; x <= c1[0]; ++x)
-            lists[(std::size_t(z) * g.n[1] + y) * g.n[0] + x].push_back(Index(e));
+  Grid& g = tri_grid_;
+  const Vec3d lo = box.lo - Vec3d::Constant(grow), hi = box.hi + Vec3d::Constant(grow);
+  size_grid(lo, hi, grow / 2, 64, g.origin, g.cell, g.n, 3);
+  std::vector<std::vector<Index>> lists(std::size_t(g.n[0]) * g.n[1] * g.n[2]);
+  for (std::size_t e = 0; e < mesh.triangles.size(); ++e) {
+    Vec3d elo, ehi;
+    triangle_box(mesh, e, elo, ehi);
+    int c0[3], c1[3];
+    for (int d = 0; d < 3; ++d) {
+      c0[d] = std::clamp(int(std::floor((elo[d] - grow - g.origin[d]) / g.cell)), 0, g.n[d] - 1);
+      c1[d] = std::clamp(int(std::floor((ehi[d] + grow - g.origin[d]) / g.cell)), 0, g.n[d] - 1);
     }
-    g.offsets.assign(1, 0);
-    for (const auto& l : lists) {
-      g.items.insert(g.items.end(), l.begin(), l.end());
-      g.offsets.push_back(Index(g.items.size()));
-    }
-  };
-  const auto tri_box = [&](std::size_t t, Vec3d& lo, Vec3d& hi) {
-    const auto& tri = mesh.triangles[t];
-    lo = mesh.points[tri[0]].cwiseMin(mesh.points[tri[1]]).cwiseMin(mesh.points[tri[2]]);
-    hi = mesh.points[tri[0]].cwiseMax(mesh.points[tri[1]]).cwiseMax(mesh.points[tri[2]]);
-  };
-  fill(tri_grid_, std::max(range, threshold), nt, tri_box);
-  if (mode == MeshColliderMode::points) {
-    vertex_index_ = neighbors::make_neighbor_search<Real>("grid");
-    vertex_index_->build(vertices_, threshold_);
+    for (int z = c0[2]; z <= c1[2]; ++z)
+      for (int y = c0[1]; y <= c1[1]; ++y)
+        for (int x = c0[0]; x <= c1[0]; ++x) lists[(std::size_t(z) * g.n[1] + y) * g.n[0] + x].push_back(Index(e));
   }
+  flatten(lists, g.offsets, g.items);
+}
 
-  // Triangles by their shadow on the xz plane.
-  {
-    double extent = std::max(box.hi.x() - box.lo.x(), box.hi.z() - box.lo.z());
-    xz_cell_ = static_cast<Real>(std::max(extent / 32, 1e-9));
-    xz_origin_ = box.lo.cast<Real>();
-    xz_n_[0] = std::max(1, int(std::ceil((box.hi.x() - box.lo.x()) / xz_cell_)) + 1);
-    xz_n_[1] = std::max(1, int(std::ceil((box.hi.z() - box.lo.z()) / xz_cell_)) + 1);
-    std::vector<std::vector<Index>> lists(static_cast<std::size_t>(xz_n_[0]) * static_cast<std::size_t>(xz_n_[1]));
-    for (std::size_t t = 0; t < nt; ++t) {
-      Vec3d lo, hi;
-      tri_box(t, lo, hi);
-      const int x0 = std::clamp(int((lo.x() - box.lo.x()) / xz_cell_), 0, xz_n_[0] - 1);
-      const int x1 = std::clamp(int((hi.x() - box.lo.x()) / xz_cell_), 0, xz_n_[0] - 1);
-      const int z0 = std::clamp(int((lo.z() - box.lo.z()) / xz_cell_), 0, xz_n_[1] - 1);
-      const int z1 = std::clamp(int((hi.z() - box.lo.z()) / xz_cell_), 0, xz_n_[1] - 1);
-      for (int z = z0; z <= z1; ++z)
-        for (int x = x0; x <= x1; ++x) lists[std::size_t(z) * xz_n_[0] + x].push_back(Index(t));
-    }
-    xz_offsets_.assign(1, 0);
-    for (const auto& l : lists) {
-      xz_items_.insert(xz_items_.end(), l.begin(), l.end());
-      xz_offsets_.push_back(Index(xz_items_.size()));
-    }
+// Triangles by their shadow on the xz plane, for the upward ray.
+template <class Real>
+void MeshShape<Real>::build_xz_grid(const Mesh& mesh) {
+  const Aabb box = bounds(mesh.points);
+  double extent = std::max(box.hi.x() - box.lo.x(), box.hi.z() - box.lo.z());
+  xz_cell_ = static_cast<Real>(std::max(extent / 32, 1e-9));
+  xz_origin_ = box.lo.cast<Real>();
+  xz_n_[0] = std::max(1, int(std::ceil((box.hi.x() - box.lo.x()) / xz_cell_)) + 1);
+  xz_n_[1] = std::max(1, int(std::ceil((box.hi.z() - box.lo.z()) / xz_cell_)) + 1);
+  std::vector<std::vector<Index>> lists(static_cast<std::size_t>(xz_n_[0]) * static_cast<std::size_t>(xz_n_[1]));
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    Vec3d lo, hi;
+    triangle_box(mesh, t, lo, hi);
+    const int x0 = std::clamp(int((lo.x() - box.lo.x()) / xz_cell_), 0, xz_n_[0] - 1);
+    const int x1 = std::clamp(int((hi.x() - box.lo.x()) / xz_cell_), 0, xz_n_[0] - 1);
+    const int z0 = std::clamp(int((lo.z() - box.lo.z()) / xz_cell_), 0, xz_n_[1] - 1);
+    const int z1 = std::clamp(int((hi.z() - box.lo.z()) / xz_cell_), 0, xz_n_[1] - 1);
+    for (int z = z0; z <= z1; ++z)
+      for (int x = x0; x <= x1; ++x) lists[std::size_t(z) * xz_n_[0] + x].push_back(Index(t));
   }
+  flatten(lists, xz_offsets_, xz_items_);
 }
 
 template <class Real>

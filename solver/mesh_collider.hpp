@@ -78,6 +78,9 @@ class MeshShape {
     [[nodiscard]] std::span<const Index> cell_items(const V3& x) const;
   };
   [[nodiscard]] Real signed_to_triangles(const V3& x, V3* normal) const;
+  void build_triangles(const Mesh& mesh);
+  void build_triangle_grid(const Mesh& mesh, double grow);
+  void build_xz_grid(const Mesh& mesh);
 
   MeshColliderMode mode_;
   Real threshold_, range_, skin_ = 0;

@@ -31,11 +31,15 @@ target_link_libraries(experiments_tests PRIVATE softlab_lab GTest::gtest GTest::
 target_include_directories(experiments_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(experiments_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS experiments)
 
-# The layers (README "Layout"): no include crosses one the wrong way; the checker finds planted ones.
+# The structure (README "Layout"): no include crosses a layer the wrong way, no file over 400
+# lines or function over 80 without a reason; the checker finds planted violations of both.
 find_program(SOFTLAB_PYTHON python3 REQUIRED)
-add_test(NAME layers.includes COMMAND ${SOFTLAB_PYTHON} ${PROJECT_SOURCE_DIR}/tools/check_layers.py ${PROJECT_SOURCE_DIR})
-set_tests_properties(layers.includes PROPERTIES PASS_REGULAR_EXPRESSION "check_layers: 0 include")
-add_test(NAME layers.self_test COMMAND ${SOFTLAB_PYTHON} ${PROJECT_SOURCE_DIR}/tools/check_layers.py --self-test)
+set(check_structure ${SOFTLAB_PYTHON} ${PROJECT_SOURCE_DIR}/tools/check_structure.py)
+add_test(NAME structure.layers COMMAND ${check_structure} layers ${PROJECT_SOURCE_DIR})
+set_tests_properties(structure.layers PROPERTIES PASS_REGULAR_EXPRESSION "layers: 0 include")
+add_test(NAME structure.sizes COMMAND ${check_structure} sizes ${PROJECT_SOURCE_DIR})
+set_tests_properties(structure.sizes PROPERTIES PASS_REGULAR_EXPRESSION "sizes: 0 file")
+add_test(NAME structure.self_test COMMAND ${check_structure} --self-test)
 
 # The command-line tool, end to end: the README's main job in miniature.
 add_test(NAME cli.list COMMAND softlab list)

@@ -94,6 +94,34 @@ std::vector<std::string> split_plus(const std::string& s) {
   return out;
 }
 
+// Camera, light and materials for one tile: the whole scene in view from `up`'s usual side.
+void set_up_view(int size, const Vec3d& centre, double radius, char up) {
+  glViewport(0, 0, size, size);
+  glClearColor(1, 1, 1, 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  const double near = 0.1 * radius, far = 10 * radius, half = 0.42 * near;  // ~45° field of view
+  glFrustum(-half, half, -half, half, near, far);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();  // the light is set in eye space: from the upper right, behind the viewer
+  glEnable(GL_LIGHTING);
+  glEnable(GL_LIGHT0);
+  const std::array<float, 4> light{0.4f, 1.0f, 0.8f, 0.0f}, ambient{0.25f, 0.25f, 0.25f, 1.0f};
+  glLightfv(GL_LIGHT0, GL_POSITION, light.data());
+  // y up: from the front and a little above; z up (the head mesh): from its face, three-quarters.
+  const auto view = up == 'z' ? look_at(centre + radius * Vec3d(0.9, -2.2, 0.5), centre, Vec3d::UnitZ())
+                              : look_at(centre + radius * Vec3d(0.0, 0.9, 2.3), centre, Vec3d::UnitY());
+  glLoadMatrixd(view.data());
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient.data());
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+  glEnable(GL_COLOR_MATERIAL);
+  glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+  glShadeModel(GL_SMOOTH);
+  glEnable(GL_NORMALIZE);
+}
+
 int render(const std::string& scene_name, const std::vector<std::string>& tiles, const std::string& out, int size,
            char up) {
   if (tiles.empty()) throw InputError("no frames given");
@@ -135,30 +163,7 @@ int render(const std::string& scene_name, const std::vector<std::string>& tiles,
   std::vector<unsigned char> strip(std::size_t(width) * std::size_t(size) * 4);
 
   for (std::size_t k = 0; k < tiles.size(); ++k) {
-    glViewport(0, 0, size, size);
-    glClearColor(1, 1, 1, 1);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glEnable(GL_DEPTH_TEST);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    const double near = 0.1 * radius, far = 10 * radius, half = 0.42 * near;  // ~45° field of view
-    glFrustum(-half, half, -half, half, near, far);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();  // the light is set in eye space: from the upper right, behind the viewer
-    glEnable(GL_LIGHTING);
-    glEnable(GL_LIGHT0);
-    const std::array<float, 4> light{0.4f, 1.0f, 0.8f, 0.0f}, ambient{0.25f, 0.25f, 0.25f, 1.0f};
-    glLightfv(GL_LIGHT0, GL_POSITION, light.data());
-    // y up: from the front and a little above; z up (the head mesh): from its face, three-quarters.
-    const auto view = up == 'z' ? look_at(centre + radius * Vec3d(0.9, -2.2, 0.5), centre, Vec3d::UnitZ())
-                                : look_at(centre + radius * Vec3d(0.0, 0.9, 2.3), centre, Vec3d::UnitY());
-    glLoadMatrixd(view.data());
-    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient.data());
-    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
-    glEnable(GL_COLOR_MATERIAL);
-    glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
-    glShadeModel(GL_SMOOTH);
-    glEnable(GL_NORMALIZE);
+    set_up_view(size, centre, radius, up);
     for (const Drawable& d : bodies[k]) draw(d);
     glEnable(GL_BLEND);  // the glass last, see-through, not hiding what is behind it
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);

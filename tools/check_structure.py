@@ -1,0 +1,147 @@
+#!/usr/bin/env python3
+"""softlab's structure rules, as tests (README "Layout").
+
+  check_structure.py layers ROOT   an #include that crosses a layer the wrong way: the layers,
+                                   lowest first, are neighbors/ < solver/ < run/ < lab/ < bench/,
+                                   tools/; a file may include its own folder and those below it,
+                                   tests/ anything
+  check_structure.py sizes ROOT    a source file over 400 lines or a function over 80, unless a
+                                   comment holding "long:" says why (above the function, or in
+                                   the file's first lines)
+  check_structure.py --self-test   plants violations of both rules and checks they are found
+
+Each prints one line per finding, then a count, and exits 1 when there is any.
+"""
+import pathlib
+import re
+import sys
+import tempfile
+
+# What each top-level folder may include, besides itself.
+ALLOWED = {
+    "neighbors": set(),
+    "solver": {"neighbors"},
+    "run": {"neighbors", "solver"},
+    "lab": {"neighbors", "solver", "run"},
+    "bench": {"neighbors", "solver", "run"},
+    "tools": {"neighbors", "solver", "run", "lab"},
+}
+LAYERS = set(ALLOWED) | {"tests"}
+INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]([^">]+)[">]')
+SOURCES = (".cpp", ".hpp", ".h", ".cc", ".in")
+
+
+MAX_FILE, MAX_FUNCTION = 400, 80
+FOLDERS = ("neighbors", "solver", "run", "lab", "bench", "tools", "tests")
+START = re.compile(r"^\s*[\w:<>,~&*\[\]\s]+\([^;]*\)\s*(const)?\s*(override)?\s*(noexcept)?\s*(->\s*[\w:<>]+\s*)?\{\s*$")
+CONTROL = re.compile(r"^\s*(if|for|while|switch|catch|else|do|return)\b")
+
+
+def violations(root):
+    root = pathlib.Path(root)
+    found = []
+    for folder, allowed in ALLOWED.items():
+        for path in sorted((root / folder).rglob("*")):
+            if path.suffix not in SOURCES or not path.is_file():
+                continue
+            for number, line in enumerate(path.read_text(errors="replace").splitlines(), 1):
+                m = INCLUDE.match(line)
+                if not m:
+                    continue
+                target = m.group(1)
+                parts = pathlib.PurePosixPath(target).parts
+                where = f"{path.relative_to(root)}:{number}: #include \"{target}\""
+                if ".." in parts:
+                    found.append(f"{where}: climbs out of its folder with '..'")
+                elif len(parts) > 1 and parts[0] in LAYERS and parts[0] != folder and parts[0] not in allowed:
+                    found.append(f"{where}: {folder}/ may not include {parts[0]}/ (a layer above it)")
+    return found
+
+
+def function_lengths(lines):
+    """(first line, length) of each function body, by brace depth from a definition line."""
+    out = []
+    k = 0
+    while k < len(lines):
+        line = lines[k]
+        # A signature over several lines: join it back up to the line that opens its '('.
+        back = 0
+        while line.count("(") < line.count(")") and back < 6 and k - back > 0:
+            back += 1
+            line = lines[k - back].strip() + " " + line.strip()
+        if START.match(line) and not CONTROL.match(line) and "=" not in line.split("(")[0]:
+            depth, j = 0, k
+            while j < len(lines):
+                code = re.sub(r'"(\\.|[^"\\])*"|\'(\\.|[^\'\\])*\'|//.*', "", lines[j])
+                depth += code.count("{") - code.count("}")
+                if depth <= 0:
+                    break
+                j += 1
+            out.append((k - back, j - k + 1 + back))
+            k = j + 1
+        else:
+            k += 1
+    return out
+
+
+def oversized(root):
+    root = pathlib.Path(root)
+    problems = []
+    for folder in FOLDERS:
+        for path in sorted((root / folder).rglob("*")):
+            if path.suffix not in (".cpp", ".hpp", ".py") or "data" in path.parts:
+                continue
+            lines = path.read_text(errors="replace").splitlines()
+            rel = path.relative_to(root)
+            if len(lines) > MAX_FILE and not any("long:" in l for l in lines[:5]):
+                problems.append(f"{rel}: {len(lines)} lines (more than {MAX_FILE}, and no 'long:' reason at the top)")
+            if path.suffix == ".py":
+                continue
+            for start, length in function_lengths(lines):
+                if length > MAX_FUNCTION and not (start > 0 and "long:" in lines[start - 1]):
+                    problems.append(f"{rel}:{start + 1}: a function of {length} lines (more than {MAX_FUNCTION})")
+    return problems
+
+
+def self_test():
+    with tempfile.TemporaryDirectory() as d:
+        root = pathlib.Path(d)
+        for folder in ALLOWED:
+            (root / folder).mkdir()
+        (root / "solver" / "ok.hpp").write_text('#include "neighbors/types.hpp"\n#include <vector>\n')
+        (root / "run" / "ok.cpp").write_text('#include "solver/world.hpp"\n#include "run/csv.hpp"\n')
+        assert violations(root) == [], violations(root)
+        (root / "neighbors" / "bad.hpp").write_text('#include <cstdint>\n#include "solver/types.hpp"\n')
+        (root / "solver" / "bad.cpp").write_text('  #  include "lab/studies.hpp"\n#include "../run/x.hpp"\n')
+        found = violations(root)
+        assert len(found) == 3, found
+        assert found[0].startswith("neighbors/bad.hpp:2:") and "solver/" in found[0], found
+        assert any("solver/bad.cpp:1:" in f and "lab/" in f for f in found), found
+        assert any("solver/bad.cpp:2:" in f and ".." in f for f in found), found
+        long_body = "\n".join(["int f() {"] + ["  ++x;"] * 85 + ["}"])
+        (root / "run" / "long.cpp").write_text(long_body + "\n")
+        (root / "run" / "reasoned.cpp").write_text("// long: a table\n" + long_body + "\n")
+        found = oversized(root)
+        assert len(found) == 1 and found[0].startswith("run/long.cpp:1:"), found
+    print("check_structure self-test: clean trees pass; 3 planted layer violations and 1 long function found")
+
+
+def main():
+    if sys.argv[1:] == ["--self-test"]:
+        self_test()
+        return 0
+    checks = {"layers": (violations, "include(s) crossing a layer the wrong way"),
+              "sizes": (oversized, "file(s) or function(s) over the limits")}
+    if len(sys.argv) != 3 or sys.argv[1] not in checks:
+        print(__doc__, file=sys.stderr)
+        return 2
+    check, what = checks[sys.argv[1]]
+    found = check(sys.argv[2])
+    for f in found:
+        print(f)
+    print(f"check_structure {sys.argv[1]}: {len(found)} {what}")
+    return 1 if found else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
