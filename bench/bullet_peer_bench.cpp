@@ -17,8 +17,8 @@
 #include <BulletSoftBody/btSoftBodyHelpers.h>
 #include <BulletSoftBody/btSoftBodyRigidBodyCollisionConfiguration.h>
 #include <BulletSoftBody/btSoftRigidDynamicsWorld.h>
-#include <btBulletDynamicsCommon.h>
 #include <benchmark/benchmark.h>
+#include <btBulletDynamicsCommon.h>
 
 #include <memory>
 

@@ -6,9 +6,9 @@
 // E = Σ ½ m v² + α Σ ½ k_s (l − l0)² − γ N ln V (lab/cases.hpp); a scheme that conserves it
 // keeps E, and the breathing body's mean volume, where they started.
 #include "lab/cases.hpp"
-#include "run/csv.hpp"
 #include "lab/run_util.hpp"
 #include "lab/studies.hpp"
+#include "run/csv.hpp"
 #include "solver/pressure_force.hpp"
 
 #include <cmath>

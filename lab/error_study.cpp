@@ -1,9 +1,9 @@
 // Error against cost per integrator and time step (the Pareto front of each case).
 #include "lab/cases.hpp"
-#include "run/csv.hpp"
 #include "lab/reference.hpp"
 #include "lab/run_util.hpp"
 #include "lab/studies.hpp"
+#include "run/csv.hpp"
 
 #include <cstdio>
 #include <ostream>

@@ -1,9 +1,9 @@
 // float against double: the same cases, the same integrator and step, both precisions.
 #include "lab/cases.hpp"
-#include "run/csv.hpp"
 #include "lab/reference.hpp"
 #include "lab/run_util.hpp"
 #include "lab/studies.hpp"
+#include "run/csv.hpp"
 
 #include <cstdio>
 #include <ostream>

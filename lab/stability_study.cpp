@@ -7,9 +7,9 @@
 // bisection on log(dt) between 1e-7 s and 0.1 s, assuming stability is monotone in dt; a step of
 // 0.1 s that is stable is reported as "≥ 0.1".
 #include "lab/cases.hpp"
-#include "run/csv.hpp"
 #include "lab/run_util.hpp"
 #include "lab/studies.hpp"
+#include "run/csv.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -1,9 +1,9 @@
 #include "lab/sweep.hpp"
 
 #include "run/csv.hpp"
-#include "solver/world.hpp"
-#include "solver/pressure_force.hpp"
 #include "run/stop_signal.hpp"
+#include "solver/pressure_force.hpp"
+#include "solver/world.hpp"
 
 #include <tbb/task_arena.h>
 

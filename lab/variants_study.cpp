@@ -1,15 +1,15 @@
 // The seed's variants (DESIGN.md) against the consistent forms, each measured in the quantity it
 // affects. One row per variant and quantity.
 #include "lab/cases.hpp"
-#include "run/csv.hpp"
 #include "lab/run_util.hpp"
 #include "lab/studies.hpp"
+#include "run/csv.hpp"
 #include "solver/pressure_force.hpp"
 #include "solver/sph_force.hpp"
 
 #include <cmath>
-#include <functional>
 #include <cstdio>
+#include <functional>
 #include <ostream>
 
 namespace softlab::lab {

@@ -7,9 +7,9 @@
 #include <Eigen/Geometry>  // cross products
 
 #include <cstdint>
+#include <iterator>
 #include <span>
 #include <stdexcept>
-#include <iterator>
 #include <string>
 #include <string_view>
 #include <vector>

@@ -76,7 +76,10 @@ const KeyInfo* find_scene_key(std::string_view path) {
 std::string key_comment(const KeyInfo& k) {
   std::string c(k.doc);
   if (!k.unit.empty()) c += ", " + std::string(k.unit);
-  if (!k.choices.empty()) c += ": " + k.choices;
+  // A choice's values are the schema's; names from a table (integrators, backends, generators)
+  // grow with it, so the comment points to the listing instead of copying it.
+  if (k.type == KeyType::choice) c += ": " + k.choices;
+  else if (!k.choices.empty()) c += " (softlab list)";
   return c;
 }
 

@@ -9,7 +9,7 @@
 #include "solver/mesh/generators.hpp"
 #include "test_util.hpp"
 
-#include <tbb/global_control.h>
+#include "run/thread_limit.hpp"
 
 #include <random>
 #include <set>
@@ -182,13 +182,13 @@ TEST_P(Backend, OneAndTwoThreadsGiveIdenticalLists) {
   const auto pts = uniform(20000, 1.0, 9);
   Csr one, two;
   {
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+    const ThreadLimit limit(1);
     auto s = make_neighbor_search<double>(GetParam());
     s->build(pts, 0.06);
     s->query_all(one);
   }
   {
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+    const ThreadLimit limit(2);
     auto s = make_neighbor_search<double>(GetParam());
     s->build(pts, 0.06);
     s->query_all(two);

@@ -1,12 +1,12 @@
 #include "neighbors/neighbor_search.hpp"
 #include "run/runner.hpp"
 #include "solver/scene/builtin_scenes.hpp"
-#include "solver/simulation_error.hpp"
 #include "solver/scene/library.hpp"
+#include "solver/simulation_error.hpp"
 #include "solver/world.hpp"
 #include "test_util.hpp"
 
-#include <tbb/global_control.h>
+#include "run/thread_limit.hpp"
 
 #include <fstream>
 #include <sstream>
@@ -16,7 +16,7 @@ namespace {
 
 template <class Real>
 std::uint64_t hash_after(const Scene& scene, int frames, int threads) {
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  const ThreadLimit limit(threads);
   World<Real> w(scene);
   for (int f = 0; f < frames; ++f) w.advance_frame();
   return w.state_hash();
