@@ -136,9 +136,9 @@ void MeshShape<Real>::build_triangles(const Mesh& mesh) {
     vertex_n[tri[0]] += corner_angle(a, b, c) * face_n[t];
     vertex_n[tri[1]] += corner_angle(b, c, a) * face_n[t];
     vertex_n[tri[2]] += corner_angle(c, a, b) * face_n[t];
-    for (int k = 0; k < 3; ++k) {
+    for (int k = 0; k < 3; ++k) {  // try_emplace: map::operator[] would leave an Eigen vector uninitialised
       const Index i = tri[k], j = tri[(k + 1) % 3];
-      edge_n[{std::min(i, j), std::max(i, j)}] += face_n[t];
+      edge_n.try_emplace({std::min(i, j), std::max(i, j)}, Vec3d::Zero()).first->second += face_n[t];
     }
   }
   const auto unit = [](const Vec3d& v) { return Vec3<Real>((v.norm() > 0 ? Vec3d(v.normalized()) : v).cast<Real>()); };
@@ -152,7 +152,7 @@ void MeshShape<Real>::build_triangles(const Mesh& mesh) {
     T.face_normal = unit(face_n[t]);
     for (int k = 0; k < 3; ++k) {
       const Index i = tri[k], j = tri[(k + 1) % 3];
-      T.edge_normal[k] = unit(edge_n[{std::min(i, j), std::max(i, j)}]);
+      T.edge_normal[k] = unit(edge_n.at({std::min(i, j), std::max(i, j)}));
       T.vertex_normal[k] = unit(vertex_n[tri[k]]);
     }
   }

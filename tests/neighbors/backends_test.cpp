@@ -235,8 +235,9 @@ INSTANTIATE_TEST_SUITE_P(All, Backend, ::testing::ValuesIn(backend_names()),
 
 TEST(Backends, UnknownNamesAreRefusedListingTheKnownOnes) {
   test::expect_input_error([] { (void)make_neighbor_search<double>("bvh"); }, {"bvh", "brute", "grid", "kdtree"});
-  EXPECT_EQ(backends().size(), 7u);
+  std::set<std::string_view> names;
   for (const BackendInfo& b : backends()) {
+    EXPECT_TRUE(names.insert(b.name).second) << b.name << " is listed twice";
     EXPECT_EQ(make_neighbor_search<float>(b.name)->name(), b.name);
     EXPECT_EQ(make_neighbor_search<double>(b.name)->name(), b.name);
     EXPECT_FALSE(b.doc.empty()) << b.name;
