@@ -14,14 +14,16 @@
 #include <map>
 #include <new>
 
-void* operator new(std::size_t n) {
+// Not inlined: GCC would otherwise see `new T` and the free() inside this delete in one function
+// and report a malloc/delete mismatch that is not one (both are this file's own pair).
+[[gnu::noinline]] void* operator new(std::size_t n) {
   void* p = std::malloc(n ? n : 1);
   if (!p) throw std::bad_alloc();
   std::memset(p, 0xff, n);
   return p;
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace softlab {
 namespace {
