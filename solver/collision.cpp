@@ -55,30 +55,52 @@ Real Collider<Real>::distance(const Vec3<Real>& x, Vec3<Real>& n, std::span<cons
   return -outside;
 }
 
+namespace {
+
+// Pushes point i out of collider c and changes its velocity (the response described in the header).
+template <class Real>
+bool respond(SoftBody<Real>& body, std::size_t i, const Collider<Real>& c, std::span<const Index> near) {
+  Vec3<Real> n;
+  const Real s = c.distance(body.x[i], n, near);
+  if (!(s < Real(0))) return false;
+  body.x[i] -= s * n;  // back onto the surface
+  Vec3<Real>& v = body.v[i];
+  const Real vn = v.dot(n);
+  if (vn < Real(0)) {
+    const Vec3<Real> vt = v - vn * n;
+    const Real vt_len = vt.norm();
+    const Real dvn = (Real(1) + c.restitution) * -vn;
+    const Real keep = vt_len > Real(0) ? std::max(Real(0), Real(1) - c.friction * dvn / vt_len) : Real(0);
+    v = keep * vt - c.restitution * vn * n;
+  }
+  return true;
+}
+
+template <class Real>
+bool needs_vertices(const Collider<Real>& c) {
+  return c.kind == ColliderSpec::Kind::mesh && c.shape->mode() == MeshColliderMode::points;
+}
+
+}  // namespace
+
 template <class Real>
 std::size_t resolve_collisions(SoftBody<Real>& body, std::span<const Collider<Real>> colliders) {
   std::size_t total = 0;
   Csr near;  // a points-mode mesh collider's vertices near each point, found in one query
-  for (const Collider<Real>& c : colliders) {
-    const bool vertices = c.kind == ColliderSpec::Kind::mesh && c.shape->mode() == MeshColliderMode::points;
-    if (vertices) c.shape->near_vertices(body.x, near);
+  // One parallel pass per run of colliders; a points-mode mesh collider starts a new run, as its
+  // vertex query must see the points where the colliders before it left them.
+  for (std::size_t first = 0; first < colliders.size();) {
+    std::size_t last = first + 1;
+    while (last < colliders.size() && !needs_vertices(colliders[last])) ++last;
+    const bool vertices = needs_vertices(colliders[first]);
+    if (vertices) colliders[first].shape->near_vertices(body.x, near);
     total += deterministic_sum(body.size(), std::size_t(0), [&](std::size_t i) -> std::size_t {
-      Vec3<Real> n;
-      const Real s = c.distance(body.x[i], n, vertices ? near.row(i) : std::span<const Index>{});
-      if (!(s < Real(0))) return 0;
-      body.x[i] -= s * n;  // back onto the surface
-      Vec3<Real>& v = body.v[i];
-      const Real vn = v.dot(n);
-      if (vn < Real(0)) {
-        const Vec3<Real> vt = v - vn * n;
-        const Real vt_len = vt.norm();
-        const Real dvn = (Real(1) + c.restitution) * -vn;
-        const Real keep =
-            vt_len > Real(0) ? std::max(Real(0), Real(1) - c.friction * dvn / vt_len) : Real(0);
-        v = keep * vt - c.restitution * vn * n;
-      }
-      return 1;
+      std::size_t contacts = 0;
+      for (std::size_t k = first; k < last; ++k)
+        contacts += respond(body, i, colliders[k], vertices && k == first ? near.row(i) : std::span<const Index>{});
+      return contacts;
     });
+    first = last;
   }
   return total;
 }
