@@ -5,6 +5,7 @@
 
 #include <bit>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 
@@ -246,10 +247,12 @@ void read_entry(const PlyElement& e, const PlyLayout& l, PlyCursor& cur, Vec3d& 
       continue;
     }
     const double count = cur.next(p.count_type);
-    if (count < 0 || count != std::floor(count)) cur.error("bad list count");
-    if (static_cast<double>(cur.values_left(p.type)) < count)
-      cur.error("list announces " + std::to_string(static_cast<long long>(count)) +
-                " items but the data ends first (truncated)");
+    if (!std::isfinite(count) || count < 0 || count != std::floor(count)) cur.error("bad list count");
+    if (static_cast<double>(cur.values_left(p.type)) < count) {
+      char announced[32];  // a double list count can exceed every integer type
+      std::snprintf(announced, sizeof announced, "%.0f", count);
+      cur.error(std::string("list announces ") + announced + " items but the data ends first (truncated)");
+    }
     for (std::size_t c = 0; c < static_cast<std::size_t>(count); ++c) {
       const double v = cur.next(p.type);
       if (static_cast<int>(k) != l.face_prop) continue;

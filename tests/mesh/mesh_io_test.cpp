@@ -187,5 +187,15 @@ TEST(PlyReader, AFaceAnnouncingABillionCornersIsRefusedBeforeAllocating) {
                            {"big.ply", "binary face 0", "1000000000 items"});
 }
 
+// An ASCII list count is read as a double and can exceed every integer type (binary count types
+// are integers, checked in the header); the message must not convert it to one.
+TEST(PlyReader, ListCountsBeyondEveryIntegerAreRefusedWithTheirValue) {
+  const std::string h = ply_header("ascii", 3, 1);
+  test::expect_input_error([&] { (void)parse_ply(h + "0 0 0\n1 0 0\n0 1 0\n1e30 0 1 2\n", "big.ply"); },
+                           {"big.ply:13:", "1000000000000000019884624838656 items", "data ends first"});
+  test::expect_input_error([&] { (void)parse_ply(h + "0 0 0\n1 0 0\n0 1 0\ninf 0 1 2\n", "inf.ply"); },
+                           {"inf.ply:13:", "bad list count"});
+}
+
 }  // namespace
 }  // namespace softlab
