@@ -29,7 +29,10 @@ target_compile_options(softlab_options INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   # Bitwise reproducibility: the same expression must round the same way in every backend and
   # at every thread count, so no fused multiply-add contraction behind our back.
-  -ffp-contract=off)
+  -ffp-contract=off
+  # sqrt need not set errno (nothing reads it), so loops with a sqrt can vectorise; the results
+  # are the same correctly rounded values.
+  -fno-math-errno)
 if(SOFTLAB_WERROR)
   target_compile_options(softlab_options INTERFACE -Werror)
 endif()

@@ -100,9 +100,9 @@ double mechanical_energy(const World<Real>& w) {
   for (const auto& b : w.bodies()) {
     for (const auto& v : b.v) e += 0.5 * static_cast<double>(b.point_mass) * static_cast<double>(v.squaredNorm());
     e += b.spec.weights.alpha * spring_energy<Real>(b, b.x);
-    if (b.spec.weights.gamma > 0 && b.spec.pressure_n > 0 && !b.triangles.empty())
+    if (b.spec.weights.gamma > 0 && b.spec.pressure_n > 0 && !b.triangles().empty())
       e -= b.spec.weights.gamma * b.spec.pressure_n *
-           std::log(static_cast<double>(enclosed_volume<Real>(b.x, b.triangles)));
+           std::log(static_cast<double>(enclosed_volume<Real>(b.x, b.triangles())));
   }
   return e;
 }

@@ -65,7 +65,7 @@ void drift_study(const StudyOptions& o, std::ostream& log) {
     series.row(join(std::string(kind), "0", "0", num(e0), "0", num(v0), "1"));
     const Outcome out = run_steps(w, steps, [&](long long s) {
       if (s % 10 != 0 && s % every != 0) return;
-      const double v = enclosed_volume<double>(body.x, body.triangles);
+      const double v = enclosed_volume<double>(body.x, body.triangles());
       if (s <= tenth) first_sum += v, ++first_n;
       if (s > steps - tenth) last_sum += v, ++last_n;
       if (s % every != 0) return;

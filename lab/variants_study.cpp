@@ -47,7 +47,7 @@ double equilibrium_scale(Scene s, long long steps) {
   World<double> w(s);
   auto& b = w.bodies()[0];
   (void)run_steps(w, steps);
-  return std::cbrt(enclosed_volume<double>(b.x, b.triangles) / b.rest_volume);
+  return std::cbrt(enclosed_volume<double>(b.x, b.triangles()) / b.rest_volume);
 }
 
 World<double> spinning(DampingForm form, bool spin) {

@@ -67,8 +67,8 @@ class MeshFrameSink final : public FrameSink<Real> {
       char name[64];
       std::snprintf(name, sizeof name, "frame_%06lld_body%zu.", frame, k);
       const auto path = o_.frames_dir / (std::string(name) + o_.frame_format);
-      if (o_.frame_format == "ply") write_ply(path, pts, b.triangles);
-      else write_obj(path, pts, b.triangles);
+      if (o_.frame_format == "ply") write_ply(path, pts, b.triangles());
+      else write_obj(path, pts, b.triangles());
     }
   }
   const RunOptions& o_;

@@ -54,7 +54,7 @@ typename BackwardEulerSystem<Real>::Vector BackwardEulerSystem<Real>::assemble(c
                                                                                Real dt) {
   using Matrix3 = Eigen::Matrix<Real, 3, 3>;
   const std::size_t n = body.size();
-  const std::vector<Edge>& edges = body.topology.edges;
+  const std::vector<Edge>& edges = body.topology().edges;
   if (n != points_ || edges != edges_) build_pattern(n, edges);
 
   const Real alpha = static_cast<Real>(body.spec.weights.alpha);

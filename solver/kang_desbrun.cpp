@@ -12,8 +12,8 @@ void KangDesbrun<Real>::advance(SoftBody<Real>& body, Real dt, const ForceEval<R
   dv_.resize(body.size());
   parallel_for_points(body.size(), [&](std::size_t i) {
     Vec3<Real> sum = Vec3<Real>::Zero();
-    for (Index e : body.topology.point_edges.row(i)) {
-      const auto [a, b] = body.topology.edges[e];
+    for (Index e : body.topology().point_edges.row(i)) {
+      const auto [a, b] = body.topology().edges[e];
       sum += body.dv_prev[a == i ? b : a];
     }
     const Real n_i = static_cast<Real>(body.springs_at(i));

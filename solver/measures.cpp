@@ -9,13 +9,13 @@ namespace softlab {
 template <class Real>
 double surface_roughness(const SoftBody<Real>& body) {
   const std::size_t n = body.size();
-  if (n == 0 || body.topology.edges.empty()) return 0;
+  if (n == 0 || body.topology().edges.empty()) return 0;
   const auto umbrella = [&](std::size_t i) {
     Vec3d mean = Vec3d::Zero();
-    const auto edges = body.topology.point_edges.row(i);
+    const auto edges = body.topology().point_edges.row(i);
     if (edges.empty()) return 0.0;
     for (Index e : edges) {
-      const auto [a, b] = body.topology.edges[e];
+      const auto [a, b] = body.topology().edges[e];
       mean += body.x[a == i ? b : a].template cast<double>();
     }
     mean /= static_cast<double>(edges.size());
@@ -26,13 +26,13 @@ double surface_roughness(const SoftBody<Real>& body) {
     const double u = umbrella(i);
     return u * u;
   });
-  const double edge_sum = deterministic_sum(body.topology.edges.size(), 0.0, [&](std::size_t e) {
-    const auto [a, b] = body.topology.edges[e];
+  const double edge_sum = deterministic_sum(body.topology().edges.size(), 0.0, [&](std::size_t e) {
+    const auto [a, b] = body.topology().edges[e];
     return static_cast<double>((body.x[b] - body.x[a]).norm());
   });
   const double mean = sum / double(n);
   const double spread = std::sqrt(std::max(0.0, sum2 / double(n) - mean * mean));
-  const double edge = edge_sum / double(body.topology.edges.size());
+  const double edge = edge_sum / double(body.topology().edges.size());
   return edge > 0 ? spread / edge : 0.0;
 }
 

@@ -6,6 +6,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
+#include <tbb/partitioner.h>
 
 #include <cstddef>
 
@@ -14,12 +15,25 @@ namespace softlab {
 // About 4 blocks per worker for the body sizes we run (1,986 points: 4 blocks of 512).
 inline constexpr std::size_t kPointGrain = 512;
 
+// body(begin, end) over consecutive blocks of [0, n). The static partitioner gives each thread
+// the same share of the range in every pass, so the points a thread wrote in one pass (forces)
+// are in its own cache for the next (integration) instead of in the other core's.
+template <class Block>
+void parallel_for_blocks(std::size_t n, Block&& block) {
+  if (n <= kPointGrain) {  // one block: no task to spawn
+    if (n > 0) block(std::size_t{0}, n);
+    return;
+  }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kPointGrain),
+                    [&](const tbb::blocked_range<std::size_t>& r) { block(r.begin(), r.end()); },
+                    tbb::static_partitioner());
+}
+
 template <class Body>
 void parallel_for_points(std::size_t n, Body&& body) {
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kPointGrain),
-                    [&](const tbb::blocked_range<std::size_t>& r) {
-                      for (std::size_t i = r.begin(); i != r.end(); ++i) body(i);
-                    });
+  parallel_for_blocks(n, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i != end; ++i) body(i);
+  });
 }
 
 // Σ term(i) over [0, n), bitwise reproducible for any thread count

@@ -43,8 +43,8 @@ Vec3<Real> centroid(std::span<const Vec3<Real>> x, const std::vector<Index>& loo
 
 template <class Real>
 Real body_volume(const SoftBody<Real>& body, std::span<const Vec3<Real>> x) {
-  Real six_v = Real(6) * enclosed_volume<Real>(x, body.triangles);
-  for (const auto& loop : body.caps) {  // fan triangles (loop[k+1], loop[k], g)
+  Real six_v = Real(6) * enclosed_volume<Real>(x, body.triangles());
+  for (const auto& loop : body.caps()) {  // fan triangles (loop[k+1], loop[k], g)
     const Vec3<Real> g = centroid(x, loop);
     for (std::size_t k = 0; k < loop.size(); ++k)
       six_v += x[loop[(k + 1) % loop.size()]].dot(x[loop[k]].cross(g));
@@ -76,17 +76,28 @@ void accumulate_pressure_forces(const SoftBody<Real>& body, std::span<const Vec3
   const Real corner = body.spec.area == AreaMode::third ? Real(1) / Real(3) : Real(1);
   // a_t n̂_t = ½ (p1 − p0) × (p2 − p0); the same expression for all three corners.
   const Real scale = weight * p * corner * Real(0.5);
-  parallel_for_points(x.size(), [&](std::size_t i) {
-    Vec3<Real> sum = Vec3<Real>::Zero();
-    for (Index t : body.topology.point_triangles.row(i)) {
-      const Triangle& tri = body.triangles[t];
-      sum += (x[tri[1]] - x[tri[0]]).cross(x[tri[2]] - x[tri[0]]);
+  // Each triangle's doubled area normal once, then each point gathers its triangles' in its
+  // incidence order (the sum of the per-corner evaluation this replaces, term for term).
+  const std::vector<Triangle>& tris = body.triangles();
+  std::vector<Vec3<Real>>& normal = body.triangle_normal;
+  normal.resize(tris.size());
+  parallel_for_blocks(tris.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t t = begin; t < end; ++t) {
+      const Triangle& tri = tris[t];
+      normal[t] = (x[tri[1]] - x[tri[0]]).cross(x[tri[2]] - x[tri[0]]);
     }
-    f[i] += scale * sum;  // 3.57, weighted by γ (3.1)
+  });
+  const Csr& incident = body.topology().point_triangles;
+  parallel_for_blocks(x.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      Vec3<Real> sum = Vec3<Real>::Zero();
+      for (Index t : incident.row(i)) sum += normal[t];
+      f[i] += scale * sum;  // 3.57, weighted by γ (3.1)
+    }
   });
   // The caps of an open mesh (serial: a loop has few points): each fan triangle's corner forces
   // on its two loop points, and its centroid corner's force shared by the whole loop.
-  for (const auto& loop : body.caps) {
+  for (const auto& loop : body.caps()) {
     const std::size_t m = loop.size();
     const Vec3<Real> g = centroid(x, loop);
     Vec3<Real> to_centroid = Vec3<Real>::Zero();

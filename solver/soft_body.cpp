@@ -17,6 +17,39 @@ Mesh build_mesh(const MeshSource& s, double scale_factor, const Vec3d& offset) {
   return m;
 }
 
+std::shared_ptr<const BodyTopology> share_topology(std::vector<Triangle> triangles, MeshTopology mesh,
+                                                  std::vector<std::vector<Index>> caps) {
+  auto t = std::make_shared<BodyTopology>();
+  t->triangles = std::move(triangles);
+  t->mesh = std::move(mesh);
+  t->caps = std::move(caps);
+  const Csr& pe = t->mesh.point_edges;
+  t->spring_ends.offsets = pe.offsets;
+  t->spring_ends.items.resize(pe.items.size());
+  for (std::size_t i = 0; i < pe.rows(); ++i)
+    for (Index k = pe.offsets[i]; k < pe.offsets[i + 1]; ++k) {
+      const Index e = pe.items[k];
+      t->spring_ends.items[k] = 2 * e + (t->mesh.edges[e][0] == i ? 0 : 1);
+    }
+  return t;
+}
+
+template <class Real>
+void share_identical_topologies(std::vector<SoftBody<Real>>& bodies) {
+  std::vector<std::size_t> distinct;  // the first body of each topology
+  for (std::size_t k = 0; k < bodies.size(); ++k) {
+    SoftBody<Real>& b = bodies[k];
+    bool shared = false;
+    for (std::size_t j : distinct)
+      if (bodies[j].shape->same_as(*b.shape, bodies[j].size(), b.size())) {
+        b.shape = bodies[j].shape;
+        shared = true;
+        break;
+      }
+    if (!shared) distinct.push_back(k);
+  }
+}
+
 template <class Real>
 SoftBody<Real> make_soft_body(const BodySpec& spec, std::string_view backend,
                               const neighbors::BackendOptions& options) {
@@ -39,9 +72,9 @@ void init_body(SoftBody<Real>& b, const std::vector<Vec3d>& points, std::string_
   b.f.assign(n, Vec3<Real>::Zero());
   b.dv_prev.assign(n, Vec3<Real>::Zero());
   b.point_mass = static_cast<Real>(spec.mass / static_cast<double>(n));
-  b.rest_length.resize(b.topology.edges.size());
-  for (std::size_t e = 0; e < b.topology.edges.size(); ++e) {
-    const auto [i, j] = b.topology.edges[e];
+  b.rest_length.resize(b.topology().edges.size());
+  for (std::size_t e = 0; e < b.topology().edges.size(); ++e) {
+    const auto [i, j] = b.topology().edges[e];
     b.rest_length[e] = (b.x[j] - b.x[i]).norm();
   }
   b.rest_volume = body_volume<Real>(b, b.x);
@@ -73,17 +106,17 @@ SoftBody<Real> make_soft_body(const BodySpec& spec, const Mesh& mesh_in, std::st
 
   SoftBody<Real> b;
   b.spec = spec;
-  b.triangles = mesh.triangles;
-  b.topology = build_topology(mesh);
-  if (!b.topology.consistent_winding)
+  MeshTopology topology = build_topology(mesh);
+  if (!topology.consistent_winding)
     throw InputError(who + ": triangles are not consistently wound (normals would point both ways)");
-  if (spec.weights.gamma > 0 && spec.pressure_n > 0 && b.topology.closed() &&
-      signed_volume(mesh) <= 0)
+  if (spec.weights.gamma > 0 && spec.pressure_n > 0 && topology.closed() && signed_volume(mesh) <= 0)
     throw InputError(who + ": the closed mesh is wound inward (negative volume); flip its faces");
-  if (!b.topology.closed()) b.caps = boundary_loops(mesh);
+  std::vector<std::vector<Index>> caps;
+  if (!topology.closed()) caps = boundary_loops(mesh);
+  b.shape = share_topology(mesh.triangles, std::move(topology), std::move(caps));
   init_body(b, mesh.points, backend, options);
   if (spec.weights.gamma > 0 && (spec.pressure_n > 0 || spec.lung.on || spec.breathing.period > 0) &&
-      !b.caps.empty() && !(b.rest_volume > 0))
+      !b.caps().empty() && !(b.rest_volume > 0))
   {
     std::ostringstream msg;
     msg << who << ": the mesh, closed by its boundary caps, is flat or wound inward (volume "
@@ -100,11 +133,13 @@ SoftBody<Real> make_spring_body(const BodySpec& spec, const std::vector<Vec3d>& 
   if (points.empty()) throw InputError("body '" + spec.name + "': no points (empty body)");
   SoftBody<Real> b;
   b.spec = spec;
-  b.topology = spring_topology(points.size(), std::move(springs));
+  b.shape = share_topology({}, spring_topology(points.size(), std::move(springs)), {});
   init_body(b, points, backend, options);
   return b;
 }
 
+template void share_identical_topologies<float>(std::vector<SoftBody<float>>&);
+template void share_identical_topologies<double>(std::vector<SoftBody<double>>&);
 template SoftBody<float> make_spring_body<float>(const BodySpec&, const std::vector<Vec3d>&, std::vector<Edge>, std::string_view, const neighbors::BackendOptions&);
 template SoftBody<double> make_spring_body<double>(const BodySpec&, const std::vector<Vec3d>&, std::vector<Edge>, std::string_view, const neighbors::BackendOptions&);
 template SoftBody<float> make_soft_body<float>(const BodySpec&, std::string_view, const neighbors::BackendOptions&);

@@ -15,22 +15,42 @@ namespace softlab {
 // Builds the mesh a MeshSource names (generator or file), then applies scale and translation.
 [[nodiscard]] Mesh build_mesh(const MeshSource& source, double scale, const Vec3d& translate);
 
-template <class Real>
-struct SoftBody {
-  using V3 = Vec3<Real>;
-
-  // Topology and rest state (set once).
-  BodySpec spec;
+// What identical bodies share, immutable once built (Jolt's shared soft-body settings): the
+// triangles, the edge and incidence lists, and an open mesh's boundary loops. 2,048 space blobs
+// of one mesh hold one of these.
+struct BodyTopology {
   std::vector<Triangle> triangles;
-  MeshTopology topology;
-  std::vector<Real> rest_length;  // per edge, l0_ij of eq. 3.50
-  Real point_mass = 0;            // m_i: spec.mass shared equally
-  std::vector<Real> rest_density;  // ρ0 of eq. 3.53, per point (see make_soft_body)
-  Real rest_volume = 0;           // enclosed volume at rest (open meshes: with their caps)
+  MeshTopology mesh;
   // An open mesh's boundary loops, each in the direction its triangles run. The gas pressure
   // closes each one with a fan of triangles (loop[k+1], loop[k], centroid) around the loop's
   // centroid (solver/pressure_force.hpp), so an open head still has a volume.
   std::vector<std::vector<Index>> caps;
+  // Each point's springs as signed ends, in point_edges' order: 2e when the point is edge e's
+  // first end, 2e + 1 when it is the second (the gather adds or subtracts the spring's force).
+  Csr spring_ends;
+
+  // The same topology: built from the same triangles, springs and point count.
+  [[nodiscard]] bool same_as(const BodyTopology& o, std::size_t points, std::size_t other_points) const {
+    return points == other_points && triangles == o.triangles && mesh.edges == o.mesh.edges;
+  }
+};
+
+// Builds the shared part of a body from its topology (fills spring_ends).
+[[nodiscard]] std::shared_ptr<const BodyTopology> share_topology(std::vector<Triangle> triangles,
+                                                                 MeshTopology mesh,
+                                                                 std::vector<std::vector<Index>> caps);
+
+template <class Real>
+struct SoftBody {
+  using V3 = Vec3<Real>;
+
+  // Topology (shared between identical bodies) and rest state (set once).
+  BodySpec spec;
+  std::shared_ptr<const BodyTopology> shape = std::make_shared<const BodyTopology>();
+  std::vector<Real> rest_length;  // per edge, l0_ij of eq. 3.50
+  Real point_mass = 0;            // m_i: spec.mass shared equally
+  std::vector<Real> rest_density;  // ρ0 of eq. 3.53, per point (see make_soft_body)
+  Real rest_volume = 0;           // enclosed volume at rest (open meshes: with their caps)
 
   std::vector<V3> x0;              // rest positions (the shape-change measure)
 
@@ -39,15 +59,26 @@ struct SoftBody {
   std::vector<V3> f;     // forces of the latest evaluation
   std::vector<V3> dv_prev;  // previous step's Δv (Kang/Desbrun 3.70, simplified implicit 3.74)
 
+  // Kernel scratch, overwritten by every force evaluation (so mutable: the force functions take
+  // the body as const): each spring's force on its first end, each triangle's doubled area normal.
+  mutable std::vector<V3> edge_force, triangle_normal;
+
   // SPH scratch (filled when β > 0).
   std::unique_ptr<neighbors::NeighborSearch<Real>> search;
   Csr neighbors;
   std::vector<Real> density, pressure;
 
+  [[nodiscard]] const MeshTopology& topology() const { return shape->mesh; }
+  [[nodiscard]] const std::vector<Triangle>& triangles() const { return shape->triangles; }
+  [[nodiscard]] const std::vector<std::vector<Index>>& caps() const { return shape->caps; }
   [[nodiscard]] std::size_t size() const { return x.size(); }
   // Springs at point i (n_i of eqs. 3.70 and 3.74).
-  [[nodiscard]] std::size_t springs_at(std::size_t i) const { return topology.point_edges.row_size(i); }
+  [[nodiscard]] std::size_t springs_at(std::size_t i) const { return topology().point_edges.row_size(i); }
 };
+
+// Lets bodies with the same topology hold one copy of it (World does this for its bodies).
+template <class Real>
+void share_identical_topologies(std::vector<SoftBody<Real>>& bodies);
 
 // Creates a body from its spec: builds the mesh, checks it, sets masses and rest lengths, and
 // the rest density ρ0 of eq. 3.53. The seed calls ρ0 "the initial density"; when the scene gives

@@ -2,29 +2,154 @@
 
 #include "solver/parallel.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace softlab {
 
 namespace {
 
-// Force on the lower-index end a of spring e = (a, b).
+// What the per-spring kernel reads and writes: plain arrays of coordinates (x0 y0 z0 x1 ...).
 template <class Real>
-Vec3<Real> spring_force_on_lower(const SoftBody<Real>& body, std::size_t e,
-                                 std::span<const Vec3<Real>> x, std::span<const Vec3<Real>> v,
-                                 Real ks, Real kd, Real dt) {
-  const auto [a, b] = body.topology.edges[e];
-  const Vec3<Real> d = x[b] - x[a];
-  const Real len = d.norm();
-  Vec3<Real> force = Vec3<Real>::Zero();
-  const Vec3<Real> dv = v[b] - v[a];
-  if (len > Real(0)) {
-    const Vec3<Real> dir = d / len;
-    force = ks * (len - body.rest_length[e]) * dir;              // 3.50
-    if (body.spec.damping == DampingForm::axial)
-      force += kd * dv.dot(dir) * dir;                            // 2.4
+struct SpringArgs {
+  Real ks, kd, kd_dt;
+  const Index* ends;  // a0 b0 a1 b1 ...
+  const Real* rest;   // l0 per spring
+  const Real* x;
+  const Real* v;
+  Real* out;          // each spring's force on its first end
+};
+
+// Springs [begin, end) in blocks: first the endpoint differences of a block are gathered into
+// small arrays (scalar loads: random access is what the memory system does best one at a time),
+// then the arithmetic runs over those arrays, which the compiler vectorises (sqrt and division
+// are correctly rounded in every lane, so each result is the one scalar code gives). The
+// operations and their order are those of the vector expressions in the comments.
+template <class Real>
+struct Differences {
+  Real *dx, *dy, *dz, *dvx, *dvy, *dvz;
+};
+
+// d = p_b − p_a and Δv = v_b − v_a of n springs. Kept scalar: hardware gathers of the endpoints
+// measured 3–5x slower here than one load at a time.
+template <class Real>
+[[gnu::noinline, gnu::optimize("no-tree-vectorize")]] void gather_differences(
+    const Index* __restrict ab, const Real* __restrict xs, const Real* __restrict vs, std::size_t n,
+    Differences<Real> d) {
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t a = 3 * std::size_t{ab[2 * k]}, b = 3 * std::size_t{ab[2 * k + 1]};
+    d.dx[k] = xs[b] - xs[a];
+    d.dy[k] = xs[b + 1] - xs[a + 1];
+    d.dz[k] = xs[b + 2] - xs[a + 2];
+    d.dvx[k] = vs[b] - vs[a];
+    d.dvy[k] = vs[b + 1] - vs[a + 1];
+    d.dvz[k] = vs[b + 2] - vs[a + 2];
   }
-  // A zero-length spring has no direction: no spring force, only the isotropic damping.
-  if (body.spec.damping == DampingForm::isotropic) force += kd * dt * dv;  // 3.51
-  return force;
+}
+
+template <class Real, DampingForm Damping>
+void springs_in_blocks(const SpringArgs<Real>& p, std::size_t begin, std::size_t end) {
+  constexpr std::size_t kBlock = 256;  // 6 arrays of it: 12 KiB in double, inside L1
+  alignas(64) Real dx[kBlock], dy[kBlock], dz[kBlock], dvx[kBlock], dvy[kBlock], dvz[kBlock];
+  const Index* ab = p.ends;
+  const Real* xs = p.x;
+  const Real* vs = p.v;
+  for (std::size_t e0 = begin; e0 < end; e0 += kBlock) {
+    const std::size_t n = std::min(kBlock, end - e0);
+    gather_differences(ab + 2 * e0, xs, vs, n, Differences<Real>{dx, dy, dz, dvx, dvy, dvz});
+    const Real* __restrict rest = p.rest + e0;
+    Real* __restrict fo = p.out + 3 * e0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const Real len = std::sqrt(dx[k] * dx[k] + dy[k] * dy[k] + dz[k] * dz[k]);  // |d|
+      // A zero-length spring has no direction: no spring force, only the isotropic damping.
+      const bool has_dir = len > Real(0);
+      const Real safe = has_dir ? len : Real(1);
+      const Real ux = dx[k] / safe, uy = dy[k] / safe, uz = dz[k] / safe;  // d̂ = d / |d|
+      const Real s = p.ks * (len - rest[k]);                               // 3.50: k_s (|d| − l0) d̂
+      Real fx = s * ux, fy = s * uy, fz = s * uz;
+      if constexpr (Damping == DampingForm::axial) {                       // 2.4: k_d (Δv·d̂) d̂
+        const Real c = p.kd * (dvx[k] * ux + dvy[k] * uy + dvz[k] * uz);
+        fx += c * ux;
+        fy += c * uy;
+        fz += c * uz;
+      }
+      fx = has_dir ? fx : Real(0);
+      fy = has_dir ? fy : Real(0);
+      fz = has_dir ? fz : Real(0);
+      if constexpr (Damping == DampingForm::isotropic) {                   // 3.51: k_d h Δv
+        fx += p.kd_dt * dvx[k];
+        fy += p.kd_dt * dvy[k];
+        fz += p.kd_dt * dvz[k];
+      }
+      fo[3 * k] = fx;
+      fo[3 * k + 1] = fy;
+      fo[3 * k + 2] = fz;
+    }
+  }
+}
+
+// Each spring's force on its first end a, e = (a, b), into out[e].
+template <class Real, DampingForm Damping>
+void spring_forces_per_edge(const SoftBody<Real>& body, std::span<const Vec3<Real>> x,
+                            std::span<const Vec3<Real>> v, Real dt, std::span<Vec3<Real>> out) {
+  SpringArgs<Real> p;
+  p.ks = static_cast<Real>(body.spec.ks);
+  p.kd = static_cast<Real>(body.spec.kd);
+  p.kd_dt = p.kd * dt;
+  p.ends = body.topology().edges.data()->data();
+  p.rest = body.rest_length.data();
+  p.x = x.data()->data();
+  p.v = v.data()->data();
+  p.out = out.data()->data();
+  parallel_for_blocks(out.size(), [&p](std::size_t begin, std::size_t end) {
+    springs_in_blocks<Real, Damping>(p, begin, end);
+  });
+}
+
+// f[i] (+)= weight · Σ ±out[e] over point i's springs, in its incidence order.
+template <class Real, bool Overwrite>
+void gather_spring_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>> per_edge, Real weight,
+                          std::span<Vec3<Real>> f) {
+  const Csr& ends = body.shape->spring_ends;
+  const Index* offsets = ends.offsets.data();
+  const Index* items = ends.items.data();
+  const Real* pe = per_edge.data()->data();
+  Real* pf = f.data()->data();
+  parallel_for_blocks(f.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      Real sx = 0, sy = 0, sz = 0;
+      for (Index k = offsets[i]; k < offsets[i + 1]; ++k) {
+        const Index item = items[k];
+        const std::size_t e = 3 * std::size_t{item >> 1};
+        if (item & 1) {
+          sx -= pe[e];
+          sy -= pe[e + 1];
+          sz -= pe[e + 2];
+        } else {
+          sx += pe[e];
+          sy += pe[e + 1];
+          sz += pe[e + 2];
+        }
+      }
+      // 3.49, weighted by α (3.1). Overwriting adds to +0, as accumulating into zeros would.
+      Real* fi = pf + 3 * i;
+      fi[0] = (Overwrite ? Real(0) : fi[0]) + weight * sx;
+      fi[1] = (Overwrite ? Real(0) : fi[1]) + weight * sy;
+      fi[2] = (Overwrite ? Real(0) : fi[2]) + weight * sz;
+    }
+  });
+}
+
+template <class Real, bool Overwrite>
+void spring_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>> x, std::span<const Vec3<Real>> v,
+                   Real weight, Real dt, std::span<Vec3<Real>> f) {
+  body.edge_force.resize(body.topology().edges.size());
+
+  if (body.spec.damping == DampingForm::axial)
+    spring_forces_per_edge<Real, DampingForm::axial>(body, x, v, dt, body.edge_force);
+  else
+    spring_forces_per_edge<Real, DampingForm::isotropic>(body, x, v, dt, body.edge_force);
+  gather_spring_forces<Real, Overwrite>(body, body.edge_force, weight, f);
 }
 
 }  // namespace
@@ -33,31 +158,34 @@ template <class Real>
 void accumulate_spring_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>> x,
                               std::span<const Vec3<Real>> v, Real weight, Real dt,
                               std::span<Vec3<Real>> f) {
-  const Real ks = static_cast<Real>(body.spec.ks), kd = static_cast<Real>(body.spec.kd);
-  parallel_for_points(x.size(), [&](std::size_t i) {
-    Vec3<Real> sum = Vec3<Real>::Zero();
-    for (Index e : body.topology.point_edges.row(i)) {
-      const Vec3<Real> fe = spring_force_on_lower(body, e, x, v, ks, kd, dt);
-      if (body.topology.edges[e][0] == i) sum += fe;
-      else sum -= fe;
-    }
-    f[i] += weight * sum;  // 3.49, weighted by α (3.1)
-  });
+  spring_forces<Real, false>(body, x, v, weight, dt, f);
+}
+
+template <class Real>
+void set_spring_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>> x,
+                       std::span<const Vec3<Real>> v, Real weight, Real dt, std::span<Vec3<Real>> f) {
+  spring_forces<Real, true>(body, x, v, weight, dt, f);
 }
 
 template <class Real>
 double spring_energy(const SoftBody<Real>& body, std::span<const Vec3<Real>> x) {
   const double ks = body.spec.ks;
-  return deterministic_sum(body.topology.edges.size(), 0.0, [&](std::size_t e) {
-    const auto [a, b] = body.topology.edges[e];
+  return deterministic_sum(body.topology().edges.size(), 0.0, [&](std::size_t e) {
+    const auto [a, b] = body.topology().edges[e];
     const double stretch = static_cast<double>((x[b] - x[a]).norm() - body.rest_length[e]);
     return 0.5 * ks * stretch * stretch;
   });
 }
 
-template void accumulate_spring_forces<float>(const SoftBody<float>&, std::span<const Vec3<float>>, std::span<const Vec3<float>>, float, float, std::span<Vec3<float>>);
-template void accumulate_spring_forces<double>(const SoftBody<double>&, std::span<const Vec3<double>>, std::span<const Vec3<double>>, double, double, std::span<Vec3<double>>);
-template double spring_energy<float>(const SoftBody<float>&, std::span<const Vec3<float>>);
-template double spring_energy<double>(const SoftBody<double>&, std::span<const Vec3<double>>);
+#define SOFTLAB_INSTANTIATE(Real)                                                                       \
+  template void accumulate_spring_forces<Real>(const SoftBody<Real>&, std::span<const Vec3<Real>>,     \
+                                               std::span<const Vec3<Real>>, Real, Real,                \
+                                               std::span<Vec3<Real>>);                                 \
+  template void set_spring_forces<Real>(const SoftBody<Real>&, std::span<const Vec3<Real>>,            \
+                                        std::span<const Vec3<Real>>, Real, Real, std::span<Vec3<Real>>); \
+  template double spring_energy<Real>(const SoftBody<Real>&, std::span<const Vec3<Real>>);
+SOFTLAB_INSTANTIATE(float)
+SOFTLAB_INSTANTIATE(double)
+#undef SOFTLAB_INSTANTIATE
 
 }  // namespace softlab

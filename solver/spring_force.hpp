@@ -7,19 +7,29 @@
 //
 // The seed prints 3.51 as k_d h (v_i − v_j), which would push velocities apart; we use the sign
 // that opposes the relative velocity, and keep its factor h (the time step) as printed.
-// Each spring's force is evaluated once per endpoint from the same ordered pair (lower index
-// first) and negated for the upper one, so the two ends get exactly opposite forces.
+//
+// Each spring is evaluated once, on its first end (edge e = (a, b): d = p_b − p_a), into a
+// per-spring buffer; then each point gathers its springs' forces in its incidence order, adding
+// the force where it is the first end and subtracting it where it is the second. The two ends
+// get exactly opposite forces, no two threads write one point, and the sum at each point has
+// the same terms in the same order as the per-endpoint evaluation it replaces.
 #pragma once
 
 #include "solver/soft_body.hpp"
 
 namespace softlab {
 
-// f[i] += weight · F_b,i for every point (a gather over each point's springs).
+// f[i] += weight · F_b,i for every point.
 template <class Real>
 void accumulate_spring_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>> x,
                               std::span<const Vec3<Real>> v, Real weight, Real dt,
                               std::span<Vec3<Real>> f);
+
+// f[i] = weight · F_b,i: the same, overwriting f (the first term of eq. 3.1, so the force array
+// needs no separate zeroing pass). Bitwise equal to zeroing f and accumulating.
+template <class Real>
+void set_spring_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>> x,
+                       std::span<const Vec3<Real>> v, Real weight, Real dt, std::span<Vec3<Real>> f);
 
 // Σ_e ½ k_s (l − l0)² — the potential energy of the springs (unweighted).
 template <class Real>

@@ -20,6 +20,7 @@ World<Real>::World(const Scene& scene)
     : scene_(scene),
       gravity_(scene.gravity.cast<Real>()) {
   for (const BodySpec& spec : scene.bodies) bodies_.push_back(make_soft_body<Real>(spec, scene.backend));
+  share_identical_topologies(bodies_);
   for (const ColliderSpec& c : scene.colliders) colliders_.emplace_back(c);
   init_controls();
 }
@@ -58,12 +59,10 @@ template <class Real>
 void World<Real>::forces_into(SoftBody<Real>& body, std::span<const Vec3<Real>> x,
                               std::span<const Vec3<Real>> v, std::span<Vec3<Real>> f, PhaseTimes& times) {
   const Weights& w = body.spec.weights;
-  std::fill(f.begin(), f.end(), Vec3<Real>::Zero());
   // F_i = α F_body + β F_fluid + γ F_volume + δ F_gravity                        (3.1)
   {
-    ScopedTimer t(times, Phase::spring);
-    accumulate_spring_forces<Real>(body, x, v, static_cast<Real>(w.alpha),
-                                   static_cast<Real>(scene_.dt), f);
+    ScopedTimer t(times, Phase::spring);  // the first term overwrites f: no zeroing pass
+    set_spring_forces<Real>(body, x, v, static_cast<Real>(w.alpha), static_cast<Real>(scene_.dt), f);
   }
   if (w.beta > 0) {
     {

@@ -22,7 +22,8 @@ softlab_test(solver_tests
   solver/world_test.cpp
   solver/extremes_test.cpp
   solver/scene_physics_test.cpp
-  solver/reference_test.cpp)
+  solver/reference_test.cpp
+  solver/kernels_test.cpp)
 softlab_test(poisoned_heap_tests solver/poisoned_heap_test.cpp)  # its own binary: it replaces operator new
 softlab_test(lab_tests lab/accuracy_test.cpp lab/sweep_test.cpp)
 target_link_libraries(lab_tests PRIVATE softlab_lab)

@@ -10,7 +10,8 @@ Suites (each a filter over build/release/bench/softlab_bench):
                random vs Morton-ordered input                              -> neighbors_scaling.csv
     table4-1   the collision grid, 1,000..7,000 points, cell 5..30, NP rule -> table4-1.csv
     solver     solver steps per scene/backend/threads, sphere sizes,
-               integrators, the Bullet peer                               -> solver.csv
+               integrators, the Bullet peer, the no-SPH kernels beside
+               the STREAM triad roofline                                  -> solver.csv
     blobs      space blobs (seed 5.2): ms per frame against the number of
                162-point blobs, 1 and 2 threads; how many fit in 16.6 ms  -> blobs.csv
     all        every suite above
@@ -35,7 +36,7 @@ SUITES = {
     "fig4-7": r"^neighbors/[^/]+/points:([0-9]|[1-5][0-9]|60)00/",
     "scaling": r"^neighbors/[^/]+/points:(20000|100000|1000000)/|^neighbors_kdtree_leaf/|^neighbors_order/",
     "table4-1": r"^collision_grid/",
-    "solver": r"^solver/|^solver_size/|^integrator/|^peer/",
+    "solver": r"^solver/|^solver_size/|^integrator/|^peer/|^kernels/|^roofline/",
     "blobs": r"^space_blobs/",
 }
 
@@ -170,10 +171,12 @@ def convert(data, suite, out):
                          int(b.get("points", f.get("points", 0))), "%.6g" % ms(b)] +
                         ["%.6g" % b.get(k, 0) for k in ("ms_neighbors", "ms_spring", "ms_sph",
                                                        "ms_pressure", "ms_gravity", "ms_integrate",
-                                                       "ms_collide")])
+                                                       "ms_collide", "GBps", "spring_GBps",
+                                                       "pressure_GBps")])
         write_csv(os.path.join(out, "solver.csv"),
                   ["series", "what", "threads", "precision", "points", "ms_per_step", "ms_neighbors",
-                   "ms_spring", "ms_sph", "ms_pressure", "ms_gravity", "ms_integrate", "ms_collide"],
+                   "ms_spring", "ms_sph", "ms_pressure", "ms_gravity", "ms_integrate", "ms_collide",
+                   "GBps", "spring_GBps", "pressure_GBps"],
                   rows, data, suite)
 
 

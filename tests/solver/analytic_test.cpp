@@ -124,7 +124,7 @@ TEST(Analytic, PressurisedSphereSettlesAtTheIdealGasEquilibriumRadius) {
   auto& b = w.bodies()[0];
   const double v0 = b.rest_volume;
   for (int n = 0; n < 600; ++n) w.step();
-  const double s = std::cbrt(enclosed_volume<double>(b.x, b.triangles) / v0);
+  const double s = std::cbrt(enclosed_volume<double>(b.x, b.triangles()) / v0);
   EXPECT_NEAR(s, 1.1, 0.005 * 1.1);  // the icosphere is not perfectly uniform: 0.14 % seen
   EXPECT_LT(w.stats()[Measure::kinetic_energy], 1e-8);  // it has settled
 }

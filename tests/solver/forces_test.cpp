@@ -105,9 +105,9 @@ TEST(Pressure, TotalNormalForceIsPressureTimesArea) {
   spec.pressure_n = 2.0;
   SoftBody<double> b = make_soft_body<double>(spec, icosphere(4, 1.0), "brute");
   double area = 0;
-  for (const Triangle& t : b.triangles)
+  for (const Triangle& t : b.triangles())
     area += 0.5 * (b.x[t[1]] - b.x[t[0]]).cross(b.x[t[2]] - b.x[t[0]]).norm();
-  const double pressure = 2.0 / enclosed_volume<double>(b.x, b.triangles);
+  const double pressure = 2.0 / enclosed_volume<double>(b.x, b.triangles());
   for (auto [mode, factor] : {std::pair{AreaMode::third, 1.0}, std::pair{AreaMode::full, 3.0}}) {
     b.spec.area = mode;
     std::vector<Vec3d> f(b.size(), Vec3d::Zero());

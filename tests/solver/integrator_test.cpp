@@ -142,8 +142,8 @@ std::pair<Eigen::MatrixXd, Eigen::VectorXd> dense_system(const SoftBody<double>&
   const std::size_t n = b.size();
   const auto dim = Eigen::Index(3 * n);
   Eigen::MatrixXd K = Eigen::MatrixXd::Zero(dim, dim), D = Eigen::MatrixXd::Zero(dim, dim);
-  for (std::size_t e = 0; e < b.topology.edges.size(); ++e) {
-    const auto [i, j] = b.topology.edges[e];
+  for (std::size_t e = 0; e < b.topology().edges.size(); ++e) {
+    const auto [i, j] = b.topology().edges[e];
     const Vec3d d = b.x[j] - b.x[i];
     const double l = d.norm();
     const Eigen::Matrix3d uu = (d / l) * (d / l).transpose();
@@ -193,7 +193,7 @@ TEST(Integrators, BackwardEulerSystemMatchesTheDenseSystem) {
     EXPECT_LT((got - A).cwiseAbs().maxCoeff(), 1e-12 * A.cwiseAbs().maxCoeff());
     EXPECT_LT((rhs - expect_rhs).cwiseAbs().maxCoeff(), 1e-12 * expect_rhs.cwiseAbs().maxCoeff());
     // The pattern holds exactly the point and spring blocks.
-    EXPECT_EQ(system.matrix().nonZeros(), Eigen::Index(9 * (b.size() + 2 * b.topology.edges.size())));
+    EXPECT_EQ(system.matrix().nonZeros(), Eigen::Index(9 * (b.size() + 2 * b.topology().edges.size())));
   }
 }
 

@@ -100,7 +100,7 @@ TEST(OpenMeshCaps, CloseTheVolumeAndKeepForcesBalancedAndConservative) {
   spec.pressure_n = 2;
   const Mesh m = open_sphere();
   SoftBody<double> b = make_soft_body<double>(spec, m, "brute");
-  ASSERT_EQ(b.caps.size(), 1u);
+  ASSERT_EQ(b.caps().size(), 1u);
   const double full = enclosed_volume<double>(make_soft_body<double>(spec, icosphere(2, 0.5), "brute").x,
                                               icosphere(2, 0.5).triangles);
   const double capped = body_volume<double>(b, b.x);
@@ -113,7 +113,7 @@ TEST(OpenMeshCaps, CloseTheVolumeAndKeepForcesBalancedAndConservative) {
   for (const auto& fi : f) sum += fi, scale += fi.norm();
   EXPECT_LT(sum.norm(), 1e-12 * scale);  // no net force: the open body does not drift
   // The force is −∂(−N ln V)/∂x = N ∇V / V: check two coordinates by central differences.
-  for (std::size_t i : {std::size_t(0), std::size_t(b.caps[0][0])}) {
+  for (std::size_t i : {std::size_t(0), std::size_t(b.caps()[0][0])}) {
     for (int c = 0; c < 3; ++c) {
       std::vector<Vec3d> xp = b.x, xm = b.x;
       const double h = 1e-6;

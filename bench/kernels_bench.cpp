@@ -1,0 +1,124 @@
+// The solver's kernels against the machine's own roofline, in one run.
+//
+//   roofline/stream_triad/doubles:N/threads:T   a[i] = b[i] + s c[i] over three arrays of N
+//                                               doubles (McCalpin's STREAM triad): the memory
+//                                               bandwidth this machine reaches, counter GBps
+//   kernels/springs_pressure_gravity_floor/points:N/threads:T
+//                                               the no-SPH step of an icosphere body (default
+//                                               scene's material), as the Bullet/Jolt peers run it
+//
+// Kernel counters: the mean ms of each phase, and spring_GBps / pressure_GBps: the bytes each
+// phase must touch at the least (below), divided by its time. Divide by the triad's GBps at the
+// same thread count for the fraction of the roofline the phase reaches.
+//
+//   spring:   x, v (read), f (read + write), per edge its two endpoints and rest length, per
+//             point its incident-spring list (CSR offsets + items)
+//   pressure: x (read), f (read + write), per triangle its three corners, per point its
+//             incident-triangle list (the enclosed-volume sum reads x and the corners again)
+#include "bench/bench_registry.hpp"
+#include "run/thread_limit.hpp"
+#include "solver/scene/library.hpp"
+#include "solver/scene/scene.hpp"
+#include "solver/world.hpp"
+
+#include <benchmark/benchmark.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace softlab::bench {
+namespace {
+
+void stream_triad(benchmark::State& state, std::size_t n, int threads) {
+  const ThreadLimit limit(threads);
+  std::vector<double> a(n), b(n, 1.0), c(n, 2.0);
+  const double s = 3.0;
+  const auto triad = [&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1 << 14),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for (std::size_t i = r.begin(); i != r.end(); ++i) a[i] = b[i] + s * c[i];
+                      },
+                      tbb::static_partitioner());
+  };
+  triad();  // first touch outside the timed loop
+  for (auto _ : state) {
+    triad();
+    benchmark::DoNotOptimize(a.data());
+    benchmark::ClobberMemory();
+  }
+  // STREAM counts 3 arrays per triad (two reads, one write), as we do.
+  state.counters["GBps"] = benchmark::Counter(static_cast<double>(state.iterations()) * 3.0 * 8.0 * static_cast<double>(n) / 1e9,
+                                              benchmark::Counter::kIsRate);
+}
+
+// Least bytes each phase must touch for one body (see the header).
+template <class Real>
+double spring_bytes(const SoftBody<Real>& b) {
+  const double n = static_cast<double>(b.size()), e = static_cast<double>(b.topology().edges.size());
+  const double incidence = static_cast<double>(b.topology().point_edges.items.size() + b.topology().point_edges.offsets.size());
+  return n * 4.0 * sizeof(Vec3<Real>) + e * (2.0 * sizeof(Index) + sizeof(Real)) + incidence * sizeof(Index);
+}
+
+template <class Real>
+double pressure_bytes(const SoftBody<Real>& b) {
+  const double n = static_cast<double>(b.size()), t = static_cast<double>(b.triangles().size());
+  const double incidence = static_cast<double>(b.topology().point_triangles.items.size() + b.topology().point_triangles.offsets.size());
+  return n * 3.0 * sizeof(Vec3<Real>) + t * 3.0 * sizeof(Index) + incidence * sizeof(Index);
+}
+
+void kernel_step(benchmark::State& state, const Scene& scene, int threads) {
+  const ThreadLimit limit(threads);
+  World<double> world(scene);
+  for (int k = 0; k < 20; ++k) world.step();  // past the first steps' allocations and page faults
+  PhaseTimes sum;
+  for (auto _ : state) {
+    world.step();
+    sum += world.step_times();
+  }
+  const double iters = static_cast<double>(state.iterations());
+  const SoftBody<double>& body = world.bodies().front();
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(body.size()));
+  state.counters["points"] = static_cast<double>(body.size());
+  for (std::size_t p = 0; p < kPhaseCount; ++p)
+    if (static_cast<Phase>(p) != Phase::step)
+      state.counters["ms_" + std::string(kPhaseNames[p])] = 1e3 * sum.seconds[p] / iters;
+  const auto rate = [&](Phase p, double bytes) {
+    return sum[p] > 0 ? bytes * iters / sum[p] / 1e9 : 0.0;
+  };
+  state.counters["spring_GBps"] = rate(Phase::spring, spring_bytes(body));
+  state.counters["pressure_GBps"] = rate(Phase::pressure, pressure_bytes(body));
+}
+
+// The default scene's material on an icosphere, without the fluid term: springs, gas, gravity,
+// the floor (the force set the peer engines offer).
+Scene no_sph_icosphere(int subdivisions) {
+  Scene s = default_scene_as_icosphere(subdivisions);
+  s.bodies[0].weights.beta = 0;
+  return s;
+}
+
+void register_kernel_benchmarks() {
+  for (int threads : {1, 2}) {
+    const std::size_t n = std::size_t{1} << 24;  // 3 x 128 MiB: far beyond every cache
+    benchmark::RegisterBenchmark(("roofline/stream_triad/doubles:" + std::to_string(n) + "/threads:" + std::to_string(threads)).c_str(),
+                                 [n, threads](benchmark::State& s) { stream_triad(s, n, threads); })
+        ->Unit(benchmark::kMillisecond)->UseRealTime();
+  }
+  for (int sub : {4, 6, 7}) {  // 2,562, 40,962 and 163,842 points
+    const long n = 10L * (1L << (2 * sub)) + 2;
+    auto scene = std::make_shared<const Scene>(no_sph_icosphere(sub));
+    for (int threads : {1, 2})
+      benchmark::RegisterBenchmark(("kernels/springs_pressure_gravity_floor/points:" + std::to_string(n) + "/threads:" + std::to_string(threads)).c_str(),
+                                   [scene, threads](benchmark::State& s) { kernel_step(s, *scene, threads); })
+          ->Unit(benchmark::kMillisecond)->UseRealTime();
+  }
+}
+
+const Registrar registrar(register_kernel_benchmarks);
+
+}  // namespace
+}  // namespace softlab::bench

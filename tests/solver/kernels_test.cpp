@@ -1,0 +1,115 @@
+// The force kernels (each spring and triangle evaluated once, then gathered per point) against
+// the per-endpoint evaluation they replace, written out here as the reference: every point
+// sums its springs' and triangles' terms itself. Three meshes (a UV sphere, an icosphere, an
+// open head with its caps), both damping forms, deformed and moving states.
+#include "solver/mesh/generators.hpp"
+#include "solver/mesh/mesh_io.hpp"
+#include "solver/pressure_force.hpp"
+#include "solver/scene/library.hpp"
+#include "solver/spring_force.hpp"
+#include "solver/world.hpp"
+#include "test_util.hpp"
+
+#include <random>
+
+namespace softlab {
+namespace {
+
+template <class Real>
+std::vector<Vec3<Real>> reference_springs(const SoftBody<Real>& b, Real dt) {
+  const Real ks = static_cast<Real>(b.spec.ks), kd = static_cast<Real>(b.spec.kd);
+  std::vector<Vec3<Real>> f(b.size(), Vec3<Real>::Zero());
+  for (std::size_t i = 0; i < b.size(); ++i)
+    for (Index e : b.topology().point_edges.row(i)) {
+      const auto [p, q] = b.topology().edges[e];
+      const Index j = p == i ? q : p;  // the spring seen from point i
+      const Vec3<Real> d = b.x[j] - b.x[i], dv = b.v[j] - b.v[i];
+      const Real len = d.norm();
+      if (len > 0) {
+        const Vec3<Real> dir = d / len;
+        f[i] += ks * (len - b.rest_length[e]) * dir;                           // 3.50
+        if (b.spec.damping == DampingForm::axial) f[i] += kd * dv.dot(dir) * dir;  // 2.4
+      }
+      if (b.spec.damping == DampingForm::isotropic) f[i] += kd * dt * dv;       // 3.51
+    }
+  return f;
+}
+
+template <class Real>
+std::vector<Vec3<Real>> reference_pressure(const SoftBody<Real>& b) {
+  const Real p = static_cast<Real>(b.spec.pressure_n) / body_volume<Real>(b, b.x);
+  std::vector<Vec3<Real>> f(b.size(), Vec3<Real>::Zero());
+  for (std::size_t i = 0; i < b.size(); ++i)
+    for (Index t : b.topology().point_triangles.row(i)) {
+      const Triangle& tri = b.triangles()[t];
+      f[i] += p / Real(3) * Real(0.5) * (b.x[tri[1]] - b.x[tri[0]]).cross(b.x[tri[2]] - b.x[tri[0]]);
+    }
+  return f;
+}
+
+template <class Real>
+SoftBody<Real> moving_body(const Mesh& mesh, DampingForm damping, unsigned seed) {
+  BodySpec spec = springs_only(80.0, 0.3, 1.0);
+  spec.damping = damping;
+  spec.pressure_n = 3.0;
+  SoftBody<Real> b = make_soft_body<Real>(spec, mesh, "grid");
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  for (auto& x : b.x) x += Vec3d(noise(rng), noise(rng), noise(rng)).cast<Real>();
+  for (auto& v : b.v) v = (10.0 * Vec3d(noise(rng), noise(rng), noise(rng))).cast<Real>();
+  return b;
+}
+
+// max_i |a_i − b_i| / max_i |b_i|
+template <class Real>
+double relative_difference(const std::vector<Vec3<Real>>& a, const std::vector<Vec3<Real>>& b) {
+  double diff = 0, scale = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    diff = std::max(diff, static_cast<double>((a[i] - b[i]).norm()));
+    scale = std::max(scale, static_cast<double>(b[i].norm()));
+  }
+  return diff / scale;
+}
+
+std::vector<std::pair<std::string, Mesh>> meshes() {
+  Mesh head = read_mesh(std::string(SOFTLAB_SOURCE_DIR) + "/solver/meshes/mannequin_head_4700.obj");
+  return {{"uv_sphere", uv_sphere(32, 63, 0.5)}, {"icosphere", icosphere(4, 0.5)}, {"open head", head}};
+}
+
+template <class Real>
+void check_kernels(double tolerance) {
+  for (const auto& [name, mesh] : meshes())
+    for (DampingForm damping : {DampingForm::axial, DampingForm::isotropic}) {
+      const SoftBody<Real> b = moving_body<Real>(mesh, damping, 3);
+      SCOPED_TRACE(name + (damping == DampingForm::axial ? " axial" : " isotropic"));
+      EXPECT_EQ(b.caps().empty(), name != "open head");
+      const Real dt = Real(1e-3);
+      std::vector<Vec3<Real>> springs(b.size(), Vec3<Real>::Constant(Real(7)));  // overwritten
+      set_spring_forces<Real>(b, b.x, b.v, Real(1), dt, springs);
+      EXPECT_LE(relative_difference(springs, reference_springs(b, dt)), tolerance);
+      std::vector<Vec3<Real>> added(b.size(), Vec3<Real>::Zero());
+      accumulate_spring_forces<Real>(b, b.x, b.v, Real(1), dt, added);
+      EXPECT_EQ(added, springs);  // accumulating into zeros == overwriting, to the bit
+
+      std::vector<Vec3<Real>> pressure(b.size(), Vec3<Real>::Zero());
+      accumulate_pressure_forces<Real>(b, b.x, Real(1), pressure);
+      if (b.caps().empty()) {  // (the caps' fans are the same code as before, not re-derived here)
+        EXPECT_LE(relative_difference(pressure, reference_pressure(b)), tolerance);
+      }
+      EXPECT_GT(relative_difference(pressure, std::vector<Vec3<Real>>(b.size(), Vec3<Real>::Zero())), 0.0);
+    }
+}
+
+TEST(Kernels, SpringAndPressureForcesEqualThePerEndpointEvaluationInDouble) { check_kernels<double>(1e-12); }
+TEST(Kernels, SpringAndPressureForcesEqualThePerEndpointEvaluationInFloat) { check_kernels<float>(1e-5); }
+
+TEST(Kernels, IdenticalBodiesShareOneTopology) {
+  World<double> w(space_blobs_scene(27));
+  ASSERT_EQ(w.bodies().size(), 27u);
+  for (const auto& b : w.bodies()) EXPECT_EQ(b.shape.get(), w.bodies().front().shape.get());
+  World<double> two(load_scene("default"));
+  EXPECT_EQ(two.bodies().front().shape.use_count(), 1);
+}
+
+}  // namespace
+}  // namespace softlab
