@@ -135,6 +135,10 @@ inline void sort_n(const Index* in, std::ptrdiff_t k, Index* out) {
 
 // Sorts [in, in + k) ascending into [out, out + k); `out` may equal `in`, or not overlap it.
 inline void sort_small_simd(const Index* in, std::ptrdiff_t k, Index* out) {
+  if (k < 2) {  // nothing to sort (contact lists are mostly this short): no register round trip
+    if (k == 1) out[0] = in[0];
+    return;
+  }
   if (k <= 16) return bitonic::sort_n<1>(in, k, out);
   if (k <= 32) return bitonic::sort_n<2>(in, k, out);
   if (k <= 64) return bitonic::sort_n<4>(in, k, out);

@@ -2,6 +2,8 @@
 
 #include "solver/parallel.hpp"
 
+#include <algorithm>
+
 namespace softlab {
 
 template <class Real>
@@ -13,17 +15,26 @@ BodyCollision<Real>::BodyCollision(double distance, double restitution, std::str
 template <class Real>
 std::size_t BodyCollision<Real>::resolve(std::vector<SoftBody<Real>>& bodies) {
   if (bodies.size() < 2) return 0;
-  x_.clear();
-  v_.clear();
-  mass_.clear();
-  body_of_.clear();
-  for (std::size_t b = 0; b < bodies.size(); ++b) {
-    x_.insert(x_.end(), bodies[b].x.begin(), bodies[b].x.end());
-    v_.insert(v_.end(), bodies[b].v.begin(), bodies[b].v.end());
-    mass_.insert(mass_.end(), bodies[b].size(), bodies[b].point_mass);
-    body_of_.insert(body_of_.end(), bodies[b].size(), Index(b));
-  }
-  const std::size_t n = x_.size();
+  // Every body's points into one array, body by body in parallel (first_[b]: body b's first).
+  first_.assign(bodies.size() + 1, 0);
+  for (std::size_t b = 0; b < bodies.size(); ++b) first_[b + 1] = first_[b] + bodies[b].size();
+  const std::size_t n = first_.back();
+  x_.resize(n);
+  v_.resize(n);
+  mass_.resize(n);
+  body_of_.resize(n);
+  const auto each_body = [&](auto&& fn) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, bodies.size(), 16),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for (std::size_t b = r.begin(); b != r.end(); ++b) fn(b, bodies[b], first_[b]);
+                      });
+  };
+  each_body([&](std::size_t b, const SoftBody<Real>& body, std::size_t at) {
+    std::copy(body.x.begin(), body.x.end(), x_.begin() + at);
+    std::copy(body.v.begin(), body.v.end(), v_.begin() + at);
+    std::fill_n(mass_.begin() + at, body.size(), body.point_mass);
+    std::fill_n(body_of_.begin() + at, body.size(), static_cast<Index>(b));
+  });
   search_->build(x_, distance_);
   search_->query_all(lists_);
   dx_.assign(n, Vec3<Real>::Zero());
@@ -47,13 +58,12 @@ std::size_t BodyCollision<Real>::resolve(std::vector<SoftBody<Real>>& bodies) {
     dv_[i] = dv;
     return contact ? 1 : 0;
   });
-  std::size_t k = 0;
-  for (SoftBody<Real>& body : bodies) {
-    for (std::size_t i = 0; i < body.size(); ++i, ++k) {
-      body.x[i] += dx_[k];
-      body.v[i] += dv_[k];
+  each_body([&](std::size_t, SoftBody<Real>& body, std::size_t at) {
+    for (std::size_t i = 0; i < body.size(); ++i) {
+      body.x[i] += dx_[at + i];
+      body.v[i] += dv_[at + i];
     }
-  }
+  });
   pairs_ = touching;
   return touching;
 }

@@ -31,6 +31,7 @@ class BodyCollision {
   std::vector<Vec3<Real>> x_, v_, dx_, dv_;
   std::vector<Real> mass_;
   std::vector<Index> body_of_;
+  std::vector<std::size_t> first_;
   Csr lists_;
   std::size_t pairs_ = 0;
 };
