@@ -3,7 +3,10 @@
 //   solver/SCENE/BACKEND/threads:T              the default scene with every backend, the other
 //                                               built-in scenes with grid
 //   space_blobs/blobs:N/threads:T               N breathing 162-point blobs with contacts through
-//                                               the dynamic grid (seed 5.2): how many fit in 16.6 ms
+//                                               the dynamic grid (seed 5.2): how many fit in 16.6 ms.
+//                                               Every repetition times the same 50 steps (t = 0.3 s
+//                                               to 0.35 s, the lower blobs landed and touching) from
+//                                               the same start; counter contacts_per_step
 //   solver_size/points:N/threads:T              an icosphere of 162 to 2,621,442 points, every force on (grid)
 //   integrator/NAME/points:1986/threads:2       cost per step of each scheme, default scene
 //
@@ -45,6 +48,30 @@ void step_scene(benchmark::State& state, const Scene& scene, int threads) {
       state.counters["ms_" + std::string(kPhaseNames[p])] = 1e3 * sum.seconds[p] / n;
 }
 
+// The space blobs over a fixed stretch of simulated time: built and advanced to t = 0.3 s
+// untimed, then exactly kBlobSteps timed steps (the benchmark's iteration count is fixed), so
+// every repetition and every run measures the same steps with the same contacts.
+constexpr int kBlobWarmup = 300, kBlobSteps = 50;
+
+void blob_stretch(benchmark::State& state, const Scene& scene, int threads) {
+  const ThreadLimit limit(threads);
+  World<double> world(scene);
+  for (int k = 0; k < kBlobWarmup; ++k) world.step();
+  std::size_t points = 0;
+  for (const auto& b : world.bodies()) points += b.size();
+  double contacts = 0;
+  PhaseTimes sum;
+  for (auto _ : state) {
+    world.step();
+    contacts += static_cast<double>(world.contacts());
+    sum += world.step_times();
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["points"] = static_cast<double>(points);
+  state.counters["contacts_per_step"] = contacts / n;
+  state.counters["ms_collide"] = 1e3 * sum[Phase::collide] / n;
+}
+
 void add(const std::string& name, std::shared_ptr<const Scene> scene, int threads) {
   benchmark::RegisterBenchmark(name.c_str(), [scene, threads](benchmark::State& s) {
     step_scene(s, *scene, threads);
@@ -68,7 +95,11 @@ void register_solver_benchmarks() {
   }
   for (int n : {16, 32, 64, 128, 256, 512, 1024, 2048})
     for (int threads : {1, 2})
-      add("space_blobs/blobs:" + std::to_string(n) + "/threads:" + std::to_string(threads), std::make_shared<const Scene>(space_blobs_scene(n)), threads);
+      benchmark::RegisterBenchmark(("space_blobs/blobs:" + std::to_string(n) + "/threads:" + std::to_string(threads)).c_str(),
+                                   [scene = std::make_shared<const Scene>(space_blobs_scene(n)), threads](benchmark::State& s) {
+                                     blob_stretch(s, *scene, threads);
+                                   })
+          ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(kBlobSteps);
   for (const IntegratorInfo& integrator : integrators()) {
     auto scene = std::make_shared<Scene>(load_scene("default"));
     scene->backend = "grid";

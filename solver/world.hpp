@@ -37,6 +37,7 @@ class World {
   [[nodiscard]] const PhaseTimes& frame_times() const { return frame_times_; }
   [[nodiscard]] const PhaseTimes& step_times() const { return step_times_; }  // the latest step
   [[nodiscard]] double time() const { return time_; }
+  [[nodiscard]] std::size_t contacts() const { return contacts_; }  // of the latest step
   [[nodiscard]] long long steps() const { return steps_; }
   [[nodiscard]] long long frames() const { return frames_; }
   [[nodiscard]] const Scene& scene() const { return scene_; }

@@ -55,14 +55,20 @@ def params(name):
 
 
 def runs(data):
-    """Per benchmark: the median aggregate if there are repetitions, else the single run."""
-    by_name = {}
+    """Per benchmark: the median aggregate if there are repetitions, else the single run, with
+    ms_min / ms_max over the repetitions (equal to the single run's time without them)."""
+    by_name, times = {}, {}
     for b in data["benchmarks"]:
+        name = b.get("run_name", b["name"])
+        if b.get("run_type") != "aggregate":
+            times.setdefault(name, []).append(ms(b))
         if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
             continue
-        name = b.get("run_name", b["name"])
         if b.get("run_type") == "aggregate" or name not in by_name:
             by_name[name] = b
+    for name, b in by_name.items():
+        t = times.get(name, [ms(b)])
+        b["ms_min"], b["ms_max"] = min(t), max(t)
     return by_name
 
 
@@ -143,7 +149,8 @@ def convert(data, suite, out):
         rows = []
         for name, b in selected.items():
             group, plain, f = params(name)
-            rows.append([int(f["blobs"]), int(f["threads"]), int(b.get("points", 0)), "%.6g" % ms(b)])
+            rows.append([int(f["blobs"]), int(f["threads"]), int(b.get("points", 0)), "%.6g" % ms(b),
+                         "%.6g" % b["ms_min"], "%.6g" % b["ms_max"], "%.1f" % b.get("contacts_per_step", 0)])
         rows.sort()
         # Blobs that fit in a 16.6 ms frame (one step per frame, as the seed counts frames):
         # log-log interpolation between the two measured sizes around the budget.
@@ -161,20 +168,23 @@ def convert(data, suite, out):
         for r in rows:
             r.append("yes" if float(r[3]) <= 16.6 else "no")
         data = dict(data, summary={"blobs_in_16.6ms_threads_%d" % t: str(n) for t, n in fits.items()})
-        write_csv(os.path.join(out, "blobs.csv"), ["blobs", "threads", "points", "ms_per_frame", "fits_16.6ms"],
+        write_csv(os.path.join(out, "blobs.csv"), ["blobs", "threads", "points", "ms_per_frame", "ms_min", "ms_max",
+                                                   "contacts_per_step", "fits_16.6ms"],
                   rows, data, suite)
     elif suite == "solver":
         rows = []
         for name, b in sorted(selected.items()):
             group, plain, f = params(name)
             rows.append([group, "/".join(plain), f.get("threads", "1"), f.get("precision", "double"),
-                         int(b.get("points", f.get("points", 0))), "%.6g" % ms(b)] +
+                         int(b.get("points", f.get("points", 0))), "%.6g" % ms(b), "%.6g" % b["ms_min"],
+                         "%.6g" % b["ms_max"]] +
                         ["%.6g" % b.get(k, 0) for k in ("ms_neighbors", "ms_spring", "ms_sph",
                                                        "ms_pressure", "ms_gravity", "ms_integrate",
                                                        "ms_collide", "GBps", "spring_GBps",
                                                        "pressure_GBps")])
         write_csv(os.path.join(out, "solver.csv"),
-                  ["series", "what", "threads", "precision", "points", "ms_per_step", "ms_neighbors",
+                  ["series", "what", "threads", "precision", "points", "ms_per_step", "ms_min", "ms_max",
+                   "ms_neighbors",
                    "ms_spring", "ms_sph", "ms_pressure", "ms_gravity", "ms_integrate", "ms_collide",
                    "GBps", "spring_GBps", "pressure_GBps"],
                   rows, data, suite)
@@ -188,7 +198,8 @@ def run(suite, out, bench, repetitions, min_time):
     cmd = [bench, "--benchmark_filter=" + SUITES[suite], "--benchmark_out=" + json_path + ".tmp",
            "--benchmark_out_format=json", "--benchmark_min_time=%g" % min_time]
     if repetitions > 1:
-        cmd += ["--benchmark_repetitions=%d" % repetitions, "--benchmark_report_aggregates_only=true"]
+        # Every repetition goes to the JSON (for the min-max), only the aggregates to the screen.
+        cmd += ["--benchmark_repetitions=%d" % repetitions, "--benchmark_display_aggregates_only=true"]
     print("running:", " ".join(cmd), flush=True)
     started = datetime.datetime.now()
     subprocess.run(cmd, check=True)
