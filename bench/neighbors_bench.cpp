@@ -54,7 +54,10 @@ void run_search(benchmark::State& state, neighbors::NeighborSearch<double>& sear
 std::shared_ptr<const MovingPoints> points_for(std::size_t n) {
   static std::map<std::size_t, std::shared_ptr<const MovingPoints>> cache;
   auto& p = cache[n];
-  if (!p) p = std::make_shared<const MovingPoints>(moving_points(n, 30.0, n >= 500000 ? 3 : 8));
+  // 8 distinct moved frames at every size (192 MB at 1,000,000 points): with 3, a repetition of
+  // the 1,000,000-point rows met the same frames so often that caches and branch history
+  // flattered them.
+  if (!p) p = std::make_shared<const MovingPoints>(moving_points(n, 30.0, 8));
   return p;
 }
 
