@@ -2,6 +2,8 @@
 
 #include "solver/parallel.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <numbers>
 
 namespace softlab {
@@ -35,29 +37,92 @@ void compute_sph_density(SoftBody<Real>& body, std::span<const Vec3<Real>> x) {
   });
 }
 
+namespace {
+
+// One point's pair terms, a block of its neighbours at a time: the neighbours' data gathered one
+// load at a time, the pair terms (a sqrt and three divisions each) computed vectorised over the
+// block, then added to the sums in the list's order. Each term is the value the vector
+// expressions in the comments give, and the sums see them in the same order.
+template <class Real>
+struct SphPairs {
+  static constexpr std::size_t kBlock = 64;
+  alignas(64) Real rx[kBlock], ry[kBlock], rz[kBlock], dvx[kBlock], dvy[kBlock], dvz[kBlock];
+  alignas(64) Real rho_j[kBlock], l_j[kBlock];
+  alignas(64) Real px[kBlock], py[kBlock], pz[kBlock], vx[kBlock], vy[kBlock], vz[kBlock];
+};
+
+template <class Real>
+[[gnu::noinline, gnu::optimize("no-tree-vectorize")]] void gather_pairs(
+    const Index* __restrict js, std::size_t n, const Real* __restrict x, const Real* __restrict v,
+    const Real* __restrict rho, const Real* __restrict L, std::size_t i, SphPairs<Real>& p) {
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t j = js[k];
+    p.rx[k] = x[3 * i] - x[3 * j];  // r = x_i − x_j
+    p.ry[k] = x[3 * i + 1] - x[3 * j + 1];
+    p.rz[k] = x[3 * i + 2] - x[3 * j + 2];
+    p.dvx[k] = v[3 * j] - v[3 * i];  // v_j − v_i
+    p.dvy[k] = v[3 * j + 1] - v[3 * i + 1];
+    p.dvz[k] = v[3 * j + 2] - v[3 * i + 2];
+    p.rho_j[k] = rho[j];
+    p.l_j[k] = L[j];
+  }
+}
+
+}  // namespace
+
 template <class Real>
 void accumulate_sph_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>> x,
                            std::span<const Vec3<Real>> v, Real weight, std::span<Vec3<Real>> f) {
   const SphKernels<Real> kern(static_cast<Real>(body.spec.sph_h));
   const Real m = body.point_mass, mu = static_cast<Real>(body.spec.sph_mu);
-  const bool symmetric = body.spec.sph_form == SphPressureForm::symmetric;
-  const auto& rho = body.density;
-  const auto& L = body.pressure;
-  parallel_for_points(x.size(), [&](std::size_t i) {
-    Vec3<Real> fp = Vec3<Real>::Zero(), fv = Vec3<Real>::Zero();
-    for (Index j : body.neighbors.row(i)) {
-      const Vec3<Real> r = x[i] - x[j];
-      const Real len = r.norm();
-      const Real q = kern.h - len;
-      if (len > Real(0)) {
-        // ∇W_spiky(r) = −45/(π h⁶) (h − |r|)² r/|r|
-        const Vec3<Real> grad = -kern.spiky_grad * q * q / len * r;
-        const Real pl = symmetric ? L[i] + L[j] : L[i] - L[j];
-        fp -= m * pl / (Real(2) * rho[j]) * grad;                       // 3.54
+  const Real sign = body.spec.sph_form == SphPressureForm::symmetric ? Real(1) : Real(-1);
+  const Real* px = x.data()->data();
+  const Real* pv = v.data()->data();
+  const Real* rho = body.density.data();
+  const Real* L = body.pressure.data();
+  const Csr& lists = body.neighbors;
+  parallel_for_blocks(x.size(), [&](std::size_t begin, std::size_t end) {
+    SphPairs<Real> p;
+    for (std::size_t i = begin; i < end; ++i) {
+      Real fpx = 0, fpy = 0, fpz = 0, fvx = 0, fvy = 0, fvz = 0;
+      const Index* row = lists.items.data() + lists.offsets[i];
+      const std::size_t count = lists.row_size(i);
+      for (std::size_t k0 = 0; k0 < count; k0 += SphPairs<Real>::kBlock) {
+        const std::size_t n = std::min(SphPairs<Real>::kBlock, count - k0);
+        gather_pairs(row + k0, n, px, pv, rho, L, i, p);
+        const Real li = L[i];
+        for (std::size_t k = 0; k < n; ++k) {
+          const Real len = std::sqrt(p.rx[k] * p.rx[k] + p.ry[k] * p.ry[k] + p.rz[k] * p.rz[k]);
+          const Real q = kern.h - len;
+          const bool apart = len > Real(0);
+          // ∇W_spiky(r) = −45/(π h⁶) (h − |r|)² r/|r|
+          const Real g = -kern.spiky_grad * q * q / (apart ? len : Real(1));
+          const Real pl = li + sign * p.l_j[k];  // L_i + L_j, or L_i − L_j (the seed's form)
+          const Real c = m * pl / (Real(2) * p.rho_j[k]);
+          p.px[k] = apart ? c * (g * p.rx[k]) : Real(0);  // 3.54, none for coincident points
+          p.py[k] = apart ? c * (g * p.ry[k]) : Real(0);
+          p.pz[k] = apart ? c * (g * p.rz[k]) : Real(0);
+          const Real s = mu * m / p.rho_j[k] * kern.visc_lap * q;  // 3.55
+          p.vx[k] = s * p.dvx[k];
+          p.vy[k] = s * p.dvy[k];
+          p.vz[k] = s * p.dvz[k];
+        }
+        for (std::size_t k = 0; k < n; ++k) {
+          fpx -= p.px[k];
+          fpy -= p.py[k];
+          fpz -= p.pz[k];
+          fvx += p.vx[k];
+          fvy += p.vy[k];
+          fvz += p.vz[k];
+        }
       }
-      fv += mu * m / rho[j] * kern.visc_lap * q * (v[j] - v[i]);        // 3.55
+      // 3.56 as a force (m_i f_i / ρ_i), weighted by β (3.1)
+      const Real scale = weight * (m / rho[i]);
+      Real* fi = f.data()->data() + 3 * i;
+      fi[0] += scale * (fpx + fvx);
+      fi[1] += scale * (fpy + fvy);
+      fi[2] += scale * (fpz + fvz);
     }
-    f[i] += weight * (m / rho[i]) * (fp + fv);  // 3.56 as a force (m_i f_i / ρ_i), weighted by β (3.1)
   });
 }
 

@@ -6,6 +6,7 @@
 #include "solver/mesh/mesh_io.hpp"
 #include "solver/pressure_force.hpp"
 #include "solver/scene/library.hpp"
+#include "solver/sph_force.hpp"
 #include "solver/spring_force.hpp"
 #include "solver/world.hpp"
 #include "test_util.hpp"
@@ -44,6 +45,27 @@ std::vector<Vec3<Real>> reference_pressure(const SoftBody<Real>& b) {
       const Triangle& tri = b.triangles()[t];
       f[i] += p / Real(3) * Real(0.5) * (b.x[tri[1]] - b.x[tri[0]]).cross(b.x[tri[2]] - b.x[tri[0]]);
     }
+  return f;
+}
+
+// The SPH force of eqs. 3.54–3.56 as one loop per point over its neighbour list.
+template <class Real>
+std::vector<Vec3<Real>> reference_sph(const SoftBody<Real>& b) {
+  const SphKernels<Real> kern(static_cast<Real>(b.spec.sph_h));
+  const Real m = b.point_mass, mu = static_cast<Real>(b.spec.sph_mu);
+  std::vector<Vec3<Real>> f(b.size(), Vec3<Real>::Zero());
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    Vec3<Real> fp = Vec3<Real>::Zero(), fv = Vec3<Real>::Zero();
+    for (Index j : b.neighbors.row(i)) {
+      const Vec3<Real> r = b.x[i] - b.x[j];
+      const Real len = r.norm(), q = kern.h - len;
+      const Real pl = b.spec.sph_form == SphPressureForm::symmetric ? b.pressure[i] + b.pressure[j]
+                                                                    : b.pressure[i] - b.pressure[j];
+      if (len > 0) fp += m * pl / (2 * b.density[j]) * kern.spiky_grad * q * q / len * r;
+      fv += mu * m / b.density[j] * kern.visc_lap * q * (b.v[j] - b.v[i]);
+    }
+    f[i] = m / b.density[i] * (fp + fv);
+  }
   return f;
 }
 
@@ -102,6 +124,36 @@ void check_kernels(double tolerance) {
 
 TEST(Kernels, SpringAndPressureForcesEqualThePerEndpointEvaluationInDouble) { check_kernels<double>(1e-12); }
 TEST(Kernels, SpringAndPressureForcesEqualThePerEndpointEvaluationInFloat) { check_kernels<float>(1e-5); }
+
+template <class Real>
+void check_sph(double tolerance) {
+  for (SphPressureForm form : {SphPressureForm::symmetric, SphPressureForm::seed_difference}) {
+    BodySpec spec = springs_only(80.0, 0.3, 1.0);
+    spec.weights = {1.0, 1.0, 0.0, 0.0};
+    spec.sph_h = 0.4;  // about 100 neighbours: lists span two blocks of pairs
+    spec.sph_k = 200.0;
+    spec.sph_mu = 0.05;
+    spec.sph_form = form;
+    SoftBody<Real> b = make_soft_body<Real>(spec, icosphere(3, 0.5), "grid");
+    std::mt19937 rng(11);
+    std::normal_distribution<double> noise(0.0, 0.01);
+    for (auto& x : b.x) x += Vec3d(noise(rng), noise(rng), noise(rng)).cast<Real>();
+    for (auto& v : b.v) v = (10.0 * Vec3d(noise(rng), noise(rng), noise(rng))).cast<Real>();
+    find_sph_neighbors<Real>(b, b.x);
+    compute_sph_density<Real>(b, b.x);
+    std::size_t longest = 0;
+    for (std::size_t i = 0; i < b.size(); ++i) longest = std::max(longest, b.neighbors.row_size(i));
+    ASSERT_GT(longest, 64u);  // lists longer than one block of pairs
+    std::vector<Vec3<Real>> f(b.size(), Vec3<Real>::Zero());
+    accumulate_sph_forces<Real>(b, b.x, b.v, Real(1), f);
+    EXPECT_LE(relative_difference(f, reference_sph(b)), tolerance);
+  }
+}
+
+TEST(Kernels, SphForcesEqualThePerPairEvaluation) {
+  check_sph<double>(1e-12);
+  check_sph<float>(1e-5);
+}
 
 TEST(Kernels, IdenticalBodiesShareOneTopology) {
   World<double> w(space_blobs_scene(27));
