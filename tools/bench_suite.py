@@ -122,11 +122,13 @@ def convert(data, suite, out):
             rows.append([int(f["points"]), backend, int(f["threads"]), kind, variant,
                          "%.4g" % b["fps"], "%.6g" % ms(b), "%.6g" % b.get("ms_build", 0),
                          "%.6g" % b.get("ms_query", 0), int(b.get("pairs", 0)),
-                         "%.4g" % b.get("mean_neighbors", 0), int(b.get("memory_bytes", 0))])
+                         "%.4g" % b.get("mean_neighbors", 0), int(b.get("memory_bytes", 0)),
+                         "%.6g" % b["ms_min"], "%.6g" % b["ms_max"]])
         rows.sort(key=lambda r: (r[3], r[1], r[4], r[2], r[0]))
         write_csv(os.path.join(out, "fig4-7.csv" if suite == "fig4-7" else "neighbors_scaling.csv"),
                   ["points", "backend", "threads", "series", "variant", "fps", "ms_per_frame",
-                   "ms_build", "ms_query", "pairs", "mean_neighbors", "memory_bytes"], rows, data, suite)
+                   "ms_build", "ms_query", "pairs", "mean_neighbors", "memory_bytes", "ms_min", "ms_max"],
+                  rows, data, suite)
     elif suite == "table4-1":
         rows = []
         for name, b in selected.items():
