@@ -20,18 +20,14 @@ struct SpringArgs {
   Real* out;          // each spring's force on its first end
 };
 
-// Springs [begin, end) in blocks: first the endpoint differences of a block are gathered into
-// small arrays (scalar loads: random access is what the memory system does best one at a time),
-// then the arithmetic runs over those arrays, which the compiler vectorises (sqrt and division
-// are correctly rounded in every lane, so each result is the one scalar code gives). The
-// operations and their order are those of the vector expressions in the comments.
 template <class Real>
 struct Differences {
   Real *dx, *dy, *dz, *dvx, *dvy, *dvz;
 };
 
-// d = p_b − p_a and Δv = v_b − v_a of n springs. Kept scalar: hardware gathers of the endpoints
-// measured 3–5x slower here than one load at a time.
+// d = p_b − p_a and Δv = v_b − v_a of n springs. Kept scalar: an AVX-512 kernel gathering the
+// endpoints with vgatherdpd measured slower here than scalar loads (the gathers held about 70 %
+// of its profile).
 template <class Real>
 [[gnu::noinline, gnu::optimize("no-tree-vectorize")]] void gather_differences(
     const Index* __restrict ab, const Real* __restrict xs, const Real* __restrict vs, std::size_t n,
@@ -47,6 +43,11 @@ template <class Real>
   }
 }
 
+// Springs [begin, end) in blocks: first the endpoint differences of a block are gathered into
+// small arrays (scalar loads: random access is what the memory system does best one at a time),
+// then the arithmetic runs over those arrays, which the compiler vectorises (sqrt and division
+// are correctly rounded in every lane, so each result is the one scalar code gives). The
+// operations and their order are those of the vector expressions in the comments.
 template <class Real, DampingForm Damping>
 void springs_in_blocks(const SpringArgs<Real>& p, std::size_t begin, std::size_t end) {
   constexpr std::size_t kBlock = 256;  // 6 arrays of it: 12 KiB in double, inside L1
