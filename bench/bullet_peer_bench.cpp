@@ -3,6 +3,8 @@
 // solver in the same run.
 //
 //   peer/bullet_softbody/points:1986                          Bullet (single-threaded), float
+//   peer/bullet_softbody/points:163842                        the same on the 163,842-point
+//                                                             icosphere of the kernels/ rows
 //   peer/softlab/springs_pressure_gravity_floor/points:1986/precision:P/threads:T
 //   peer/softlab/all_forces/points:1986/precision:P/threads:T  the same plus SPH (grid backend)
 //
@@ -20,22 +22,41 @@
 #include <benchmark/benchmark.h>
 #include <btBulletDynamicsCommon.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <memory>
+#include <unordered_set>
+#include <vector>
 
 namespace softlab::bench {
 namespace {
 
-void bullet_softbody(benchmark::State& state) {
+// btSoftBodyHelpers::CreateFromTriMesh's body, built the same way (a link per distinct edge in
+// the order the triangles meet them, a face per triangle, randomised constraints), with a hash
+// set of the edges seen where it keeps an n × n array of flags (27 GB at 163,842 points).
+btSoftBody* from_triangles(btSoftBodyWorldInfo& info, const Mesh& mesh) {
+  std::vector<btVector3> vtx;
+  for (const Vec3d& p : mesh.points)
+    vtx.emplace_back(static_cast<btScalar>(p.x()), static_cast<btScalar>(p.y()), static_cast<btScalar>(p.z()));
+  auto* body = new btSoftBody(&info, static_cast<int>(vtx.size()), vtx.data(), nullptr);
+  std::unordered_set<std::uint64_t> seen;
+  for (const Triangle& t : mesh.triangles) {
+    for (int j = 2, k = 0; k < 3; j = k++) {
+      const std::uint64_t a = t[j], b = t[k];
+      if (seen.insert(std::min(a, b) << 32 | std::max(a, b)).second)
+        body->appendLink(static_cast<int>(a), static_cast<int>(b));
+    }
+    body->appendFace(static_cast<int>(t[0]), static_cast<int>(t[1]), static_cast<int>(t[2]));
+  }
+  body->randomizeConstraints();
+  return body;
+}
+
+// `mesh` (before the default scene's translation) as a Bullet pressure body of `mass` kg.
+void bullet_softbody(benchmark::State& state, Mesh mesh, double mass) {
   const Scene scene = load_scene("default");
   const double dt = scene.dt;
-  Mesh mesh = uv_sphere(32, 63, 0.5);
   translate(mesh, scene.bodies[0].translate);
-  std::vector<btScalar> vertices;
-  for (const Vec3d& p : mesh.points)
-    for (int a = 0; a < 3; ++a) vertices.push_back(static_cast<btScalar>(p[a]));
-  std::vector<int> triangles;
-  for (const Triangle& t : mesh.triangles)
-    for (Index v : t) triangles.push_back(static_cast<int>(v));
 
   btSoftBodyRigidBodyCollisionConfiguration config;
   btCollisionDispatcher dispatcher(&config);
@@ -52,13 +73,12 @@ void bullet_softbody(benchmark::State& state) {
   btRigidBody floor(btRigidBody::btRigidBodyConstructionInfo(0, &floor_motion, &floor_shape));
   world.addRigidBody(&floor);
 
-  btSoftBody* body = btSoftBodyHelpers::CreateFromTriMesh(info, vertices.data(), triangles.data(),
-                                                          static_cast<int>(mesh.triangles.size()));
+  btSoftBody* body = from_triangles(info, mesh);
   body->m_materials[0]->m_kLST = btScalar(0.5);
   body->m_cfg.kPR = btScalar(20.0);  // pressure
   body->m_cfg.kDF = btScalar(0.4);   // friction, as the default scene's floor
   body->m_cfg.kDP = btScalar(0.005);
-  body->setTotalMass(btScalar(scene.bodies[0].mass));
+  body->setTotalMass(btScalar(mass));
   world.addSoftBody(body);
   world.stepSimulation(btScalar(dt), 0);  // untimed warm-up step
   for (auto _ : state) world.stepSimulation(btScalar(dt), 0);  // one fixed step of dt
@@ -87,7 +107,14 @@ void softlab_sphere(benchmark::State& state, bool sph, int threads) {
 }
 
 void register_peer_benchmarks() {
-  benchmark::RegisterBenchmark("peer/bullet_softbody/points:1986", bullet_softbody)
+  const double mass = load_scene("default").bodies[0].mass;
+  benchmark::RegisterBenchmark("peer/bullet_softbody/points:1986",
+                               [mass](benchmark::State& s) { bullet_softbody(s, uv_sphere(32, 63, 0.5), mass); })
+      ->Unit(benchmark::kMillisecond)->UseRealTime();
+  // The icosphere of kernels/springs_pressure_gravity_floor/points:163842 (its mass scaled with
+  // the point count, as there), for the ratio at that size.
+  benchmark::RegisterBenchmark("peer/bullet_softbody/points:163842",
+                               [mass](benchmark::State& s) { bullet_softbody(s, icosphere(7, 0.5), mass * 163842.0 / 1986.0); })
       ->Unit(benchmark::kMillisecond)->UseRealTime();
   for (bool sph : {false, true})
     for (int threads : {1, 2}) {
