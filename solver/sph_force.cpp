@@ -76,8 +76,8 @@ void accumulate_sph_forces(const SoftBody<Real>& body, std::span<const Vec3<Real
   const SphKernels<Real> kern(static_cast<Real>(body.spec.sph_h));
   const Real m = body.point_mass, mu = static_cast<Real>(body.spec.sph_mu);
   const Real sign = body.spec.sph_form == SphPressureForm::symmetric ? Real(1) : Real(-1);
-  const Real* px = x.data()->data();
-  const Real* pv = v.data()->data();
+  const Real* px = scalars(x);
+  const Real* pv = scalars(v);
   const Real* rho = body.density.data();
   const Real* L = body.pressure.data();
   const Csr& lists = body.neighbors;
@@ -85,8 +85,8 @@ void accumulate_sph_forces(const SoftBody<Real>& body, std::span<const Vec3<Real
     SphPairs<Real> p;
     for (std::size_t i = begin; i < end; ++i) {
       Real fpx = 0, fpy = 0, fpz = 0, fvx = 0, fvy = 0, fvz = 0;
-      const Index* row = lists.items.data() + lists.offsets[i];
       const std::size_t count = lists.row_size(i);
+      const Index* row = count > 0 ? lists.items.data() + lists.offsets[i] : nullptr;
       for (std::size_t k0 = 0; k0 < count; k0 += SphPairs<Real>::kBlock) {
         const std::size_t n = std::min(SphPairs<Real>::kBlock, count - k0);
         gather_pairs(row + k0, n, px, pv, rho, L, i, p);
@@ -118,7 +118,7 @@ void accumulate_sph_forces(const SoftBody<Real>& body, std::span<const Vec3<Real
       }
       // 3.56 as a force (m_i f_i / ρ_i), weighted by β (3.1)
       const Real scale = weight * (m / rho[i]);
-      Real* fi = f.data()->data() + 3 * i;
+      Real* fi = scalars(f) + 3 * i;
       fi[0] += scale * (fpx + fvx);
       fi[1] += scale * (fpy + fvy);
       fi[2] += scale * (fpz + fvz);

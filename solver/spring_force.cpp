@@ -97,11 +97,11 @@ void spring_forces_per_edge(const SoftBody<Real>& body, std::span<const Vec3<Rea
   p.ks = static_cast<Real>(body.spec.ks);
   p.kd = static_cast<Real>(body.spec.kd);
   p.kd_dt = p.kd * dt;
-  p.ends = body.topology().edges.data()->data();
+  p.ends = scalars(std::span<const Edge>(body.topology().edges));
   p.rest = body.rest_length.data();
-  p.x = x.data()->data();
-  p.v = v.data()->data();
-  p.out = out.data()->data();
+  p.x = scalars(x);
+  p.v = scalars(v);
+  p.out = scalars(out);
   parallel_for_blocks(out.size(), [&p](std::size_t begin, std::size_t end) {
     springs_in_blocks<Real, Damping>(p, begin, end);
   });
@@ -114,8 +114,8 @@ void gather_spring_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>
   const Csr& ends = body.shape->spring_ends;
   const Index* offsets = ends.offsets.data();
   const Index* items = ends.items.data();
-  const Real* pe = per_edge.data()->data();
-  Real* pf = f.data()->data();
+  const Real* pe = scalars(per_edge);
+  Real* pf = scalars(f);
   parallel_for_blocks(f.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
       Real sx = 0, sy = 0, sz = 0;

@@ -4,6 +4,7 @@
 
 #include "neighbors/types.hpp"
 
+#include <span>
 #include <string_view>
 
 namespace softlab {
@@ -13,5 +14,12 @@ struct Choice {
   std::string_view name;
   std::string_view doc;
 };
+
+// The scalars of an array of fixed-size vectors (Vec3, Edge, Triangle), as the kernels read
+// them: x0 y0 z0 x1 ...; null for an empty array (whose data() may be null).
+template <class Vector>
+[[nodiscard]] auto scalars(std::span<Vector> a) {
+  return a.empty() ? nullptr : a.data()->data();
+}
 
 }  // namespace softlab
