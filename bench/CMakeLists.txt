@@ -20,6 +20,22 @@ target_compile_definitions(softlab_bench PRIVATE
   SOFTLAB_GIT_SHA="${softlab_sha}"
   SOFTLAB_CXX_FLAGS="${CMAKE_CXX_FLAGS_${softlab_build_type}} $<IF:$<BOOL:${SOFTLAB_NATIVE}>,-march=native,>")
 
+# The instruction-count gate's workloads (tools/perf_gate.py --counts): one per process under
+# cachegrind, built portable by the `counts` preset. No Google Benchmark in it.
+add_executable(softlab_counts count_workloads.cpp)
+softlab_expose_headers(softlab_counts PRIVATE bench)
+target_link_libraries(softlab_counts PRIVATE softlab_run)
+target_compile_definitions(softlab_counts PRIVATE SOFTLAB_SCENE_DIR="${PROJECT_SOURCE_DIR}/solver/scenes")
+# In the portable build (ctest --preset counts): one workload counted three times must give the
+# same instruction count every time, or the gate's 1 % threshold would mean nothing.
+find_program(SOFTLAB_VALGRIND valgrind)
+if(NOT SOFTLAB_NATIVE AND SOFTLAB_VALGRIND)
+  find_program(SOFTLAB_PYTHON python3 REQUIRED)
+  add_test(NAME count_gate.repeatable COMMAND ${SOFTLAB_PYTHON} ${PROJECT_SOURCE_DIR}/tools/count_gate.py
+           --bin $<TARGET_FILE:softlab_counts> --repeat 3 --jobs 2 --out ${CMAKE_CURRENT_BINARY_DIR}/repeatable
+           --workloads "^(default/steps:20|neighbors/grid/points:6000)$")
+endif()
+
 # Every suite is smoke-run under ctest with a tiny minimum time (as Google Benchmark's own tests
 # do), so a broken benchmark fails CI; timing itself is never asserted in tests.
 if(SOFTLAB_BUILD_TESTS)

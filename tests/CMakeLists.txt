@@ -43,6 +43,11 @@ add_test(NAME structure.sizes COMMAND ${check_structure} sizes ${PROJECT_SOURCE_
 set_tests_properties(structure.sizes PROPERTIES PASS_REGULAR_EXPRESSION "sizes: 0 file")
 add_test(NAME structure.self_test COMMAND ${check_structure} --self-test)
 
+# The instruction-count gate's judgement: a planted 5 % regression fails and names the function
+# that moved, equal and +0.5 % counts pass, a workload missing from a run fails. (Its counts are
+# measured in the portable `counts` build; see bench/CMakeLists.txt.)
+add_test(NAME count_gate.planted_regression COMMAND ${SOFTLAB_PYTHON} ${PROJECT_SOURCE_DIR}/tools/count_gate.py --self-test)
+
 # The command-line tool, end to end: the README's main job in miniature.
 add_test(NAME cli.list COMMAND softlab list)
 set_tests_properties(cli.list PROPERTIES PASS_REGULAR_EXPRESSION "default.*symplectic_euler.*brute")

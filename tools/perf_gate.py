@@ -3,6 +3,7 @@
 
     tools/perf_gate.py [--baseline FILE] [--advisory-baseline] [--update-baseline]
                        [--effect 0.20] [--alpha 0.05] [--repetitions 9] [--min-time 0.05]
+    tools/perf_gate.py --counts [...]     the instruction-count gate instead (tools/count_gate.py)
 
 (a) Against the committed baseline (results/baseline/gate.json), with Google Benchmark's
     compare.py (Debian libbenchmark-tools): a benchmark regresses when its median real time is
@@ -13,6 +14,10 @@
     >= 1.5x one thread for grid at 100,000 points. Other load on the machine can only make a
     ratio look worse (a busy core halves the 2-thread speed-up), so a rule that fails is
     measured again, up to --retries times, and the best attempt counts; every attempt is shown.
+
+Wall time on a shared machine moves by ±30 % on unchanged code, so (a) can only advise there;
+`--counts` runs the gate that can fail on a baseline: instructions counted under cachegrind, which
+repeat exactly (see tools/count_gate.py; the options after --counts are that gate's).
 
 Exit status: 0 pass, 1 a rule or a significant regression failed, 2 the run itself failed.
 With --advisory-baseline, baseline regressions are reported but do not fail the gate (for a CI
@@ -131,6 +136,10 @@ def check_baseline(baseline, current, effect, alpha):
 
 
 def main():
+    if "--counts" in sys.argv[1:]:
+        sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+        import count_gate
+        return count_gate.main([x for x in sys.argv[1:] if x != "--counts"])
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--bench", default=BENCH)
     ap.add_argument("--baseline", default=os.path.join(ROOT, "results", "baseline", "gate.json"))
