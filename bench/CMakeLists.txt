@@ -25,7 +25,6 @@ target_compile_definitions(softlab_bench PRIVATE
 add_executable(softlab_counts count_workloads.cpp)
 softlab_expose_headers(softlab_counts PRIVATE bench)
 target_link_libraries(softlab_counts PRIVATE softlab_run)
-target_compile_definitions(softlab_counts PRIVATE SOFTLAB_SCENE_DIR="${PROJECT_SOURCE_DIR}/solver/scenes")
 # In the portable build (ctest --preset counts): one workload counted three times must give the
 # same instruction count every time, or the gate's 1 % threshold would mean nothing.
 find_program(SOFTLAB_VALGRIND valgrind)

@@ -9,6 +9,9 @@
 // printed hash of the result lets the gate tell "same work, more instructions" from "different
 // work": a deliberate change of the answer shows as a changed hash beside the counts.
 //
+// Paths are relative to the repository root, where the gate runs every workload (with
+// SOFTLAB_MESH_DIR=solver/meshes), so that the checkout's location cannot move a count.
+//
 // Built portable (-DSOFTLAB_NATIVE=OFF, the `counts` preset), because Valgrind 3.19 does not
 // decode AVX-512.
 #include "bench/bench_points.hpp"
@@ -24,10 +27,6 @@
 #include <functional>
 #include <string>
 #include <vector>
-
-#ifndef SOFTLAB_SCENE_DIR
-#define SOFTLAB_SCENE_DIR "solver/scenes"
-#endif
 
 namespace softlab::bench {
 namespace {
@@ -64,11 +63,11 @@ Scene builtin(const char* name, const char* integrator = nullptr) {
   return s;
 }
 
-// The wine-glass scene file read from disk and parsed (TOML, schema, overrides), 20 times.
+// The wine-glass scene file read from disk and parsed (TOML, schema), 20 times.
 std::uint64_t scene_reads() {
   std::uint64_t h = kSeed;
   for (int k = 0; k < 20; ++k) {
-    const Scene s = load_scene(std::string(SOFTLAB_SCENE_DIR) + "/wine_glass.toml");
+    const Scene s = load_scene("solver/scenes/wine_glass.toml");
     h = mix(h, s.bodies.size() + 16 * s.colliders.size());
   }
   return h;

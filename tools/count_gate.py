@@ -39,11 +39,16 @@ BIN = os.path.join(ROOT, "build", "counts", "bench", "softlab_counts")
 BASELINE = os.path.join(ROOT, "results", "baseline", "counts.json")
 # Simulated caches: size,associativity,line. Fixed, so counts match on any host.
 CACHES = ["--I1=32768,8,64", "--D1=32768,8,64", "--LL=8388608,16,64"]
+# Every workload runs from the repository root with this environment and the binary named
+# relative to it, so neither the checkout's path nor the caller's environment (both copied onto
+# the client's stack, both walked by the loader and by path code) moves a count.
+ENVIRONMENT = {"PATH": "/usr/bin:/bin", "LC_ALL": "C", "SOFTLAB_MESH_DIR": "solver/meshes"}
 FUNCTION_SHARE = 0.001  # per-function counts kept in the JSON: those >= 0.1 % of the workload
 
 
 def list_workloads(binary):
-    out = subprocess.run([binary, "--list"], check=True, capture_output=True, text=True).stdout
+    out = subprocess.run([client(binary), "--list"], check=True, capture_output=True, text=True, cwd=ROOT,
+                         env=ENVIRONMENT).stdout
     return [line.split("\t")[0] for line in out.splitlines() if line]
 
 
@@ -71,12 +76,18 @@ def parse_cachegrind(path):
     return totals, functions
 
 
+def client(binary):
+    """The binary as the workloads see it: relative to the repository root when inside it."""
+    path = os.path.abspath(binary)
+    return os.path.relpath(path, ROOT) if path.startswith(ROOT + os.sep) else path
+
+
 def count_one(binary, workload, out_dir):
-    cg = os.path.join(out_dir, file_name(workload) + ".cg.out")
+    cg = os.path.abspath(os.path.join(out_dir, file_name(workload) + ".cg.out"))
     cmd = ["valgrind", "--tool=cachegrind", "--cache-sim=yes", *CACHES, "--cachegrind-out-file=" + cg,
-           binary, workload]
+           client(binary), workload]
     start = time.monotonic()
-    run = subprocess.run(cmd, capture_output=True, text=True)
+    run = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT, env=ENVIRONMENT)
     seconds = time.monotonic() - start
     if run.returncode != 0:
         raise RuntimeError("%s failed (exit %d):\n%s" % (" ".join(cmd), run.returncode, run.stderr[-2000:]))
@@ -223,7 +234,7 @@ def time_workloads(a):
         t = []
         for _ in range(a.times):
             start = time.monotonic()
-            subprocess.run([a.bin, w], check=True, stdout=subprocess.DEVNULL)
+            subprocess.run([client(a.bin), w], check=True, stdout=subprocess.DEVNULL, cwd=ROOT, env=ENVIRONMENT)
             t.append(time.monotonic() - start)
         print("%-34s %10.4f %10.4f %10.4f %7.1f%%" % (w, statistics.median(t), min(t), max(t),
                                                      100 * (max(t) - min(t)) / min(t)), flush=True)
