@@ -1,8 +1,7 @@
 #include "solver/backward_euler.hpp"
 
+#include "solver/conjugate_gradient.hpp"
 #include "solver/parallel.hpp"
-
-#include <Eigen/IterativeLinearSolvers>
 
 #include <algorithm>
 
@@ -90,7 +89,11 @@ typename BackwardEulerSystem<Real>::Vector BackwardEulerSystem<Real>::assemble(c
     add(diagonal_[b], s);
     add(off_[e][0], -s);
     add(off_[e][1], -s);
-    const Vec3<Real> kdv = ke * (body.v[b] - body.v[a]);
+    // K_e (v_b − v_a) written out: Eigen's 3×3 product uses fused multiply-adds where the ISA
+    // has them (its packet code ignores -ffp-contract=off), which changed the bits by machine.
+    const Vec3<Real> dv = body.v[b] - body.v[a];
+    Vec3<Real> kdv;
+    for (int i = 0; i < 3; ++i) kdv[i] = ke(i, 0) * dv[0] + ke(i, 1) * dv[1] + ke(i, 2) * dv[2];
     kv.template segment<3>(Eigen::Index(3 * a)) += kdv;
     kv.template segment<3>(Eigen::Index(3 * b)) -= kdv;
   }
@@ -103,13 +106,11 @@ void BackwardEuler<Real>::advance(SoftBody<Real>& body, Real dt, const ForceEval
   using Vector = typename BackwardEulerSystem<Real>::Vector;
   eval(body.x, body.v, body.f);
   const Vector rhs = system_.assemble(body, dt);
-  Eigen::ConjugateGradient<Eigen::SparseMatrix<Real>, Eigen::Lower | Eigen::Upper> cg;
-  cg.setTolerance(static_cast<Real>(settings_.cg_tolerance));
-  cg.setMaxIterations(settings_.cg_max_iterations);
-  cg.compute(system_.matrix());
-  const Vector dv = cg.solve(rhs);
-  iterations_ = static_cast<int>(cg.iterations());
-  error_ = static_cast<double>(cg.error());
+  Vector dv;
+  const CgReport cg = conjugate_gradient(system_.matrix(), rhs, dv, static_cast<Real>(settings_.cg_tolerance),
+                                         settings_.cg_max_iterations);
+  iterations_ = cg.iterations;
+  error_ = cg.error;
 
   parallel_for_points(body.size(), [&](std::size_t i) {
     body.v[i] += dv.template segment<3>(Eigen::Index(3 * i));

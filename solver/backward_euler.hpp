@@ -1,8 +1,8 @@
 // Linearised backward Euler (Baraff & Witkin 1998), the implicit reference:
 //   (M − h ∂F/∂v − h² ∂F/∂x) Δv = h (F(t) + h ∂F/∂x v(t)),   v ← v + Δv, p ← p + h v,
-// solved with Eigen's sparse conjugate gradient (diagonal preconditioner). The Jacobians are
-// those of the weighted spring and damping forces (α·3.49–3.51); SPH, pressure and gravity enter
-// explicitly through F(t). Each spring's stiffness block is
+// solved by conjugate gradient with a diagonal preconditioner (solver/conjugate_gradient.hpp).
+// The Jacobians are those of the weighted spring and damping forces (α·3.49–3.51); SPH,
+// pressure and gravity enter explicitly through F(t). Each spring's stiffness block is
 //   K_e = α k_s [d̂d̂ᵀ + max(0, 1 − l0/l)(I − d̂d̂ᵀ)],
 // with the transverse term clamped at zero for compressed springs so the system stays
 // symmetric positive definite and CG applies.

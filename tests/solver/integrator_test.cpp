@@ -1,6 +1,7 @@
 // Each integrator reproduces its formula on a two-point, one-spring system, for two steps
 // (the second step exercises the schemes that remember the previous Δv).
 #include "solver/backward_euler.hpp"
+#include "solver/conjugate_gradient.hpp"
 #include "solver/integrator.hpp"
 #include "solver/mesh/generators.hpp"
 #include "solver/scene/library.hpp"
@@ -8,6 +9,7 @@
 #include "test_util.hpp"
 
 #include <Eigen/Dense>
+#include <Eigen/IterativeLinearSolvers>
 
 #include <random>
 
@@ -195,6 +197,37 @@ TEST(Integrators, BackwardEulerSystemMatchesTheDenseSystem) {
     // The pattern holds exactly the point and spring blocks.
     EXPECT_EQ(system.matrix().nonZeros(), Eigen::Index(9 * (b.size() + 2 * b.topology().edges.size())));
   }
+}
+
+TEST(Integrators, ConjugateGradientIsEigensWithSumsInAFixedOrder) {
+  // The same algorithm as Eigen's ConjugateGradient with its diagonal preconditioner: the same
+  // iteration count and, to rounding, the same answer, on backward Euler systems of two meshes
+  // at a small and a large step; its answer solves the system to the tolerance asked.
+  for (const auto& [mesh, dt] : {std::pair{icosphere(2, 0.5), 5e-4}, {icosphere(2, 0.5), 0.05}, {uv_sphere(12, 9, 0.5), 0.01}}) {
+    BackwardEulerSystem<double> system;
+    const SoftBody<double> b = moving_mesh_body(mesh, DampingForm::axial, 11);
+    const Eigen::VectorXd rhs = system.assemble(b, dt);
+    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> eigen;
+    eigen.setTolerance(1e-9);
+    eigen.setMaxIterations(500);
+    eigen.compute(system.matrix());
+    const Eigen::VectorXd want = eigen.solve(rhs);
+    Eigen::VectorXd x;
+    const CgReport got = conjugate_gradient(system.matrix(), rhs, x, 1e-9, 500);
+    EXPECT_GT(got.iterations, 1) << "dt " << dt;
+    EXPECT_EQ(got.iterations, eigen.iterations()) << "dt " << dt;
+    EXPECT_NEAR(got.error, eigen.error(), 1e-3 * eigen.error() + 1e-15);
+    EXPECT_LT((x - want).norm(), 1e-9 * want.norm()) << "dt " << dt;
+    EXPECT_LT((system.matrix() * x - rhs).norm(), 1e-9 * rhs.norm() * 1.0001) << "dt " << dt;
+  }
+  BackwardEulerSystem<double> system;
+  const SoftBody<double> b = moving_mesh_body(icosphere(1, 0.5), DampingForm::axial, 5);
+  const Eigen::VectorXd rhs = system.assemble(b, 0.05);
+  Eigen::VectorXd x;
+  EXPECT_EQ(conjugate_gradient(system.matrix(), rhs, x, 1e-12, 3).iterations, 3);  // stops at the cap
+  const CgReport zero = conjugate_gradient(system.matrix(), Eigen::VectorXd::Zero(rhs.size()).eval(), x, 1e-9, 50);
+  EXPECT_EQ(zero.iterations, 0);
+  EXPECT_EQ(x.norm(), 0.0);
 }
 
 TEST(Integrators, Rk4) {
