@@ -130,17 +130,24 @@ def document(workloads):
             "(portable Release, one thread)", "commit": sha, "workloads": workloads}
 
 
-def short(name, width=70):
+def short(name, width=100):
     return name if len(name) <= width else name[:width - 3] + "..."
 
 
 def movers(base, cur, top=5):
-    """The functions whose Ir moved most between two workload records, largest change first."""
-    names = set(base.get("functions", {})) | set(cur.get("functions", {}))
+    """The functions whose Ir moved most between two workload records, largest change first.
+    Each record keeps only functions of at least FUNCTION_SHARE of its Ir, so a function missing
+    from one side counts only when the other side's value is far above that side's cut."""
+    fb, fc = base.get("functions", {}), cur.get("functions", {})
+    cut_b, cut_c = FUNCTION_SHARE * base["ir"], FUNCTION_SHARE * cur["ir"]
     rows = []
-    for n in names:
-        b, c = base.get("functions", {}).get(n), cur.get("functions", {}).get(n)
-        rows.append((((c or 0) - (b or 0)), n, b, c))
+    for n in set(fb) | set(fc):
+        b, c = fb.get(n), fc.get(n)
+        if b is None and c < 10 * cut_b or c is None and b < 10 * cut_c:
+            continue  # under the other record's cut: it may not have moved at all
+        delta = (c or 0) - (b or 0)
+        if delta:
+            rows.append((delta, n, b, c))
     rows.sort(key=lambda r: -abs(r[0]))
     return rows[:top]
 
