@@ -1,5 +1,6 @@
 #include "lab/sweep.hpp"
 
+#include "lab/sweep_files.hpp"
 #include "run/csv.hpp"
 #include "run/stop_signal.hpp"
 #include "solver/pressure_force.hpp"
@@ -10,6 +11,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <map>
 #include <mutex>
 #include <ostream>
 #include <sstream>
@@ -78,10 +80,26 @@ std::string sweep_summary_columns() {
   return "status,frames_done,wall_seconds,rest_volume," + summary_header() + ",csv,error";
 }
 
-std::vector<SweepRun> run_sweep(const SweepOptions& o, std::ostream& log) {
-  // Validate every combination first: a typo in the last value must not wait for the others.
+void parse_shard(std::string_view text, SweepOptions& o) {
+  const auto slash = text.find('/');
+  const auto number = [&](std::string_view t, std::size_t& v) {
+    if (t.empty() || t.find_first_not_of("0123456789") != std::string_view::npos || t.size() > 9) return false;
+    v = std::stoul(std::string(t));
+    return true;
+  };
+  std::size_t i = 0, n = 0;
+  if (slash == std::string_view::npos || !number(text.substr(0, slash), i) || !number(text.substr(slash + 1), n) ||
+      n == 0 || i >= n)
+    throw InputError("--shard " + std::string(text) + ": expected I/N with 0 <= I < N (e.g. 0/4)");
+  o.shard = i;
+  o.shards = n;
+}
+
+namespace {
+
+// Every combination, validated before the first run: a typo in the last value must not wait.
+std::vector<SweepRun> plan(const SweepOptions& o, std::vector<Scene>& scenes) {
   std::vector<SweepRun> runs;
-  std::vector<Scene> scenes;
   for (auto& combo : product(o.axes)) {
     std::vector<Override> all = o.fixed;
     all.insert(all.end(), combo.begin(), combo.end());
@@ -100,19 +118,84 @@ std::vector<SweepRun> run_sweep(const SweepOptions& o, std::ostream& log) {
     runs.push_back(std::move(r));
     scenes.push_back(std::move(scene));
   }
-  std::filesystem::create_directories(o.out);
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t jobs = std::min<std::size_t>(runs.size(), o.jobs > 0 ? std::size_t(o.jobs) : cores);
-  const int threads_per_run = std::max(1, int(cores / std::max<std::size_t>(jobs, 1)));
-  log << "sweep: " << runs.size() << " run(s) of '" << scenes.front().name << "', " << jobs << " at once, "
-      << threads_per_run << " thread(s) each -> " << o.out.string() << "\n";
+  return runs;
+}
 
-  std::string header = "run";
-  for (const SweepAxis& a : o.axes) header += "," + a.key;
-  header += "," + sweep_summary_columns();
+// The complete runs already in the summary of `o.out` (resume), by run index: their rows.
+std::map<std::size_t, std::string> complete_runs(const SweepOptions& o, const std::filesystem::path& file,
+                                                 const std::string& header, const CsvFile::Context& context,
+                                                 std::ostream& log) {
+  std::map<std::size_t, std::string> kept;
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) {
+    log << "sweep: --resume: no " << file.string() << " yet; every run is to do\n";
+    return kept;
+  }
+  const SummaryFile old = read_summary(file);
+  std::vector<std::string> lines;
+  for (const auto& [k, v] : context) lines.push_back(std::string("# ").append(k).append(": ").append(v));
+  if (old.header != header || old.context != lines)
+    throw InputError("--resume " + o.out.string() + ": " + file.filename().string() +
+                     " is of another sweep (its header or # lines differ from this one's); give the same scene, "
+                     "--set, --fix and --shard, or another --out");
+  for (const SummaryRow& r : old.rows) {
+    std::string why;
+    if (r.run % o.shards != o.shard) continue;
+    if (run_complete(old.header, r.text, o.out, why)) kept[r.run] = r.text;
+    else log << "sweep: --resume: run " << r.run << " is redone: " << why << "\n";
+  }
+  return kept;
+}
+
+// The summary's # lines: with the header they name the sweep, so a resume or a merge can tell
+// another sweep's files from this one's.
+CsvFile::Context summary_context(const SweepOptions& o, std::size_t runs) {
   CsvFile::Context context{{"study", "sweep"}, {"scene", o.scene}};
   for (const Override& f : o.fixed) context.emplace_back("set", f.key + "=" + f.value);
-  CsvFile summary(o.out / "summary.csv", header, context);
+  for (const SweepAxis& a : o.axes) {
+    std::string values;
+    for (const std::string& v : a.values) values.append(values.empty() ? "" : ",").append(v);
+    context.emplace_back("axis", a.key + "=" + values);
+  }
+  context.emplace_back("runs", std::to_string(runs));
+  if (o.shards > 1) context.emplace_back("shard", std::to_string(o.shard) + "/" + std::to_string(o.shards));
+  return context;
+}
+
+}  // namespace
+
+std::vector<SweepRun> run_sweep(const SweepOptions& o, std::ostream& log) {
+  std::vector<Scene> scenes;
+  std::vector<SweepRun> all = plan(o, scenes);
+  std::filesystem::create_directories(o.out);
+
+  std::string header = "run";
+  for (const SweepAxis& a : o.axes) header.append(",").append(a.key);
+  header.append(",").append(sweep_summary_columns());
+  const CsvFile::Context context = summary_context(o, all.size());
+  const std::filesystem::path file = o.out / summary_name(o.shard, o.shards);
+  const auto kept = o.resume ? complete_runs(o, file, header, context, log) : std::map<std::size_t, std::string>{};
+  CsvFile summary(file, header, context);  // rewritten: the kept rows first, then each run as it ends
+  std::vector<SweepRun> runs;
+  std::vector<std::size_t> todo;
+  for (SweepRun& r : all) {
+    if (r.index % o.shards != o.shard) continue;
+    if (const auto it = kept.find(r.index); it != kept.end()) {
+      summary.row(it->second);
+      r.kept = true;
+    } else {
+      todo.push_back(runs.size());
+    }
+    runs.push_back(std::move(r));
+  }
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t jobs = std::min<std::size_t>(std::max<std::size_t>(todo.size(), 1), o.jobs > 0 ? std::size_t(o.jobs) : cores);
+  const int threads_per_run = std::max(1, int(cores / jobs));
+  log << "sweep: " << todo.size() << " run(s) to do";
+  if (o.shards > 1) log << " (shard " << o.shard << "/" << o.shards << " of " << all.size() << ")";
+  if (!kept.empty()) log << ", " << kept.size() << " kept from the last sweep";
+  log << " of '" << scenes.front().name << "', " << jobs << " at once, " << threads_per_run << " thread(s) each -> "
+      << o.out.string() << "\n";
 
   install_stop_handlers();
   std::mutex mutex;
@@ -121,9 +204,9 @@ std::vector<SweepRun> run_sweep(const SweepOptions& o, std::ostream& log) {
   const auto start = std::chrono::steady_clock::now();
   const auto worker = [&] {
     tbb::task_arena arena(threads_per_run);
-    for (std::size_t k = next++; k < runs.size(); k = next++) {
+    for (std::size_t t = next++; t < todo.size(); t = next++) {
       if (stop_requested()) break;
-      SweepRun& r = runs[k];
+      SweepRun& r = runs[todo[t]];
       RunOptions ro;
       ro.frames = o.frames;
       ro.single_precision = o.single_precision;
@@ -136,14 +219,14 @@ std::vector<SweepRun> run_sweep(const SweepOptions& o, std::ostream& log) {
         ro.frame_format = o.frame_format;
       }
       std::ostringstream quiet;
-      arena.execute([&] { r.result = run_scene(scenes[k], ro, quiet); });
+      arena.execute([&] { r.result = run_scene(scenes[r.index], ro, quiet); });
       const std::lock_guard lock(mutex);
       ++done;
       summary.row(summary_row(r, o.axes.size()));
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       char line[320];
       std::snprintf(line, sizeof line, "sweep: %zu/%zu done, %.0f s elapsed, ETA %.0f s | %s: %s, %d frames, V/V0 %.3f\n",
-                    done, runs.size(), elapsed, elapsed / double(done) * double(runs.size() - done),
+                    done, todo.size(), elapsed, elapsed / double(done) * double(todo.size() - done),
                     r.label.c_str(), std::string(run_status(r.result)).c_str(), r.result.frames_done,
                     r.rest_volume > 0 ? r.result.measures.end[Measure::enclosed_volume] / r.rest_volume : 0.0);
       log << line << std::flush;
@@ -153,8 +236,8 @@ std::vector<SweepRun> run_sweep(const SweepOptions& o, std::ostream& log) {
   for (std::size_t j = 0; j < jobs; ++j) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
   if (int sig = stop_requested())
-    log << "sweep: stopped by signal " << sig << " after " << done << " of " << runs.size()
-        << " run(s); summary.csv holds every run that ended\n";
+    log << "sweep: stopped by signal " << sig << " after " << done << " of " << todo.size()
+        << " run(s); summary.csv holds every run that ended (--resume " << o.out.string() << " finishes it)\n";
   return runs;
 }
 

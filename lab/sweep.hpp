@@ -6,6 +6,10 @@
 // when it runs alone). Every combination is validated before the first run starts. A run that
 // blows up keeps its rows and gets status blew_up; SIGINT/SIGTERM finish each running frame,
 // and the summary keeps every run that ended, with interrupted ones marked so.
+//
+// For many machines (README "Sweeps on many machines"): `shard`/`shards` run every N-th run
+// from I (a scheduler's job array; summary.shard-I-of-N.csv), lab/sweep_files.hpp merges the
+// shard folders, and `resume` keeps every complete run of a killed sweep and redoes the rest.
 #pragma once
 
 #include "run/runner.hpp"
@@ -36,7 +40,12 @@ struct SweepOptions {
   std::filesystem::path frames_dir;  // mesh frames per run (a folder per run), empty: none
   int every = 100;
   std::string frame_format = "obj";
+  std::size_t shard = 0, shards = 1;  // run only runs k with k % shards == shard
+  bool resume = false;                // keep the complete runs already in `out`
 };
+
+// "I/N" with 0 <= I < N; throws InputError naming the option.
+void parse_shard(std::string_view text, SweepOptions& o);
 
 struct SweepRun {
   std::size_t index = 0;
@@ -45,9 +54,11 @@ struct SweepRun {
   std::filesystem::path csv;
   double rest_volume = 0;            // of the scene's bodies at rest
   RunResult result;
+  bool kept = false;                 // complete from an earlier, killed sweep (resume)
 };
 
-// Runs the sweep; writes OUT/<run>.csv, OUT/<run>.summary.json and OUT/summary.csv.
+// Runs the sweep (this shard's runs); writes OUT/<run>.csv, OUT/<run>.summary.json and
+// OUT/summary.csv (summary.shard-I-of-N.csv for a shard). Returns this shard's runs.
 std::vector<SweepRun> run_sweep(const SweepOptions& o, std::ostream& log);
 
 // The summary CSV's header (its columns after the run index and one column per axis key).

@@ -85,6 +85,14 @@ softlab_expect_exit(cli.io_error_unwritable_folder 5 "I/O error: /proc/softlab/x
   $<TARGET_FILE:softlab> run default --frames 2 --csv /proc/softlab/x.csv --summary ${CMAKE_CURRENT_BINARY_DIR}/x.summary.json)
 softlab_expect_exit(cli.bad_input_exit 1 "bad_alpha.toml:[0-9]+: body.0..weights.alpha"
   $<TARGET_FILE:softlab> run ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_alpha.toml)
+softlab_expect_exit(cli.sweep_bad_shard 1 "--shard 4/4: expected I/N with 0 <= I < N"
+  $<TARGET_FILE:softlab> sweep default --set alpha=1,2 --shard 4/4)
+softlab_expect_exit(cli.sweep_merge_not_a_folder 1 "--merge ${CMAKE_CURRENT_BINARY_DIR}/no_such_sweep: not a folder"
+  $<TARGET_FILE:softlab> sweep --merge ${CMAKE_CURRENT_BINARY_DIR}/no_such_sweep)
+# A sweep killed with SIGKILL part-way, then --resume: the results of an uninterrupted sweep.
+add_test(NAME cli.sweep_killed_and_resumed COMMAND ${SOFTLAB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/sweep_kill_test.py
+         $<TARGET_FILE:softlab> ${CMAKE_CURRENT_BINARY_DIR}/sweep_kill)
+set_tests_properties(cli.sweep_killed_and_resumed PROPERTIES PASS_REGULAR_EXPRESSION "pass: the resumed sweep equals")
 add_test(NAME cli.help COMMAND softlab run --help)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "--frames.*--threads.*--csv")
 

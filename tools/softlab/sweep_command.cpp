@@ -1,6 +1,7 @@
 // softlab sweep: a scene over the Cartesian product of --set values (lab/sweep.hpp).
 #include "commands.hpp"
 #include "lab/sweep.hpp"
+#include "lab/sweep_files.hpp"
 #include "run/stop_signal.hpp"
 #include "solver/scene/schema.hpp"
 
@@ -23,6 +24,9 @@ struct SweepArgs {
   std::string frames_out;
   int every = 100;
   std::string format = "obj";
+  std::string shard;
+  std::string resume;
+  std::vector<std::string> merge;
 };
 
 lab::SweepOptions options_of(const SweepArgs& a) {
@@ -40,6 +44,13 @@ lab::SweepOptions options_of(const SweepArgs& a) {
   }
   o.out = a.out.empty() ? std::filesystem::path("results/sweep") / std::filesystem::path(a.scene).stem()
                         : std::filesystem::path(a.out);
+  if (!a.resume.empty()) {
+    if (!a.out.empty() && std::filesystem::path(a.out) != std::filesystem::path(a.resume))
+      throw InputError("--resume " + a.resume + " and --out " + a.out + ": a resumed sweep writes where it began; give one");
+    o.out = a.resume;
+    o.resume = true;
+  }
+  if (!a.shard.empty()) lab::parse_shard(a.shard, o);
   o.jobs = a.jobs;
   o.frames = a.frames;
   o.single_precision = a.precision == "float";
@@ -50,6 +61,15 @@ lab::SweepOptions options_of(const SweepArgs& a) {
 }
 
 int sweep_command(const SweepArgs& a) {
+  if (!a.merge.empty()) {
+    if (!a.scene.empty() || !a.set.empty() || !a.shard.empty() || !a.resume.empty())
+      throw InputError("--merge joins finished shard folders: give it only the folders (and --out)");
+    const std::filesystem::path out = a.out.empty() ? std::filesystem::path(a.merge.front()) : std::filesystem::path(a.out);
+    const std::size_t n = lab::merge_sweeps({a.merge.begin(), a.merge.end()}, out, std::cerr);
+    std::printf("sweep: %zu run(s) merged\nsummary: %s\n", n, (out / "summary.csv").string().c_str());
+    return 0;
+  }
+  if (a.scene.empty()) throw InputError("sweep: give a scene (a .toml file or a built-in name), or --merge DIR...");
   const lab::SweepOptions o = options_of(a);
   const auto runs = lab::run_sweep(o, std::cerr);
   int blew = 0, stopped = 0;
@@ -67,7 +87,7 @@ int sweep_command(const SweepArgs& a) {
 
 Handler add_sweep(CLI::App& sub) {
   auto a = std::make_shared<SweepArgs>();
-  sub.add_option("scene", a->scene, "Scene file (.toml) or built-in scene name")->required();
+  sub.add_option("scene", a->scene, "Scene file (.toml) or built-in scene name (not with --merge)");
   sub.add_option("--set", a->set,
                  "KEY=V1,V2,...: a parameter and its values (repeatable). Keys: " + short_key_names() +
                      ", dotted paths (body.spring.ks, simulation.dt), case=NAME ([case.NAME] of the scene), "
@@ -79,6 +99,13 @@ Handler add_sweep(CLI::App& sub) {
   add_precision_option(sub, a->precision);
   sub.add_option("--frames-out", a->frames_out, "Folder for mesh frames (one subfolder per run)");
   sub.add_option("--every", a->every, "Write a mesh frame every K frames")->capture_default_str()->check(CLI::PositiveNumber);
+  sub.add_option("--shard", a->shard,
+                 "I/N: run only every N-th run from run I (a job array's task; writes summary.shard-I-of-N.csv)");
+  sub.add_option("--resume", a->resume,
+                 "DIR: finish the sweep in DIR, keeping every complete run and redoing the rest (same scene, --set, "
+                 "--shard)");
+  sub.add_option("--merge", a->merge, "DIR...: join finished shard folders into one summary.csv (in --out, default "
+                                      "the first DIR)")->expected(1, -1);
   sub.add_option("--format", a->format, "Mesh frame format")->capture_default_str()->check(CLI::IsMember({"obj", "ply"}));
   return [a] { return sweep_command(*a); };
 }
