@@ -1,6 +1,7 @@
 #include "lab/sweep.hpp"
 
 #include "lab/sweep_files.hpp"
+#include "lab/sweep_pool.hpp"
 #include "run/csv.hpp"
 #include "run/stop_signal.hpp"
 #include "solver/pressure_force.hpp"
@@ -9,10 +10,10 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
+#include <fstream>
+#include <functional>
 #include <map>
-#include <mutex>
 #include <ostream>
 #include <sstream>
 #include <thread>
@@ -162,13 +163,62 @@ CsvFile::Context summary_context(const SweepOptions& o, std::size_t runs) {
   return context;
 }
 
+// Runs `r` with its files in `dir`: the sweep's folder, or another rank's scratch folder, from
+// which `read_back` takes the files' bytes (and deletes them) to send to rank 0.
+RunOutput execute_run(const SweepOptions& o, SweepRun& r, const Scene& scene, const std::filesystem::path& dir,
+                      bool read_back, int threads) {
+  RunOptions ro;
+  ro.frames = o.frames;
+  ro.single_precision = o.single_precision;
+  ro.csv = dir / r.csv.filename();
+  ro.summary = dir / (r.csv.stem().string() + ".summary.json");
+  ro.progress = false;
+  if (!o.frames_dir.empty()) {
+    ro.frames_dir = o.frames_dir / r.csv.stem();
+    ro.every = o.every;
+    ro.frame_format = o.frame_format;
+  }
+  std::ostringstream quiet;
+  tbb::task_arena arena(threads);
+  arena.execute([&] { r.result = run_scene(scene, ro, quiet); });
+  RunOutput out{r.index, summary_row(r, o.axes.size()), "", ro.csv.filename().string(),
+                ro.summary.filename().string(), "", ""};
+  char note[256];
+  std::snprintf(note, sizeof note, "%s: %s, %d frames, V/V0 %.3f", r.label.c_str(),
+                std::string(run_status(r.result)).c_str(), r.result.frames_done,
+                r.rest_volume > 0 ? r.result.measures.end[Measure::enclosed_volume] / r.rest_volume : 0.0);
+  out.note = note;
+  if (read_back) {
+    for (const auto& [file, bytes] : {std::pair{ro.csv, &out.csv}, {ro.summary, &out.json}}) {
+      std::ifstream in(file, std::ios::binary);
+      std::ostringstream text;
+      text << in.rdbuf();
+      *bytes = text.str();
+      std::filesystem::remove(file);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<SweepRun> run_sweep(const SweepOptions& o, std::ostream& log) {
+  const MpiWorld& world = mpi_world();
   std::vector<Scene> scenes;
-  std::vector<SweepRun> all = plan(o, scenes);
+  std::vector<SweepRun> all = plan(o, scenes);  // on every rank: a bad value is refused before any run
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const int per_rank = std::max(1, int(cores) / world.local_size);  // the ranks of a machine share its cores
+  int jobs = o.jobs > 0 ? o.jobs : per_rank;
+  const auto execute = [&](std::size_t k, const std::filesystem::path& dir, bool read_back) {
+    return execute_run(o, all[k], scenes[k], dir, read_back, std::max(1, per_rank / jobs));
+  };
+  install_stop_handlers();
+  const std::function<bool()> stop = [] { return stop_requested() != 0; };
+  if (world.rank > 0) {  // another rank: runs what rank 0 hands out; rank 0 writes every file
+    run_pool({}, jobs, o.out, execute, {}, stop, log);
+    return {};
+  }
   std::filesystem::create_directories(o.out);
-
   std::string header = "run";
   for (const SweepAxis& a : o.axes) header.append(",").append(a.key);
   header.append(",").append(sweep_summary_columns());
@@ -176,68 +226,43 @@ std::vector<SweepRun> run_sweep(const SweepOptions& o, std::ostream& log) {
   const std::filesystem::path file = o.out / summary_name(o.shard, o.shards);
   const auto kept = o.resume ? complete_runs(o, file, header, context, log) : std::map<std::size_t, std::string>{};
   CsvFile summary(file, header, context);  // rewritten: the kept rows first, then each run as it ends
-  std::vector<SweepRun> runs;
-  std::vector<std::size_t> todo;
+  std::vector<std::size_t> todo, mine;
   for (SweepRun& r : all) {
     if (r.index % o.shards != o.shard) continue;
-    if (const auto it = kept.find(r.index); it != kept.end()) {
-      summary.row(it->second);
-      r.kept = true;
-    } else {
-      todo.push_back(runs.size());
-    }
-    runs.push_back(std::move(r));
+    mine.push_back(r.index);
+    if (const auto it = kept.find(r.index); it != kept.end()) summary.row(it->second), r.kept = true;
+    else todo.push_back(r.index);
   }
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t jobs = std::min<std::size_t>(std::max<std::size_t>(todo.size(), 1), o.jobs > 0 ? std::size_t(o.jobs) : cores);
-  const int threads_per_run = std::max(1, int(cores / jobs));
+  if (world.size == 1) jobs = std::min(jobs, std::max(1, int(todo.size())));
   log << "sweep: " << todo.size() << " run(s) to do";
   if (o.shards > 1) log << " (shard " << o.shard << "/" << o.shards << " of " << all.size() << ")";
   if (!kept.empty()) log << ", " << kept.size() << " kept from the last sweep";
-  log << " of '" << scenes.front().name << "', " << jobs << " at once, " << threads_per_run << " thread(s) each -> "
-      << o.out.string() << "\n";
+  log << " of '" << scenes.front().name << "', " << jobs << " at once" << (world.size > 1 ? " per rank on " : "")
+      << (world.size > 1 ? std::to_string(world.size) + " ranks" : "") << ", " << std::max(1, per_rank / jobs)
+      << " thread(s) each -> " << o.out.string() << "\n";
 
-  install_stop_handlers();
-  std::mutex mutex;
-  std::atomic<std::size_t> next{0};
+  const std::size_t status_column = 1 + o.axes.size();
   std::size_t done = 0;
-  const auto start = std::chrono::steady_clock::now();
-  const auto worker = [&] {
-    tbb::task_arena arena(threads_per_run);
-    for (std::size_t t = next++; t < todo.size(); t = next++) {
-      if (stop_requested()) break;
-      SweepRun& r = runs[todo[t]];
-      RunOptions ro;
-      ro.frames = o.frames;
-      ro.single_precision = o.single_precision;
-      ro.csv = r.csv;
-      ro.summary = o.out / (r.csv.stem().string() + ".summary.json");
-      ro.progress = false;
-      if (!o.frames_dir.empty()) {
-        ro.frames_dir = o.frames_dir / r.csv.stem();
-        ro.every = o.every;
-        ro.frame_format = o.frame_format;
-      }
-      std::ostringstream quiet;
-      arena.execute([&] { r.result = run_scene(scenes[r.index], ro, quiet); });
-      const std::lock_guard lock(mutex);
-      ++done;
-      summary.row(summary_row(r, o.axes.size()));
-      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      char line[320];
-      std::snprintf(line, sizeof line, "sweep: %zu/%zu done, %.0f s elapsed, ETA %.0f s | %s: %s, %d frames, V/V0 %.3f\n",
-                    done, todo.size(), elapsed, elapsed / double(done) * double(todo.size() - done),
-                    r.label.c_str(), std::string(run_status(r.result)).c_str(), r.result.frames_done,
-                    r.rest_volume > 0 ? r.result.measures.end[Measure::enclosed_volume] / r.rest_volume : 0.0);
-      log << line << std::flush;
-    }
+  const auto begin = std::chrono::steady_clock::now();
+  const RunFinished finished = [&](const RunOutput& out, int /*rank*/, const std::string& in_flight) {
+    ++done;
+    summary.row(out.row);
+    const std::string status = csv_fields(out.row)[status_column];  // the rank that ran it knows the result
+    all[out.run].result.failed = status == "blew_up";
+    if (status == "interrupted" && !all[out.run].result.interrupted_by) all[out.run].result.interrupted_by = 1;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    char line[480];
+    std::snprintf(line, sizeof line, "sweep: %zu/%zu done, %.0f s elapsed, ETA %.0f s%s%s | %s\n", done, todo.size(),
+                  elapsed, elapsed / double(done) * double(todo.size() - done), in_flight.empty() ? "" : " | in flight ",
+                  in_flight.c_str(), out.note.c_str());
+    log << line << std::flush;
   };
-  std::vector<std::thread> pool;
-  for (std::size_t j = 0; j < jobs; ++j) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
+  run_pool(todo, jobs, o.out, execute, finished, stop, log);
   if (int sig = stop_requested())
-    log << "sweep: stopped by signal " << sig << " after " << done << " of " << todo.size()
-        << " run(s); summary.csv holds every run that ended (--resume " << o.out.string() << " finishes it)\n";
+    log << "sweep: stopped by signal " << sig << " after " << done << " of " << todo.size() << " run(s); "
+        << file.filename().string() << " holds every run that ended (--resume " << o.out.string() << " finishes it)\n";
+  std::vector<SweepRun> runs;
+  for (std::size_t k : mine) runs.push_back(std::move(all[k]));
   return runs;
 }
 

@@ -93,6 +93,17 @@ softlab_expect_exit(cli.sweep_merge_not_a_folder 1 "--merge ${CMAKE_CURRENT_BINA
 add_test(NAME cli.sweep_killed_and_resumed COMMAND ${SOFTLAB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/sweep_kill_test.py
          $<TARGET_FILE:softlab> ${CMAKE_CURRENT_BINARY_DIR}/sweep_kill)
 set_tests_properties(cli.sweep_killed_and_resumed PROPERTIES PASS_REGULAR_EXPRESSION "pass: the resumed sweep equals")
+# MPI sweeps on 2 and 3 ranks equal one process's; one rank or the whole job killed, then
+# --resume; a bad value refused once. mpirun as root needs --allow-run-as-root (the script adds
+# it, and --oversubscribe for 3 ranks on 2 cores). OpenMPI's own allocations outlive MPI_Finalize,
+# so LeakSanitizer is off for this test only.
+find_program(SOFTLAB_MPIRUN mpirun)
+if(SOFTLAB_HAVE_MPI AND SOFTLAB_MPIRUN)
+  add_test(NAME cli.sweep_mpi COMMAND ${SOFTLAB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/sweep_mpi_test.py
+           $<TARGET_FILE:softlab> ${CMAKE_CURRENT_BINARY_DIR}/sweep_mpi)
+  set_tests_properties(cli.sweep_mpi PROPERTIES PASS_REGULAR_EXPRESSION "pass: MPI sweeps" TIMEOUT 600
+                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endif()
 add_test(NAME cli.help COMMAND softlab run --help)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "--frames.*--threads.*--csv")
 

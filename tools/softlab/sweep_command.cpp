@@ -2,6 +2,7 @@
 #include "commands.hpp"
 #include "lab/sweep.hpp"
 #include "lab/sweep_files.hpp"
+#include "lab/sweep_pool.hpp"
 #include "run/stop_signal.hpp"
 #include "solver/scene/schema.hpp"
 
@@ -61,6 +62,14 @@ lab::SweepOptions options_of(const SweepArgs& a) {
 }
 
 int sweep_command(const SweepArgs& a) {
+  if (lab::mpi_world().rank > 0) {  // another rank of an MPI sweep: rank 0 reports, errors included
+    try {
+      (void)lab::run_sweep(options_of(a), std::cerr);
+    } catch (const InputError&) {
+      return 1;
+    }
+    return stop_requested() ? 128 + stop_requested() : 0;
+  }
   if (!a.merge.empty()) {
     if (!a.scene.empty() || !a.set.empty() || !a.shard.empty() || !a.resume.empty())
       throw InputError("--merge joins finished shard folders: give it only the folders (and --out)");
