@@ -57,6 +57,7 @@ class Queue {
     }
     return s.empty() ? "none" : s;
   }
+  bool stopped() const { return stop_(); }
   std::mutex& mutex() { return mutex_; }
 
  private:
@@ -121,14 +122,22 @@ void write_file(const fs::path& file, const std::string& bytes) {
 }
 
 // Rank 0: its own slots, and the answers to the other ranks' requests, until each said done.
+// A stop (Ctrl-C, or mpirun's SIGTERM when another rank died) is reported once with the runs
+// each rank held, which --resume will redo.
 void serve(Queue& q, int slots, const fs::path& out, const ExecuteRun& execute, const RunFinished& finished,
-           int size) {
+           int size, std::ostream& log) {
   std::vector<std::thread> locals = local_slots(q, slots, out, execute, finished, true);
+  bool told = false;
   for (int done = 0; done < size - 1;) {
     int flag = 0;
     MPI_Status st;
     MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
     if (!flag) {  // polling, not a blocking receive, which would spin a core the runs need
+      if (!told && q.stopped()) {
+        const std::lock_guard lock(q.mutex());
+        log << "sweep: stopping; runs in flight (redone by --resume): " << q.in_flight() << "\n" << std::flush;
+        told = true;
+      }
       std::this_thread::sleep_for(std::chrono::microseconds(200));
       continue;
     }
@@ -234,9 +243,8 @@ void run_pool(const std::vector<std::size_t>& todo, int slots, const fs::path& o
   Queue q(todo, stop);
 #if SOFTLAB_HAVE_MPI
   if (world.size > 1) {
-    if (world.rank == 0) serve(q, slots, out, execute, finished, world.size);
+    if (world.rank == 0) serve(q, slots, out, execute, finished, world.size, log);
     else work(slots, execute);
-    if (world.rank == 0 && stop()) log << "sweep: runs in flight when stopped: " << q.in_flight() << "\n";
     return;
   }
 #endif
