@@ -1,7 +1,17 @@
 #include "lab/studies.hpp"
 
+#include "lab/sweep_pool.hpp"
+#include "run/stop_signal.hpp"
+
+#include <tbb/task_arena.h>
+
+#include <algorithm>
 #include <array>
+#include <numeric>
+#include <ostream>
+#include <sstream>
 #include <string>
+#include <thread>
 
 namespace softlab::lab {
 
@@ -21,6 +31,38 @@ const StudyInfo& find_study(std::string_view name) {
   if (const StudyInfo* s = find_named(kStudies, name)) return *s;
   throw InputError("unknown study '" + std::string(name) + "' (expected one of: " + joined_names(kStudies) +
                    ", all)");
+}
+
+int run_studies(std::span<const StudyInfo* const> chosen, const StudyOptions& o, std::ostream& log) {
+  const MpiWorld& world = mpi_world();
+  if (world.size == 1) {
+    for (const StudyInfo* s : chosen) s->run(o, log);
+    return 0;
+  }
+  const int threads = std::max(1, int(std::max(1u, std::thread::hardware_concurrency())) / world.local_size);
+  const ExecuteRun execute = [&](std::size_t k, const std::filesystem::path& dir, bool read_back) {
+    StudyOptions mine = o;
+    mine.out = read_back ? dir / ("study" + std::to_string(k)) : dir;  // its own scratch folder
+    std::ostringstream table;
+    tbb::task_arena arena(threads);
+    arena.execute([&] { chosen[k]->run(mine, table); });
+    RunOutput out{k, "", table.str(), {}};
+    if (read_back) {
+      for (const auto& e : std::filesystem::directory_iterator(mine.out))
+        out.files.push_back({e.path().filename().string(), take_file(e.path())});
+      std::filesystem::remove(mine.out);
+    }
+    return out;
+  };
+  std::vector<std::size_t> todo(chosen.size());
+  std::iota(todo.begin(), todo.end(), std::size_t{0});
+  const RunFinished finished = [&](const RunOutput& out, int rank, const std::string&) {
+    log << out.note << "accuracy: study '" << chosen[out.run]->name << "' done on rank " << rank << "\n" << std::flush;
+  };
+  if (world.rank == 0) std::filesystem::create_directories(o.out);
+  install_stop_handlers();
+  run_pool(todo, 1, o.out, execute, finished, [] { return stop_requested() != 0; }, log);
+  return world.rank;
 }
 
 }  // namespace softlab::lab

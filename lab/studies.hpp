@@ -44,6 +44,12 @@ struct StudyInfo {
 // The study called `name`; throws InputError naming the known ones (and `all`) otherwise.
 [[nodiscard]] const StudyInfo& find_study(std::string_view name);
 
+// Runs `chosen` in order in one process; under `mpirun -np P` the studies are spread over the
+// ranks (the next study to the first free rank), each remote study's CSV files are sent to rank
+// 0 and written into `o.out` when it ends, and rank 0 prints every study's table. Ranks other
+// than 0 print nothing. Returns this rank's number.
+int run_studies(std::span<const StudyInfo* const> chosen, const StudyOptions& o, std::ostream& log);
+
 // A study's CSV file: its first context line names the study.
 inline CsvFile study_csv(const std::filesystem::path& path, std::string_view study, std::string_view header,
                          CsvFile::Context context = {}) {

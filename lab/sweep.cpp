@@ -181,22 +181,15 @@ RunOutput execute_run(const SweepOptions& o, SweepRun& r, const Scene& scene, co
   std::ostringstream quiet;
   tbb::task_arena arena(threads);
   arena.execute([&] { r.result = run_scene(scene, ro, quiet); });
-  RunOutput out{r.index, summary_row(r, o.axes.size()), "", ro.csv.filename().string(),
-                ro.summary.filename().string(), "", ""};
+  RunOutput out{r.index, summary_row(r, o.axes.size()), "", {{ro.csv.filename().string(), ""},
+                                                            {ro.summary.filename().string(), ""}}};
   char note[256];
   std::snprintf(note, sizeof note, "%s: %s, %d frames, V/V0 %.3f", r.label.c_str(),
                 std::string(run_status(r.result)).c_str(), r.result.frames_done,
                 r.rest_volume > 0 ? r.result.measures.end[Measure::enclosed_volume] / r.rest_volume : 0.0);
   out.note = note;
-  if (read_back) {
-    for (const auto& [file, bytes] : {std::pair{ro.csv, &out.csv}, {ro.summary, &out.json}}) {
-      std::ifstream in(file, std::ios::binary);
-      std::ostringstream text;
-      text << in.rdbuf();
-      *bytes = text.str();
-      std::filesystem::remove(file);
-    }
-  }
+  if (read_back)
+    for (RunOutput::File& f : out.files) f.bytes = take_file(dir / f.name);
   return out;
 }
 

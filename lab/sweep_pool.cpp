@@ -101,16 +101,22 @@ std::string take_field(const std::string& b, std::size_t& at) {
 
 std::string encode(const RunOutput& o) {
   std::string b;
-  for (const std::string* s : {&o.row, &o.note, &o.csv_name, &o.json_name, &o.csv, &o.json}) put(b, *s);
   put(b, std::to_string(o.run));
+  put(b, o.row);
+  put(b, o.note);
+  put(b, std::to_string(o.files.size()));
+  for (const RunOutput::File& f : o.files) put(b, f.name), put(b, f.bytes);
   return b;
 }
 
 RunOutput decode(const std::string& b) {
   RunOutput o;
   std::size_t at = 0;
-  for (std::string* s : {&o.row, &o.note, &o.csv_name, &o.json_name, &o.csv, &o.json}) *s = take_field(b, at);
   o.run = std::stoul(take_field(b, at));
+  o.row = take_field(b, at);
+  o.note = take_field(b, at);
+  o.files.resize(std::stoul(take_field(b, at)));
+  for (RunOutput::File& f : o.files) f.name = take_field(b, at), f.bytes = take_field(b, at);
   return o;
 }
 
@@ -151,8 +157,7 @@ void serve(Queue& q, int slots, const fs::path& out, const ExecuteRun& execute, 
     }
     if (!buf.empty()) {
       const RunOutput o = decode(buf);
-      write_file(out / o.csv_name, o.csv);
-      write_file(out / o.json_name, o.json);
+      for (const RunOutput::File& f : o.files) write_file(out / f.name, f.bytes);
       q.finish(o, st.MPI_SOURCE, true, finished);
     }
     const std::int64_t next = q.take(st.MPI_SOURCE);
@@ -212,6 +217,16 @@ bool launched_by_mpirun() {
 #endif
 
 }  // namespace
+
+std::string take_file(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw IoError(file.string() + ": cannot be read back to send it to rank 0");
+  std::ostringstream text;
+  text << in.rdbuf();
+  in.close();
+  fs::remove(file);
+  return text.str();
+}
 
 const MpiWorld& mpi_world() {
   static const MpiWorld world = [] {

@@ -27,24 +27,32 @@ struct MpiWorld {
 // finalises it at exit; otherwise the one-rank world.
 [[nodiscard]] const MpiWorld& mpi_world();
 
-// What one finished run leaves: its summary row, a line for the log, and its two files.
+// What one finished run leaves: its summary row (sweeps), a text for the log, and its files.
 struct RunOutput {
+  struct File {
+    std::string name;   // inside the output folder
+    std::string bytes;  // filled only for a run done on another rank
+  };
   std::size_t run = 0;
   std::string row;
-  std::string note;       // "alpha=2: completed, 60 frames, V/V0 1.003"
-  std::string csv_name;   // file names inside the sweep's folder
-  std::string json_name;
-  std::string csv, json;  // the files' bytes (filled only for a run done on another rank)
+  std::string note;  // "alpha=2: completed, 60 frames, V/V0 1.003", or a study's table
+  std::vector<File> files;
 };
 
-// Runs `run` with its files in `dir`; with `read_back`, returns their bytes in the output.
+// The bytes of `file`, which is then deleted: a scratch file on its way to rank 0. Throws
+// IoError when it cannot be read.
+[[nodiscard]] std::string take_file(const std::filesystem::path& file);
+
+// Runs `run` with its files in `dir`; with `read_back`, returns their bytes in the output (and
+// deletes them: `dir` is then another rank's scratch folder).
 using ExecuteRun = std::function<RunOutput(std::size_t run, const std::filesystem::path& dir, bool read_back)>;
 // Called on rank 0, one call at a time, once per finished run, with the rank that ran it and
 // the runs still in flight ("r0: 3 4, r1: 7"; empty in a one-rank world).
 using RunFinished = std::function<void(const RunOutput&, int rank, const std::string& in_flight)>;
 
 // Runs every index of `todo` on `slots` slots of each rank. Rank 0 writes remote runs' files
-// into `out` before calling `finished`. Stops handing out runs once `stop()` says so.
+// into `out` before calling `finished`. Stops handing out runs once `stop()` says so. On ranks
+// other than 0, `todo` and `finished` are not used.
 void run_pool(const std::vector<std::size_t>& todo, int slots, const std::filesystem::path& out,
               const ExecuteRun& execute, const RunFinished& finished, const std::function<bool()>& stop,
               std::ostream& log);

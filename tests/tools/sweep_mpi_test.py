@@ -9,6 +9,7 @@ Runs as root too: every mpirun gets --allow-run-as-root --oversubscribe (3 ranks
 2. One rank killed with SIGKILL part-way ends the job; --resume under mpirun finishes it, equal
    to the uninterrupted sweep. The same for the whole job killed (its process group).
 3. A bad --set value is refused once, by rank 0, before any run.
+4. `softlab accuracy --quick` on 2 ranks writes the CSV files of one process (timing columns aside).
 """
 import os
 import signal
@@ -17,9 +18,18 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import csv  # noqa: E402
 from sweep_kill_test import SWEEP, data_rows, same_results  # noqa: E402
 
 MPIRUN = ["mpirun", "--allow-run-as-root", "--oversubscribe"]
+
+
+def rows(path, drop):
+    """Every row of a CSV (no # lines), in order, without the columns `drop` says to drop."""
+    with open(path, newline="") as f:
+        table = [r for r in csv.reader(line for line in f if not line.startswith("#"))]
+    keep = [k for k, name in enumerate(table[0]) if not drop(name)]
+    return [[r[k] for k in keep] for r in table]
 
 
 def rank_pids(mpirun_pid):
@@ -83,6 +93,17 @@ def main():
     once = bad.stderr.count("weights.alpha: must be > 0") == 1 and bad.returncode != 0
     print("a bad --set on 3 ranks: refused %s" % ("once" if once else "WRONGLY:\n" + bad.stderr))
     ok &= once and not os.path.exists(os.path.join(work, "bad", "summary.csv"))
+    acc = {}
+    for name, prefix in (("one", []), ("two", [*MPIRUN, "-np", "2"])):
+        acc[name] = os.path.join(work, "accuracy_" + name)
+        subprocess.run([*prefix, softlab, "accuracy", "--quick", "--out", acc[name]], check=True,
+                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    timing = lambda c: c.startswith("ms_") or "speedup" in c
+    files = sorted(os.listdir(acc["one"]))
+    same = files == sorted(os.listdir(acc["two"])) and len(files) >= 5 and all(
+        rows(os.path.join(acc["one"], f), timing) == rows(os.path.join(acc["two"], f), timing) for f in files)
+    print("accuracy --quick on 2 ranks: %s" % ("same files as one process" if same else "DIFFERENT"))
+    ok &= same
     print("pass: MPI sweeps" if ok else "FAIL")
     return 0 if ok else 1
 

@@ -32,7 +32,7 @@ int accuracy_command(const AccuracyArgs& a) {
   o.out = a.out;
   o.quick = a.quick;
   const auto t0 = std::chrono::steady_clock::now();
-  for (const lab::StudyInfo* s : chosen) s->run(o, std::cout);
+  if (lab::run_studies(chosen, o, std::cout) != 0) return 0;  // another MPI rank: rank 0 reports
   std::printf("accuracy: %zu stud%s in %.1f s, CSV files in %s\n", chosen.size(), chosen.size() == 1 ? "y" : "ies",
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), a.out.c_str());
   return 0;
