@@ -104,6 +104,11 @@ if(SOFTLAB_HAVE_MPI AND SOFTLAB_MPIRUN)
   set_tests_properties(cli.sweep_mpi PROPERTIES PASS_REGULAR_EXPRESSION "pass: MPI sweeps" TIMEOUT 600
                        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endif()
+# A real single-node Slurm, started inside the test (root; Debian slurm-wlm and munge): a job
+# array of 3 shards, merged, equals the one-process sweep. Skipped when not root or no Slurm.
+add_test(NAME cli.sweep_slurm_array COMMAND ${SOFTLAB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/slurm_array_test.py
+         $<TARGET_FILE:softlab> ${CMAKE_CURRENT_BINARY_DIR}/sweep_slurm)
+set_tests_properties(cli.sweep_slurm_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 add_test(NAME cli.help COMMAND softlab run --help)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "--frames.*--threads.*--csv")
 

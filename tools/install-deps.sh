@@ -10,7 +10,7 @@ packages=(
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
   gnuplot-nox python3 python3-scipy libbullet-dev linux-perf
   clang-14 libfuzzer-14-dev libclang-rt-14-dev libosmesa6-dev libpng-dev
-  valgrind libopenmpi-dev openmpi-bin
+  valgrind libopenmpi-dev openmpi-bin slurm-wlm munge
 )
 
 missing=()
