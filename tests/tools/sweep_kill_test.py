@@ -16,7 +16,7 @@ import subprocess
 import sys
 import time
 
-SWEEP = ["sweep", "default", "--set", "alpha=0.5,1,2,4", "--set", "gamma=0,1", "--frames", "1000", "--jobs", "2"]
+SWEEP = ["sweep", "default", "--set", "alpha=0.5,1,2,4", "--set", "gamma=0,1", "--frames", "600", "--jobs", "2"]
 
 
 def table(path, drop):
