@@ -19,9 +19,11 @@ fi
 mkdir -p build/tbb-src
 (cd build/tbb-src && apt-get source -qq onetbb >/dev/null)
 src=$(ls -d build/tbb-src/onetbb-*/ | head -n 1)
+# No hwloc search: OpenMPI's set-up brings libhwloc-dev, with which TBB would also configure its
+# tbbbind library, which the build below does not make and the install would then miss.
 cmake -S "$src" -B build/tbb-src/build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTBB_TEST=OFF \
   -DTBB_EXAMPLES=OFF -DTBB_STRICT=OFF -DTBBMALLOC_BUILD=OFF -DTBB_SANITIZE=thread \
-  -DCMAKE_INSTALL_PREFIX="$root" >/dev/null
+  -DTBB_DISABLE_HWLOC_AUTOMATIC_SEARCH=ON -DCMAKE_INSTALL_PREFIX="$root" >/dev/null
 cmake --build build/tbb-src/build --target tbb >/dev/null
 cmake --install build/tbb-src/build >/dev/null
 echo "build-tbb-tsan: installed $root"
