@@ -10,7 +10,8 @@
     more than --effect slower (default 20 %) AND compare.py's Mann-Whitney U test finds the
     difference significant (p < --alpha) over --repetitions runs (9, the test's optimum).
 (b) Ratio rules measured within this one run, so a uniformly slow or noisy machine cannot flip
-    them: grid >= 10x brute and >= 3x kdtree at 6,000 moving points (2 threads), and 2 threads
+    them: grid >= 10x brute and >= 3x kdtree (2.5x with the scalar kernel, on a machine without
+    AVX-512) at 6,000 moving points (2 threads), and 2 threads
     >= 1.5x one thread for grid at 100,000 points. Other load on the machine can only make a
     ratio look worse (a busy core halves the 2-thread speed-up), so a rule that fails is
     measured again, up to --retries times, and the best attempt counts; every attempt is shown.
@@ -39,12 +40,17 @@ GATE_FILTER = ("^neighbors/(brute|grid|kdtree)/points:6000/threads:(1|2)/"
                "|^neighbors/grid/points:100000/threads:(1|2)/"
                "|^solver/default/grid/threads:(1|2)/"
                "|^collision_grid/np_rule/points:7000/")
+SCALAR_KDTREE = 2.5  # grid / kdtree required of the scalar kernel: measured 3.02-3.75x in 4 runs on AVX2
 RULES = [
-    # (description, faster benchmark, slower benchmark, required ratio slower/faster)
+    # (description, faster benchmark, slower benchmark, required ratio slower/faster: one number,
+    # or one per kernel ISA the benchmark reports in its context, `kernel_isa`)
     ("grid >= 10x brute, 6,000 points, 2 threads", "neighbors/grid/points:6000/threads:2",
      "neighbors/brute/points:6000/threads:2", 10.0),
-    ("grid >= 3x kdtree, 6,000 points, 2 threads", "neighbors/grid/points:6000/threads:2",
-     "neighbors/kdtree/points:6000/threads:2", 3.0),
+    # grid's distance kernel has an AVX-512 and a scalar form. On an AVX2 machine it runs the
+    # scalar one, and grid/kdtree measured 3.02-3.75x there (6.0x with AVX-512), so 3x would
+    # sit in the noise; the scalar build must still keep grid well ahead of the kd-tree.
+    ("grid >= %gx kdtree, 6,000 points, 2 threads", "neighbors/grid/points:6000/threads:2",
+     "neighbors/kdtree/points:6000/threads:2", {"avx512": 3.0, "scalar": SCALAR_KDTREE}),
     ("grid 2 threads >= 1.5x 1 thread, 100,000 points", "neighbors/grid/points:100000/threads:2",
      "neighbors/grid/points:100000/threads:1", 1.5),
 ]
@@ -60,8 +66,14 @@ def medians(data):
 
 def rule_ratios(data):
     m = medians(data)
-    return [(text, m[slow] / m[fast] if fast in m and slow in m else None, need)
-            for text, fast, slow, need in RULES]
+    isa = data.get("context", {}).get("kernel_isa", "avx512")
+    out = []
+    for text, fast, slow, need in RULES:
+        if isinstance(need, dict):
+            need = need.get(isa, need["avx512"])
+            text = text % need + " (%s kernel)" % isa
+        out.append((text, m[slow] / m[fast] if fast in m and slow in m else None, need))
+    return out
 
 
 def print_rules(ratios, title):
