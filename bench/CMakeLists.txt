@@ -25,8 +25,8 @@ target_compile_definitions(softlab_bench PRIVATE
 add_executable(softlab_counts count_workloads.cpp)
 softlab_expose_headers(softlab_counts PRIVATE bench)
 target_link_libraries(softlab_counts PRIVATE softlab_run)
-# In the portable build (ctest --preset counts): one workload counted three times must give the
-# same instruction count every time, or the gate's 1 % threshold would mean nothing.
+# In the portable build (ctest --preset counts): two workloads counted three times must repeat
+# within 0.1 % (TBB's threads add a little noise), or the gate's 1 % threshold would mean nothing.
 find_program(SOFTLAB_VALGRIND valgrind)
 if(NOT SOFTLAB_NATIVE AND SOFTLAB_VALGRIND)
   find_program(SOFTLAB_PYTHON python3 REQUIRED)
