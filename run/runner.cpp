@@ -5,6 +5,7 @@
 #include "run/run_summary.hpp"
 #include "run/stop_signal.hpp"
 #include "run/thread_limit.hpp"
+#include "run/vtk_frames.hpp"
 #include "solver/mesh/mesh_io.hpp"
 
 #include <chrono>
@@ -52,6 +53,7 @@ class MeshFrameSink final : public FrameSink<Real> {
     std::error_code ec;
     std::filesystem::create_directories(o_.frames_dir, ec);
     if (ec) throw IoError(o_.frames_dir.string() + ": cannot create the frames folder (" + ec.message() + ")");
+    if (o_.frame_format == "vtp") vtk_.emplace(o_.frames_dir, w, o_.csv, o_.every);
     write(w, 0);
   }
   void frame(const World<Real>& w, int frame, const FrameStats&) override {
@@ -59,7 +61,8 @@ class MeshFrameSink final : public FrameSink<Real> {
   }
 
  private:
-  void write(const World<Real>& world, long long frame) const {
+  void write(const World<Real>& world, long long frame) {
+    if (vtk_) return vtk_->write(world, frame);
     for (std::size_t k = 0; k < world.bodies().size(); ++k) {
       const auto& b = world.bodies()[k];
       std::vector<Vec3d> pts(b.size());
@@ -72,6 +75,7 @@ class MeshFrameSink final : public FrameSink<Real> {
     }
   }
   const RunOptions& o_;
+  std::optional<VtkSeries<Real>> vtk_;
 };
 
 // The progress line: rewritten in place on a terminal, one line per tenth of the run otherwise.

@@ -20,7 +20,7 @@ struct RunOptions {
   std::filesystem::path csv;         // empty: no CSV
   std::filesystem::path frames_dir;  // empty: no mesh frames
   int every = 1;                     // write a mesh frame every K frames
-  std::string frame_format = "obj";  // obj | ply
+  std::string frame_format = "obj";  // obj | ply | vtp (run/vtk_frames.hpp)
   std::filesystem::path summary;     // empty: none. A JSON status file, rewritten atomically
   bool progress = true;
   bool stop_on_signal = true;        // SIGINT/SIGTERM end the run after the current frame

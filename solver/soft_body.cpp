@@ -81,13 +81,12 @@ void init_body(SoftBody<Real>& b, const std::vector<Vec3d>& points, std::string_
 
   if (spec.weights.beta > 0) {
     b.search = neighbors::make_neighbor_search<Real>(backend, options);
-    if (spec.sph_rho0) {
-      b.rest_density.assign(n, static_cast<Real>(*spec.sph_rho0));
-    } else {
-      b.rest_density.assign(n, Real(0));
-      find_sph_neighbors<Real>(b, b.x);
-      compute_sph_density<Real>(b, b.x);
+    b.rest_density.assign(n, spec.sph_rho0 ? static_cast<Real>(*spec.sph_rho0) : Real(0));
+    find_sph_neighbors<Real>(b, b.x);
+    compute_sph_density<Real>(b, b.x);
+    if (!spec.sph_rho0) {
       b.rest_density = b.density;
+      compute_sph_density<Real>(b, b.x);  // the pressures at rest (zero), as frame 0's state
     }
   }
 }

@@ -43,6 +43,7 @@ class World {
   [[nodiscard]] const Scene& scene() const { return scene_; }
   [[nodiscard]] std::vector<SoftBody<Real>>& bodies() { return bodies_; }
   [[nodiscard]] const std::vector<SoftBody<Real>>& bodies() const { return bodies_; }
+  [[nodiscard]] std::span<const Collider<Real>> colliders() const { return colliders_; }
 
   // The composite force of eq. 3.1 on `body` at state (x, v), written to f.
   void compute_forces(SoftBody<Real>& body, std::span<const Vec3<Real>> x,

@@ -25,6 +25,7 @@ softlab_test(solver_tests
   solver/reference_test.cpp
   solver/kernels_test.cpp)
 softlab_test(poisoned_heap_tests solver/poisoned_heap_test.cpp)  # its own binary: it replaces operator new
+softlab_test(run_tests run/vtk_test.cpp)
 softlab_test(lab_tests lab/accuracy_test.cpp lab/sweep_test.cpp)
 target_link_libraries(lab_tests PRIVATE softlab_lab)
 # The seed's findings: minutes of simulation, so not under the sanitizers (label experiments).
@@ -109,6 +110,11 @@ endif()
 add_test(NAME cli.sweep_slurm_array COMMAND ${SOFTLAB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/slurm_array_test.py
          $<TARGET_FILE:softlab> ${CMAKE_CURRENT_BINARY_DIR}/sweep_slurm)
 set_tests_properties(cli.sweep_slurm_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+# VTK frames, read back by Debian's python3-vtk9 (the system python, not another on PATH).
+find_program(SOFTLAB_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+add_test(NAME cli.vtk_series COMMAND ${SOFTLAB_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/vtk_series_test.py
+         $<TARGET_FILE:softlab> ${CMAKE_CURRENT_BINARY_DIR}/vtk_series)
+set_tests_properties(cli.vtk_series PROPERTIES PASS_REGULAR_EXPRESSION "pass: VTK reads")
 add_test(NAME cli.help COMMAND softlab run --help)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "--frames.*--threads.*--csv")
 

@@ -11,6 +11,7 @@ packages=(
   gnuplot-nox python3 python3-scipy libbullet-dev linux-perf
   clang-14 libfuzzer-14-dev libclang-rt-14-dev libosmesa6-dev libpng-dev
   valgrind libopenmpi-dev openmpi-bin slurm-wlm munge
+  python3-vtk9
 )
 
 missing=()
@@ -20,13 +21,13 @@ done
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present"
-  exit 0
+else
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  echo "install-deps: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-SUDO=""
-[ "$(id -u)" -eq 0 ] || SUDO="sudo"
-echo "install-deps: installing ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 echo "install-deps: done"

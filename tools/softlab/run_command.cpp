@@ -85,9 +85,11 @@ Handler add_run(CLI::App& sub) {
   add_threads_option(sub, a->threads);
   sub.add_option("--csv", a->csv, "Per-frame CSV output (default: SCENE_NAME.csv; softlab list --columns)");
   sub.add_flag("--no-csv", a->no_csv, "Do not write a CSV");
-  sub.add_option("--frames-out", a->frames_out, "Folder for mesh frames (OBJ or PLY)");
+  sub.add_option("--frames-out", a->frames_out, "Folder for mesh frames (OBJ, PLY, or VTK with a .pvd time series: --format vtp)");
   sub.add_option("--every", a->every, "Write a mesh frame every K frames")->capture_default_str()->check(CLI::PositiveNumber);
-  sub.add_option("--format", a->format, "Mesh frame format")->capture_default_str()->check(CLI::IsMember({"obj", "ply"}));
+  sub.add_option("--format", a->format, "Mesh frame format: obj, ply, or vtp (ParaView, softlab view)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"obj", "ply", "vtp"}));
   sub.add_option("--backend", a->backend, "Neighbour-search backend (overrides the scene; softlab list)");
   sub.add_option("--integrator", a->integrator, "Integrator (overrides the scene; softlab list)");
   add_precision_option(sub, a->precision);

@@ -115,7 +115,9 @@ Handler add_sweep(CLI::App& sub) {
                  "--shard)");
   sub.add_option("--merge", a->merge, "DIR...: join finished shard folders into one summary.csv (in --out, default "
                                       "the first DIR)")->expected(1, -1);
-  sub.add_option("--format", a->format, "Mesh frame format")->capture_default_str()->check(CLI::IsMember({"obj", "ply"}));
+  sub.add_option("--format", a->format, "Mesh frame format: obj, ply, or vtp (ParaView, softlab view)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"obj", "ply", "vtp"}));
   return [a] { return sweep_command(*a); };
 }
 
