@@ -86,7 +86,7 @@ void init_body(SoftBody<Real>& b, const std::vector<Vec3d>& points, std::string_
     compute_sph_density<Real>(b, b.x);
     if (!spec.sph_rho0) {
       b.rest_density = b.density;
-      compute_sph_density<Real>(b, b.x);  // the pressures at rest (zero), as frame 0's state
+      b.pressure.assign(n, Real(0));  // k (ρ − ρ0) at rest: frame 0's state
     }
   }
 }
