@@ -110,11 +110,20 @@ endif()
 add_test(NAME cli.sweep_slurm_array COMMAND ${SOFTLAB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/slurm_array_test.py
          $<TARGET_FILE:softlab> ${CMAKE_CURRENT_BINARY_DIR}/sweep_slurm)
 set_tests_properties(cli.sweep_slurm_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
-# VTK frames, read back by Debian's python3-vtk9 (the system python, not another on PATH).
+# VTK frames and the browser viewer (tools/view). The checks need Debian's python3-vtk9 (the
+# system python, not another on PATH), chromium, and tools/view's npm packages; the set-up
+# (tools/install-deps.sh) installs all three.
 find_program(SOFTLAB_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 add_test(NAME cli.vtk_series COMMAND ${SOFTLAB_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/vtk_series_test.py
          $<TARGET_FILE:softlab> ${CMAKE_CURRENT_BINARY_DIR}/vtk_series)
 set_tests_properties(cli.vtk_series PROPERTIES PASS_REGULAR_EXPRESSION "pass: VTK reads")
+add_test(NAME cli.view_sweep_and_serve COMMAND ${SOFTLAB_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/view_serve_test.py
+         $<TARGET_FILE:softlab> ${CMAKE_CURRENT_BINARY_DIR}/view_serve)
+set_tests_properties(cli.view_sweep_and_serve PROPERTIES PASS_REGULAR_EXPRESSION "pass: softlab view wrote")
+find_program(SOFTLAB_NODE node REQUIRED)
+add_test(NAME viewer.browser COMMAND ${SOFTLAB_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/viewer_browser_test.mjs
+         $<TARGET_FILE:softlab> ${PROJECT_SOURCE_DIR}/tools/view ${CMAKE_CURRENT_BINARY_DIR}/viewer_browser)
+set_tests_properties(viewer.browser PROPERTIES PASS_REGULAR_EXPRESSION "pass: the viewer draws" TIMEOUT 600)
 add_test(NAME cli.help COMMAND softlab run --help)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "--frames.*--threads.*--csv")
 

@@ -11,7 +11,7 @@ packages=(
   gnuplot-nox python3 python3-scipy libbullet-dev linux-perf
   clang-14 libfuzzer-14-dev libclang-rt-14-dev libosmesa6-dev libpng-dev
   valgrind libopenmpi-dev openmpi-bin slurm-wlm munge
-  python3-vtk9
+  chromium python3-vtk9 nodejs
 )
 
 missing=()
@@ -30,4 +30,12 @@ else
   $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
+# The browser viewer's libraries (three.js, uPlot) and its test's driver (playwright-core), at
+# the versions of the committed lock file; `softlab view` copies the libraries beside each page.
+view="$(dirname "$0")/view"
+if [ ! "$view/node_modules/.package-lock.json" -nt "$view/package-lock.json" ]; then
+  command -v npm >/dev/null || { echo "install-deps: npm is missing (Node.js's package manager)" >&2; exit 1; }
+  echo "install-deps: npm ci in $view"
+  npm ci --prefix "$view" --no-audit --no-fund --loglevel=error
+fi
 echo "install-deps: done"

@@ -26,6 +26,7 @@ Handler add_run(CLI::App& sub);
 Handler add_neighbors(CLI::App& sub);
 Handler add_sweep(CLI::App& sub);
 Handler add_accuracy(CLI::App& sub);
+Handler add_view(CLI::App& sub);
 
 // --preset NAME and --set KEY=VALUE, in the order they apply.
 [[nodiscard]] std::vector<Override> overrides_of(const std::vector<std::string>& set, const std::string& preset);

@@ -11,7 +11,7 @@ namespace softlab::cli {
 
 namespace {
 
-constexpr std::array<Command, 5> kCommands{{
+constexpr std::array<Command, 6> kCommands{{
     {"list", "List built-in scenes, presets, integrators, backends, generators, studies; --keys: every scene key", add_list},
     {"run", "Run a scene and write a per-frame CSV", add_run},
     {"sweep", "Run a scene over the Cartesian product of --set values, in parallel; one CSV per run and summary.csv",
@@ -20,6 +20,8 @@ constexpr std::array<Command, 5> kCommands{{
                  "double, the seed's variants (CSV files)", add_accuracy},
     {"neighbors", "Find all point pairs within a radius in your own point set, with one or every backend",
      add_neighbors},
+    {"view", "Write a browser page of a run's VTK frames or a sweep's output (works from file://); --serve PORT",
+     add_view},
 }};
 
 }  // namespace
