@@ -182,19 +182,23 @@ void write_vtp(const std::filesystem::path& file, const VtkPolyData& d) {
   write_file_atomic(file, xml);
 }
 
-VtkPolyData read_vtp(const std::filesystem::path& file) {
-  const std::string bytes = read_file_bytes(file);
+VtkPolyData read_vtp(const std::filesystem::path& file) { return parse_vtp(read_file_bytes(file), file); }
+
+// long: one check after the other, each with its message
+VtkPolyData parse_vtp(std::string_view bytes, const std::filesystem::path& file) {
   Reader r{bytes, file};
   const std::size_t root = bytes.find("<VTKFile");
-  if (root == std::string::npos || attribute(bytes, root, "type") != "PolyData") r.fail("not a VTK PolyData file");
+  if (root == std::string_view::npos || attribute(bytes, root, "type") != "PolyData") r.fail("not a VTK PolyData file");
   if (attribute(bytes, root, "byte_order") != "LittleEndian") r.fail("byte_order is not LittleEndian");
   if (attribute(bytes, root, "header_type") != "UInt64") r.fail("header_type is not UInt64");
   const std::size_t appended = bytes.find("<AppendedData");
-  if (appended == std::string::npos || attribute(bytes, appended, "encoding") != "raw")
+  if (appended == std::string_view::npos || attribute(bytes, appended, "encoding") != "raw")
     r.fail("no raw AppendedData section");
-  r.data_start = bytes.find('_', appended) + 1;
+  r.data_start = bytes.find('_', appended);
+  if (r.data_start == std::string_view::npos) r.fail("AppendedData has no '_' before its data");
+  ++r.data_start;
   // Elements are looked for in the XML before the binary data; their blocks are read after it.
-  const std::string_view head = std::string_view(bytes).substr(0, appended);
+  const std::string_view head = bytes.substr(0, appended);
   const Reader& h = r;
   VtkPolyData d;
   const std::size_t piece = head.find("<Piece");
@@ -243,12 +247,13 @@ void write_pvd(const std::filesystem::path& file, std::span<const PvdEntry> entr
   write_file_atomic(file, xml);
 }
 
-std::vector<PvdEntry> read_pvd(const std::filesystem::path& file) {
-  const std::string xml = read_file_bytes(file);
-  if (xml.find("<VTKFile type=\"Collection\"") == std::string::npos)
+std::vector<PvdEntry> read_pvd(const std::filesystem::path& file) { return parse_pvd(read_file_bytes(file), file); }
+
+std::vector<PvdEntry> parse_pvd(std::string_view xml, const std::filesystem::path& file) {
+  if (xml.find("<VTKFile type=\"Collection\"") == std::string_view::npos)
     throw InputError(file.string() + ": not a VTK collection (.pvd) file");
   std::vector<PvdEntry> out;
-  for (std::size_t at = xml.find("<DataSet"); at != std::string::npos; at = xml.find("<DataSet", at + 1)) {
+  for (std::size_t at = xml.find("<DataSet"); at != std::string_view::npos; at = xml.find("<DataSet", at + 1)) {
     PvdEntry e;
     const std::string t = attribute(xml, at, "timestep");
     char* end = nullptr;

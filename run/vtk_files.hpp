@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace softlab {
@@ -50,6 +51,8 @@ struct VtkPolyData {
 void write_vtp(const std::filesystem::path& file, const VtkPolyData& data);
 // Throws InputError naming the file and the fault.
 [[nodiscard]] VtkPolyData read_vtp(const std::filesystem::path& file);
+// The same from the file's bytes (`file` only names it in messages; the fuzzer's entry).
+[[nodiscard]] VtkPolyData parse_vtp(std::string_view bytes, const std::filesystem::path& file);
 
 // A .pvd collection: each data set a time step (and a part, for several bodies at one time).
 struct PvdEntry {
@@ -59,5 +62,6 @@ struct PvdEntry {
 };
 void write_pvd(const std::filesystem::path& file, std::span<const PvdEntry> entries);
 [[nodiscard]] std::vector<PvdEntry> read_pvd(const std::filesystem::path& file);
+[[nodiscard]] std::vector<PvdEntry> parse_pvd(std::string_view xml, const std::filesystem::path& file);
 
 }  // namespace softlab

@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-600}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(fuzz_obj fuzz_ply fuzz_scene fuzz_points)
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_obj fuzz_ply fuzz_scene fuzz_points fuzz_vtp)
 
 cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz --target "${targets[@]}"
@@ -28,6 +28,7 @@ corpus_from fuzz_obj tests/data/*.obj tests/fuzz/seeds/*.obj solver/meshes/goble
 corpus_from fuzz_ply tests/data/*.ply tests/fuzz/seeds/*.ply
 corpus_from fuzz_scene solver/scenes/*.toml tests/data/*.toml tests/fuzz/seeds/*.toml
 corpus_from fuzz_points tests/data/*.csv tests/fuzz/seeds/*.csv
+corpus_from fuzz_vtp tests/fuzz/seeds/*.vtp tests/fuzz/seeds/*.pvd
 
 status=0
 for t in "${targets[@]}"; do
