@@ -1,5 +1,6 @@
 #include "run/runner.hpp"
 
+#include "run/budget_table.hpp"
 #include "run/csv.hpp"
 #include "run/run_loop.hpp"
 #include "run/run_summary.hpp"
@@ -48,7 +49,7 @@ class CsvSink final : public FrameSink<Real> {
 template <class Real>
 class MeshFrameSink final : public FrameSink<Real> {
  public:
-  explicit MeshFrameSink(const RunOptions& o) : o_(o) {}
+  MeshFrameSink(const RunOptions& o, const ForceBudget<Real>* budget) : o_(o), budget_(budget) {}
   void start(const World<Real>& w, const FrameStats&) override {
     std::error_code ec;
     std::filesystem::create_directories(o_.frames_dir, ec);
@@ -62,7 +63,7 @@ class MeshFrameSink final : public FrameSink<Real> {
 
  private:
   void write(const World<Real>& world, long long frame) {
-    if (vtk_) return vtk_->write(world, frame);
+    if (vtk_) return vtk_->write(world, frame, budget_);
     for (std::size_t k = 0; k < world.bodies().size(); ++k) {
       const auto& b = world.bodies()[k];
       std::vector<Vec3d> pts(b.size());
@@ -75,6 +76,7 @@ class MeshFrameSink final : public FrameSink<Real> {
     }
   }
   const RunOptions& o_;
+  const ForceBudget<Real>* budget_;
   std::optional<VtkSeries<Real>> vtk_;
 };
 
@@ -142,10 +144,18 @@ RunResult run(const Scene& scene, const RunOptions& o, std::ostream& log) {
   result.frames_requested = frames;
 
   World<Real> world(scene);
+  std::optional<ForceBudget<Real>> budget;  // measured before the sinks see a frame
+  std::optional<BudgetTable> budget_table;
+  if (!o.force_budget.empty()) {
+    budget.emplace(world);
+    budget_table.emplace(o.force_budget);
+    budget->measure(world);
+    budget_table->add(world, *budget, 0, PhaseTimes{});
+  }
   std::vector<std::unique_ptr<FrameSink<Real>>> sinks;  // in the order they are told of a frame
   if (!o.summary.empty()) sinks.push_back(std::make_unique<SummarySink<Real>>(o.summary, scene, result));
   if (!o.csv.empty()) sinks.push_back(std::make_unique<CsvSink<Real>>(o.csv));
-  if (!o.frames_dir.empty()) sinks.push_back(std::make_unique<MeshFrameSink<Real>>(o));
+  if (!o.frames_dir.empty()) sinks.push_back(std::make_unique<MeshFrameSink<Real>>(o, budget ? &*budget : nullptr));
   if (o.progress) sinks.push_back(std::make_unique<ProgressSink<Real>>(log, frames));
   const FrameStats initial = world.stats();
   for (auto& s : sinks) s->start(world, initial);
@@ -153,6 +163,10 @@ RunResult run(const Scene& scene, const RunOptions& o, std::ostream& log) {
   describe(log, scene, world, frames, o.single_precision);
 
   const LoopOutcome loop = run_loop(world, frames, Advance::frame, o.stop_on_signal, [&](long long frame) {
+    if (budget) {
+      budget->measure(world);
+      budget_table->add(world, *budget, frame, world.frame_times());
+    }
     const FrameStats s = world.stats();
     result.measures.add(s);
     for (auto& sink : sinks) sink->frame(world, static_cast<int>(frame), s);
@@ -163,6 +177,10 @@ RunResult run(const Scene& scene, const RunOptions& o, std::ostream& log) {
   result.interrupted_by = loop.interrupted_by;
   result.wall_seconds = loop.seconds;
   result.state_hash = world.state_hash();
+  if (budget_table) {
+    budget_table->close();
+    result.force_budget = budget_table->summary();
+  }
   // The summary goes last: the CSV is closed before it says the run is over.
   for (auto it = sinks.rbegin(); it != sinks.rend(); ++it) (*it)->finish(world, result);
   return result;

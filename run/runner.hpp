@@ -22,6 +22,7 @@ struct RunOptions {
   int every = 1;                     // write a mesh frame every K frames
   std::string frame_format = "obj";  // obj | ply | vtp (run/vtk_frames.hpp)
   std::filesystem::path summary;     // empty: none. A JSON status file, rewritten atomically
+  std::filesystem::path force_budget;  // empty: none. Each term's forces per frame (run/budget_table.hpp)
   bool progress = true;
   bool stop_on_signal = true;        // SIGINT/SIGTERM end the run after the current frame
 };
@@ -35,6 +36,7 @@ struct RunResult {
   double wall_seconds = 0;
   std::uint64_t state_hash = 0;
   MeasureTrack measures;      // first, last, smallest and largest of each measure over the frames
+  std::string force_budget;   // the force budget's summary (RunOptions::force_budget), or empty
 };
 
 // "completed", "interrupted" or "blew_up".

@@ -48,7 +48,7 @@ Mesh display_mesh(const ColliderSpec& c, const Vec3d& center, double plane_size)
 }  // namespace
 
 template <class Real>
-VtkPolyData body_frame(const World<Real>& world, std::size_t k) {
+VtkPolyData body_frame(const World<Real>& world, std::size_t k, const ForceBudget<Real>* budget) {
   const SoftBody<Real>& b = world.bodies()[k];
   VtkPolyData d;
   d.time = world.time();
@@ -67,6 +67,12 @@ VtkPolyData body_frame(const World<Real>& world, std::size_t k) {
       if (c.distance(b.x[i], n) <= Real(kContactDistance)) contact[i] = 1;
     }
   d.point_data.push_back(VtkArray::of<std::uint8_t>("contact", contact));
+  if (budget)
+    for (std::size_t t = 0; t < kForceTermCount; ++t) {
+      const bool computed = ForceTerm(t) == ForceTerm::collision ? !world.colliders().empty() || world.scene().contact_distance > 0
+                                                                 : term_weight(b.spec, ForceTerm(t)) > 0;
+      if (computed) d.point_data.push_back(VtkArray::of<Real>("force_" + std::string(kForceTermNames[t]), flat(budget->force(k, ForceTerm(t))), 3));
+    }
   return d;
 }
 
@@ -122,18 +128,18 @@ VtkSeries<Real>::VtkSeries(std::filesystem::path dir, const World<Real>& world, 
 }
 
 template <class Real>
-void VtkSeries<Real>::write(const World<Real>& world, long long frame) {
+void VtkSeries<Real>::write(const World<Real>& world, long long frame, const ForceBudget<Real>* budget) {
   for (std::size_t k = 0; k < world.bodies().size(); ++k) {
     char name[64];
     std::snprintf(name, sizeof name, "frame_%06lld_body%zu.vtp", frame, k);
-    write_vtp(dir_ / name, body_frame(world, k));
+    write_vtp(dir_ / name, body_frame(world, k, budget));
     entries_.push_back({world.time(), static_cast<int>(k), name});
   }
   write_pvd(dir_ / "run.pvd", entries_);
 }
 
-template VtkPolyData body_frame(const World<float>&, std::size_t);
-template VtkPolyData body_frame(const World<double>&, std::size_t);
+template VtkPolyData body_frame(const World<float>&, std::size_t, const ForceBudget<float>*);
+template VtkPolyData body_frame(const World<double>&, std::size_t, const ForceBudget<double>*);
 template class VtkSeries<float>;
 template class VtkSeries<double>;
 

@@ -6,6 +6,8 @@
 //                           surface or inside it, else 0) and, where β > 0, the SPH density ρ
 //                           (kg/m³, eq. 3.52) and pressure L (eq. 3.53) of the frame's last
 //                           force evaluation (the start of its last step, as the solver holds them);
+//                           with a force budget, force_body, force_fluid, force_volume,
+//                           force_gravity and force_collision (N) where the body computes them;
 //   run.pvd                 the collection: each file at its simulated time, body K as part K;
 //                           rewritten after every frame, so a run that stops keeps its series;
 //   colliders.vtp           the colliders as static surfaces (cell array `collider`: the index
@@ -16,6 +18,7 @@
 #pragma once
 
 #include "run/vtk_files.hpp"
+#include "solver/force_budget.hpp"
 #include "solver/world.hpp"
 
 #include <filesystem>
@@ -25,8 +28,10 @@ namespace softlab {
 
 inline constexpr double kContactDistance = 1e-6;  // m
 
+// `budget` (may be null): adds force_TERM (N, 3 components) for each term the body computes.
 template <class Real>
-[[nodiscard]] VtkPolyData body_frame(const World<Real>& world, std::size_t body);
+[[nodiscard]] VtkPolyData body_frame(const World<Real>& world, std::size_t body,
+                                     const ForceBudget<Real>* budget = nullptr);
 
 // The scene's colliders as surfaces, planes as squares of side `plane_size` around `center`.
 [[nodiscard]] VtkPolyData collider_surfaces(const Scene& scene, const Vec3d& center, double plane_size);
@@ -36,7 +41,7 @@ class VtkSeries {
  public:
   // Writes colliders.vtp and run.json; `csv` (may be empty) is named relative to `dir`.
   VtkSeries(std::filesystem::path dir, const World<Real>& world, const std::filesystem::path& csv, int every);
-  void write(const World<Real>& world, long long frame);
+  void write(const World<Real>& world, long long frame, const ForceBudget<Real>* budget = nullptr);
 
  private:
   std::filesystem::path dir_;

@@ -124,10 +124,17 @@ void World<Real>::step() {
   }
   {
     ScopedTimer t(step_times_, Phase::collide);
+    if (record_collisions_) {
+      collision_dv_.resize(nb);
+      for (std::size_t k = 0; k < nb; ++k) collision_dv_[k] = bodies_[k].v;
+    }
     contacts_ = 0;
     for (SoftBody<Real>& body : bodies_)
       contacts_ += resolve_collisions<Real>(body, std::span<const Collider<Real>>(colliders_));
     if (contact_) contacts_ += contact_->resolve(bodies_);
+    if (record_collisions_)
+      for (std::size_t k = 0; k < nb; ++k)
+        for (std::size_t i = 0; i < bodies_[k].size(); ++i) collision_dv_[k][i] = bodies_[k].v[i] - collision_dv_[k][i];
   }
   ++steps_;
   time_ = static_cast<double>(steps_) * scene_.dt;

@@ -49,6 +49,13 @@ class World {
   void compute_forces(SoftBody<Real>& body, std::span<const Vec3<Real>> x,
                       std::span<const Vec3<Real>> v, std::span<Vec3<Real>> f);
 
+  // When on, each step keeps every point's velocity change in its collision phase (the force
+  // budget's collision term; solver/force_budget.hpp). Off by default: it costs two copies.
+  void record_collision_response(bool on) { record_collisions_ = on; }
+  [[nodiscard]] std::span<const Vec3<Real>> collision_dv(std::size_t body) const {
+    return body < collision_dv_.size() ? std::span<const Vec3<Real>>(collision_dv_[body]) : std::span<const Vec3<Real>>();
+  }
+
   // FNV-1a over every body's positions and velocities: equal hashes mean bitwise-equal states.
   [[nodiscard]] std::uint64_t state_hash() const;
 
@@ -68,6 +75,8 @@ class World {
   std::vector<LungState> lungs_;                  // per body (used by lung bodies)
   Vec3<Real> gravity_;
   PhaseTimes step_times_, frame_times_;
+  bool record_collisions_ = false;
+  std::vector<std::vector<Vec3<Real>>> collision_dv_;  // per body: Δv of the latest collision phase
   std::size_t contacts_ = 0;
   double time_ = 0;
   long long steps_ = 0, frames_ = 0;

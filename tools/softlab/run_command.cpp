@@ -26,6 +26,7 @@ struct RunArgs {
   std::string integrator;
   std::string precision = "double";
   std::string summary;
+  std::string force_budget;
   std::vector<std::string> set;
   std::string preset;
 };
@@ -41,6 +42,7 @@ RunOptions options_of(const RunArgs& a, const Scene& scene) {
   o.frames_dir = a.frames_out;
   o.every = a.every;
   o.frame_format = a.format;
+  o.force_budget = a.force_budget;
   return o;
 }
 
@@ -62,6 +64,7 @@ int run_command(const RunArgs& a) {
               static_cast<unsigned long long>(r.state_hash));
   if (!o.csv.empty()) std::printf("csv: %s\n", o.csv.string().c_str());
   if (!o.summary.empty()) std::printf("summary: %s (%s)\n", o.summary.string().c_str(), std::string(run_status(r)).c_str());
+  if (!o.force_budget.empty()) std::printf("force budget: %s\n%s", o.force_budget.string().c_str(), r.force_budget.c_str());
   if (r.interrupted_by) {
     std::fprintf(stderr, "softlab: interrupted by signal %d after frame %d; the CSV holds every finished frame\n",
                  r.interrupted_by, r.frames_done);
@@ -93,6 +96,9 @@ Handler add_run(CLI::App& sub) {
   sub.add_option("--backend", a->backend, "Neighbour-search backend (overrides the scene; softlab list)");
   sub.add_option("--integrator", a->integrator, "Integrator (overrides the scene; softlab list)");
   add_precision_option(sub, a->precision);
+  sub.add_option("--force-budget", a->force_budget,
+                 "Each term of eq. 3.1 and the collision response per frame and body (CSV: rms, max, net), "
+                 "a closing summary, and force_* arrays in vtp frames");
   sub.add_option("--summary", a->summary, "Run status JSON (default: beside the CSV, CSV_STEM.summary.json)");
   sub.add_option("--set", a->set, "KEY=VALUE: change the scene (repeatable). Keys: " + short_key_names() +
                                       ", dotted paths, case=NAME, preset=NAME (softlab list --keys)");
