@@ -122,8 +122,13 @@ add_test(NAME cli.view_sweep_and_serve COMMAND ${SOFTLAB_SYSTEM_PYTHON} ${CMAKE_
          $<TARGET_FILE:softlab> ${CMAKE_CURRENT_BINARY_DIR}/view_serve)
 set_tests_properties(cli.view_sweep_and_serve PROPERTIES PASS_REGULAR_EXPRESSION "pass: softlab view wrote")
 find_program(SOFTLAB_NODE node REQUIRED)
+# Under a sanitizer the 6,000-frame run for the load time would take minutes and time nothing.
+set(viewer_load_run "")
+if(SOFTLAB_SANITIZE)
+  set(viewer_load_run --skip-load-time)
+endif()
 add_test(NAME viewer.browser COMMAND ${SOFTLAB_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/viewer_browser_test.mjs
-         $<TARGET_FILE:softlab> ${PROJECT_SOURCE_DIR}/tools/view ${CMAKE_CURRENT_BINARY_DIR}/viewer_browser)
+         $<TARGET_FILE:softlab> ${PROJECT_SOURCE_DIR}/tools/view ${CMAKE_CURRENT_BINARY_DIR}/viewer_browser ${viewer_load_run})
 set_tests_properties(viewer.browser PROPERTIES PASS_REGULAR_EXPRESSION "pass: the viewer draws" TIMEOUT 600)
 add_test(NAME cli.help COMMAND softlab run --help)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "--frames.*--threads.*--csv")

@@ -10,13 +10,13 @@
 // a 6,000-frame run of the same 1,986-point blob, written every 20 frames, is opened and its load
 // time printed (measured, not asserted).
 //
-// usage: node viewer_browser_test.mjs SOFTLAB VIEW_DIR WORKDIR
+// usage: node viewer_browser_test.mjs SOFTLAB VIEW_DIR WORKDIR [--skip-load-time]
 import { execFileSync } from 'node:child_process';
 import { createRequire } from 'node:module';
 import fs from 'node:fs';
 import path from 'node:path';
 
-const [softlab, viewDir, work] = process.argv.slice(2);
+const [softlab, viewDir, work, option] = process.argv.slice(2);
 const require = createRequire(path.join(path.resolve(viewDir), 'package.json'));
 const { chromium } = require('playwright-core');
 
@@ -146,9 +146,13 @@ const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', hea
   args: ['--no-sandbox', '--enable-unsafe-swiftshader', '--use-angle=swiftshader'] });
 try {
   const s = await checkShortRun(browser);
-  const l = await loadTime(browser);
   console.log(`screenshots: ${['viewer_frame_first.png', 'viewer_frame_last.png', 'viewer_pressure.png'].map((f) => path.join(work, f)).join(' ')}`);
-  console.log(`load: ${l.line}; page ready ${l.ms.toFixed(0)} ms after navigation (${l.frames} frames; ${l.wall} ms with the browser's page set-up)`);
+  if (option === '--skip-load-time') {
+    console.log('load: not measured (--skip-load-time: a sanitizer build)');
+  } else {
+    const l = await loadTime(browser);
+    console.log(`load: ${l.line}; page ready ${l.ms.toFixed(0)} ms after navigation (${l.frames} frames; ${l.wall} ms with the browser's page set-up)`);
+  }
   console.log(`pass: the viewer draws, scrubs (box moved ${s.moved.toFixed(0)} px), tracks the plot and colours by pressure (${s.changed} px changed)`);
 } finally {
   await browser.close();
