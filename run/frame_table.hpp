@@ -35,7 +35,7 @@ struct SummaryColumn {
   Of of;
   bool per_rest_volume = false;
 };
-inline constexpr std::array<SummaryColumn, 15> kSummaryColumns{{
+inline constexpr std::array<SummaryColumn, 18> kSummaryColumns{{
     {"volume_end_rel", Measure::enclosed_volume, Of::end, true},
     {"volume_min_rel", Measure::enclosed_volume, Of::min, true},
     {"volume_max_rel", Measure::enclosed_volume, Of::max, true},
@@ -44,6 +44,9 @@ inline constexpr std::array<SummaryColumn, 15> kSummaryColumns{{
     {"roughness_max", Measure::roughness, Of::max},
     {"shape_change_end", Measure::shape_change, Of::end},
     {"shape_change_max", Measure::shape_change, Of::max},
+    {"undulation_end", Measure::undulation, Of::end},
+    {"undulation_max", Measure::undulation, Of::max},
+    {"wavelength_end", Measure::wavelength, Of::end},
     {"inside_walls_end", Measure::inside_walls, Of::end},
     {"inside_walls_max", Measure::inside_walls, Of::max},
     {"leaked_end", Measure::leaked, Of::end},

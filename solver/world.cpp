@@ -42,6 +42,7 @@ void World<Real>::init_controls() {
     contact_ = std::make_unique<BodyCollision<Real>>(scene_.contact_distance, scene_.contact_restitution,
                                                      scene_.contact_backend);
   lungs_.assign(bodies_.size(), LungState{});
+  for (const SoftBody<Real>& b : bodies_) rest_harmonics_.push_back(rest_harmonics<Real>(b));
   for (std::size_t k = 0; k < bodies_.size(); ++k) {
     SoftBody<Real>& b = bodies_[k];
     if (b.spec.lung.on) b.spec.pressure_n = 0;  // set every frame by advance_lung
@@ -184,6 +185,8 @@ void World<Real>::check_state() const {
 template <class Real>
 FrameStats World<Real>::stats() const {
   double kinetic = 0, springs = 0, enclosed = 0, bbox = 0, mass = 0, roughness = 0, shape = 0, gas = 0, target = 0;
+  double wave_amplitude = 0, wave_length = 0;
+  std::size_t waving = 0;  // bodies with a wavelength
   double lowest = std::numeric_limits<double>::infinity();
   Vec3d com = Vec3d::Zero();
   std::size_t inside = 0, leaked = 0;
@@ -202,6 +205,9 @@ FrameStats World<Real>::stats() const {
     for (const auto& p : b.x) lowest = std::min(lowest, static_cast<double>(p.y()));
     roughness += surface_roughness<Real>(b) / static_cast<double>(bodies_.size());
     shape += shape_change<Real>(b) / static_cast<double>(bodies_.size());
+    const Undulation u = undulation<Real>(b, rest_harmonics_[&b - bodies_.data()]);
+    wave_amplitude += u.amplitude / static_cast<double>(bodies_.size());
+    if (u.wavelength > 0) wave_length += u.wavelength, ++waving;
     inside += points_inside_walls<Real>(b, colliders_);
     leaked += points_leaked<Real>(b, colliders_);
     gas += b.spec.pressure_n;
@@ -226,6 +232,8 @@ FrameStats World<Real>::stats() const {
   s[Measure::gas_N] = gas;
   s[Measure::target_volume] = target;
   s[Measure::shape_change] = shape;
+  s[Measure::undulation] = wave_amplitude;
+  s[Measure::wavelength] = waving ? wave_length / static_cast<double>(waving) : 0.0;
   return s;
 }
 

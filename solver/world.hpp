@@ -6,6 +6,7 @@
 #include "solver/frame_stats.hpp"
 #include "solver/gas_control.hpp"
 #include "solver/integrator.hpp"
+#include "solver/measures.hpp"
 #include "solver/phase_times.hpp"
 #include "solver/scene/scene.hpp"
 #include "solver/soft_body.hpp"
@@ -73,6 +74,7 @@ class World {
   std::vector<std::string> body_errors_;
   std::unique_ptr<BodyCollision<Real>> contact_;  // between bodies, when scene.contact_distance > 0
   std::vector<LungState> lungs_;                  // per body (used by lung bodies)
+  std::vector<RestHarmonics> rest_harmonics_;     // per body: the undulation measure's rest fit
   Vec3<Real> gravity_;
   PhaseTimes step_times_, frame_times_;
   bool record_collisions_ = false;
