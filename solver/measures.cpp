@@ -105,8 +105,12 @@ RestHarmonics rest_harmonics(const SoftBody<Real>& body) {
     ata.noalias() += y * y.transpose();
     rest.rest_part += y * (r / rest.mean_radius);
   }
-  rest.normal.compute(ata);
-  if (!(rest.mean_radius > 0) || rest.normal.info() != Eigen::Success || !rest.normal.isPositive()) rest.mean_radius = 0;
+  const Eigen::LDLT<Eigen::Matrix<double, 9, 9>> normal(ata);
+  if (!(rest.mean_radius > 0) || normal.info() != Eigen::Success || !normal.isPositive()) {
+    rest.mean_radius = 0;
+    return rest;
+  }
+  rest.normal_inverse = normal.solve(Eigen::Matrix<double, 9, 9>::Identity());
   return rest;
 }
 
@@ -131,7 +135,7 @@ Undulation undulation(const SoftBody<Real>& body, const RestHarmonics& rest) {
   });
   const double mean_r = sums.r / double(n);
   if (!(mean_r > 0)) return {};
-  const Harmonics a = rest.normal.solve(Harmonics(sums.yr / mean_r - rest.rest_part));
+  const Harmonics a = rest.normal_inverse * (sums.yr / mean_r - rest.rest_part);
   Undulation u;
   u.amplitude = std::sqrt(block_sum(n, 0.0, [&](std::size_t i) {
                             const Vec3d d0 = point(body.x0, i) - rest.center;

@@ -43,8 +43,10 @@ struct Undulation {
 struct RestHarmonics {
   Vec3d center = Vec3d::Zero();
   double mean_radius = 0;  // 0: no fit (too few points, or a degenerate rest shape)
-  Eigen::LDLT<Eigen::Matrix<double, 9, 9>> normal;  // Σ y(u0_i) y(u0_i)ᵀ, factored
-  Eigen::Matrix<double, 9, 1> rest_part;             // Σ y(u0_i) r0_i / r̄0
+  // (Σ y(u0_i) y(u0_i)ᵀ)⁻¹, from its LDLT factor (a plain matrix: an uncomputed LDLT is not
+  // safe to copy)
+  Eigen::Matrix<double, 9, 9> normal_inverse = Eigen::Matrix<double, 9, 9>::Zero();
+  Eigen::Matrix<double, 9, 1> rest_part = Eigen::Matrix<double, 9, 1>::Zero();  // Σ y(u0_i) r0_i / r̄0
 };
 template <class Real>
 [[nodiscard]] RestHarmonics rest_harmonics(const SoftBody<Real>& body);
