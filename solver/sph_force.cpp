@@ -1,6 +1,7 @@
 #include "solver/sph_force.hpp"
 
 #include "solver/parallel.hpp"
+#include "solver/simulation_error.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -19,7 +20,11 @@ SphKernels<Real>::SphKernels(Real support) : h(support), h2(support * support) {
 
 template <class Real>
 void find_sph_neighbors(SoftBody<Real>& body, std::span<const Vec3<Real>> x) {
-  body.search->build(x, static_cast<Real>(body.spec.sph_h));
+  try {
+    body.search->build(x, static_cast<Real>(body.spec.sph_h));
+  } catch (const InputError& e) {  // a point gone to NaN or infinity mid-step (an RK4 stage): a blow-up
+    throw SimulationError("body '" + body.spec.name + "': SPH neighbour search: " + e.what());
+  }
   body.search->query_all(body.neighbors);
 }
 
