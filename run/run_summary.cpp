@@ -21,6 +21,8 @@ void write_run_summary(const std::filesystem::path& file, const Scene& scene, co
   j["wall_seconds"] = r.wall_seconds;
   j["state_hash"] = hash;
   j["error"] = r.error;
+  for (const RunResult::Fluid& f : r.fluid)  // solver/fluid_strength.hpp
+    j["fluid"].push_back({{"body", f.body}, {"strength", f.strength}, {"k", f.k}});
   // Replacement characters for bytes that are not UTF-8 (a scene name from a hostile file).
   write_file_atomic(file, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }

@@ -133,6 +133,12 @@ void describe(std::ostream& log, const Scene& scene, const World<Real>& world, i
   log << "softlab: scene '" << scene.name << "': " << world.bodies().size() << " body(ies), " << points
       << " points, " << frames << " frames of " << scene.substeps << " x " << scene.dt << " s, integrator "
       << scene.integrator << ", backend " << scene.backend << ", " << (single ? "float" : "double") << "\n";
+  for (const auto& b : world.bodies())  // solver/fluid_strength.hpp
+    if (b.spec.weights.beta > 0)
+      log << "softlab: body '" << b.spec.name << "': fluid strength S = " << b.fluid_strength << " (k = " << b.spec.sph_k
+          << (b.spec.sph_strength ? ", from the scene's S" : "") << "); weighted fluid/body "
+          << b.spec.weights.beta * b.fluid_strength / b.spec.weights.alpha << " at beta/alpha = "
+          << b.spec.weights.beta / b.spec.weights.alpha << "\n";
 }
 
 template <class Real>
@@ -157,6 +163,8 @@ RunResult run(const Scene& scene, const RunOptions& o, std::ostream& log) {
   if (!o.csv.empty()) sinks.push_back(std::make_unique<CsvSink<Real>>(o.csv));
   if (!o.frames_dir.empty()) sinks.push_back(std::make_unique<MeshFrameSink<Real>>(o, budget ? &*budget : nullptr));
   if (o.progress) sinks.push_back(std::make_unique<ProgressSink<Real>>(log, frames));
+  for (const auto& b : world.bodies())
+    if (b.spec.weights.beta > 0) result.fluid.push_back({b.spec.name, b.fluid_strength, b.spec.sph_k});
   const FrameStats initial = world.stats();
   for (auto& s : sinks) s->start(world, initial);
   result.measures.add(initial);

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 namespace softlab {
 
@@ -37,6 +38,11 @@ struct RunResult {
   std::uint64_t state_hash = 0;
   MeasureTrack measures;      // first, last, smallest and largest of each measure over the frames
   std::string force_budget;   // the force budget's summary (RunOptions::force_budget), or empty
+  struct Fluid {              // per body with β > 0: its fluid strength and the gas constant it gives
+    std::string body;
+    double strength, k;
+  };
+  std::vector<Fluid> fluid;
 };
 
 // "completed", "interrupted" or "blew_up".

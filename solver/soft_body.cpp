@@ -3,6 +3,7 @@
 #include "solver/mesh/generators.hpp"
 #include "solver/mesh/mesh_io.hpp"
 #include "solver/pressure_force.hpp"
+#include "solver/fluid_strength.hpp"
 #include "solver/sph_force.hpp"
 
 #include <cmath>
@@ -83,6 +84,12 @@ void init_body(SoftBody<Real>& b, const std::vector<Vec3d>& points, std::string_
     b.search = neighbors::make_neighbor_search<Real>(backend, options);
     b.rest_density.assign(n, spec.sph_rho0 ? static_cast<Real>(*spec.sph_rho0) : Real(0));
     find_sph_neighbors<Real>(b, b.x);
+    if (spec.sph_strength) {  // k from S, before the pressures use it
+      b.spec.sph_k = gas_constant_for_strength(b, *spec.sph_strength);
+      b.fluid_strength = *spec.sph_strength;
+    } else {
+      b.fluid_strength = b.spec.sph_k * fluid_strength_per_k(b);
+    }
     compute_sph_density<Real>(b, b.x);
     if (!spec.sph_rho0) {
       b.rest_density = b.density;

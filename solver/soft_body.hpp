@@ -6,6 +6,7 @@
 #include "solver/mesh/mesh.hpp"
 #include "solver/scene/scene.hpp"
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -51,6 +52,8 @@ struct SoftBody {
   Real point_mass = 0;            // m_i: spec.mass shared equally
   std::vector<Real> rest_density;  // ρ0 of eq. 3.53, per point (see make_soft_body)
   Real rest_volume = 0;           // enclosed volume at rest (open meshes: with their caps)
+  // Fluid strength S of the rest shape at spec.sph_k (solver/fluid_strength.hpp); NaN when β = 0.
+  double fluid_strength = std::numeric_limits<double>::quiet_NaN();
 
   std::vector<V3> x0;              // rest positions (the shape-change measure)
 

@@ -20,6 +20,19 @@ constexpr std::array kPresets{
     Preset{"primo", "3.3.7", "PriMo: coupled prisms for intuitive surface modeling", "default", {1, 0, 1, 1}},
 };
 
+// Keys that say the same thing two ways: setting one drops the other from its table, so a scene
+// file that gives the gas constant as a strength can still be swept over k, and the other way.
+constexpr std::array<std::array<std::string_view, 2>, 1> kExclusive{{{"body.sph.k", "body.sph.strength"}}};
+
+void drop_exclusive(toml::table& t, const std::string& full) {
+  for (const auto& pair : kExclusive)
+    for (int side = 0; side < 2; ++side)
+      if (full == pair[side]) {
+        const std::string_view other = pair[1 - side];
+        t.erase(std::string(other.substr(other.rfind('.') + 1)));
+      }
+}
+
 // The TOML value of an override's text: integer, float, boolean, else string.
 void set_value(toml::table& t, const std::string& key, const std::string& text) {
   if (text == "true" || text == "false") {
@@ -46,7 +59,10 @@ void set_path(toml::table& t, std::string_view path, const std::string& text, co
   const auto dot = path.find('.');
   const std::string head(path.substr(0, dot));
   if (head.empty()) throw InputError("--set " + key_given + ": empty key");
-  if (dot == std::string_view::npos) return set_value(t, head, text);
+  if (dot == std::string_view::npos) {
+    drop_exclusive(t, full);
+    return set_value(t, head, text);
+  }
   const std::string_view rest = path.substr(dot + 1);
   toml::node* n = t.get(head);
   if (n && n->is_array()) {  // [[body]] or [[collider]]: every entry the key applies to

@@ -48,6 +48,7 @@ struct BodySpec {
   // SPH on the surface points (3.52–3.56).
   double sph_h = 0.1;                 // support radius h_w in m
   double sph_k = 1.0;                 // gas constant k of eq. 3.53
+  std::optional<double> sph_strength; // fluid strength S (solver/fluid_strength.hpp): sets k at load
   std::optional<double> sph_rho0;     // rest density; omitted: each point's initial density
   double sph_mu = 0.0;                // viscosity μ
   SphPressureForm sph_form = SphPressureForm::symmetric;

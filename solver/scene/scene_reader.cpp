@@ -106,7 +106,10 @@ std::vector<BodySpec> read_body(const toml::table& t, const std::string& path, s
   b.mesh = read_mesh(f, base_dir);
   read_table(f, "weights", schema::kWeights, b.weights);
   read_table(f, "spring", schema::kSpring, b);
-  read_table(f, "sph", schema::kSph, b);
+  read_table(f, "sph", schema::kSph, b, [&](Fields& g, const toml::table& s) {
+    if (s.get("k") && s.get("strength"))
+      g.fail(s.get("strength"), "strength", "sets the gas constant; give k or strength, not both");
+  });
   read_table(f, "breathing", schema::kBreathing, b.breathing, [&](Fields& g, const toml::table& s) {
     if (!(b.breathing.n_max >= b.breathing.n_min))
       g.fail(s.get("N_max"), "N_max", "must be >= N_min (got " + format_number(b.breathing.n_max) + ")");
