@@ -203,7 +203,7 @@ inline constexpr std::array kSpringKeys{
 inline constexpr std::array kSphKeys{
     key<&BodySpec::sph_h>("h", "h", "m", C::positive, "support radius"),
     key<&BodySpec::sph_k>("k", "k", "", C::non_negative, "gas constant of eq. 3.53"),
-    key<&BodySpec::sph_strength>("strength", "strength", "", C::non_negative, "fluid strength S: SPH against springs under a small compression; sets k (not with k)"),
+    key<&BodySpec::sph_strength>("strength", "strength", "", C::non_negative, "fluid strength S, SPH against springs (solver/fluid_strength.hpp); sets k"),
     key<&BodySpec::sph_rho0>("rho0", "rho0", "", C::non_negative, "rest density; omitted: each point's own initial density"),
     key<&BodySpec::sph_mu>("mu", "mu", "", C::non_negative, "viscosity"),
     key<&BodySpec::sph_form>("pressure_form", "pressure_form", "", C::none, "SPH pressure force", kSphForm),

@@ -73,7 +73,7 @@ TEST(ForceBudget, MeasuringLeavesTheTrajectoryAsItWas) {
   World<double> plain(load_scene("default")), measured(load_scene("default"));
   ForceBudget<double> budget(measured);
   bool touched = false;
-  for (int k = 0; k < 320; ++k) {  // through the first contacts
+  for (int k = 0; k < 700; ++k) {  // through the first contacts (near frame 600)
     plain.advance_frame();
     measured.advance_frame();
     budget.measure(measured);

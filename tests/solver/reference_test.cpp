@@ -88,7 +88,7 @@ TEST(Reference, TheDefaultScenesCsvIsUnchangedTimingAside) {
   o.progress = false;
   o.stop_on_signal = false;
   std::ostringstream log;
-  (void)run_scene(load_scene("default"), o, log);
+  (void)run_scene(load_scene("default", std::vector<Override>{{"k", "0.05"}}), o, log);  // the recorded gas constant
   const auto got = without_timings(test::read_text(o.csv));
   const auto want = without_timings(test::read_text(std::string(SOFTLAB_TEST_DATA_DIR) + "/reference_default.csv"));
   ASSERT_EQ(got.size(), want.size());
