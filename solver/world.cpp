@@ -152,6 +152,22 @@ void World<Real>::advance_frame() {
       advance_lung(bodies_[k], lungs_[k], frames_ + 1, static_cast<double>(body_volume<Real>(bodies_[k], bodies_[k].x)));
   for (int s = 0; s < scene_.substeps; ++s) step();
   ++frames_;
+  if (scene_.min_volume > 0) check_collapse();
+}
+
+// A body squeezed to a fraction of its volume (the seed's printed SPH form does this) has every
+// point within h of every other: the SPH pairs grow as n², so the run stops instead of crawling.
+template <class Real>
+void World<Real>::check_collapse() const {
+  for (const SoftBody<Real>& b : bodies_) {
+    if (!(b.rest_volume > 0)) continue;  // a flat sheet has no volume to lose
+    const double ratio = static_cast<double>(body_volume<Real>(b, b.x)) / static_cast<double>(b.rest_volume);
+    if (ratio >= scene_.min_volume) continue;
+    std::ostringstream msg;
+    msg << "collapse at frame " << frames_ << " (step " << steps_ << ", t = " << time_ << " s): body '" << b.spec.name
+        << "' encloses " << ratio << " of its rest volume, below simulation.min_volume = " << scene_.min_volume;
+    throw SimulationError(msg.str());
+  }
 }
 
 template <class Real>

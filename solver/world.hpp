@@ -31,7 +31,8 @@ class World {
   // Throws SimulationError on a blow-up (NaN/Inf or a speed above scene.max_speed).
   void step();
 
-  // scene.substeps steps; frame_times() then holds their summed phase times.
+  // scene.substeps steps; frame_times() then holds their summed phase times. Throws
+  // SimulationError when a body then encloses less than scene.min_volume of its rest volume.
   void advance_frame();
 
   [[nodiscard]] FrameStats stats() const;
@@ -62,6 +63,7 @@ class World {
 
  private:
   void check_state() const;
+  void check_collapse() const;
   void init_controls();
   void forces_into(SoftBody<Real>& body, std::span<const Vec3<Real>> x, std::span<const Vec3<Real>> v,
                    std::span<Vec3<Real>> f, PhaseTimes& times);

@@ -110,6 +110,7 @@ struct Scene {
   std::string backend = "brute";  // neighbour search for SPH: a name of neighbors::backends()
   Vec3d gravity{0.0, -9.81, 0.0};
   double max_speed = 1e3;    // a point faster than this (m/s) stops the run as a blow-up
+  double min_volume = 0.0;   // a body enclosing less than this fraction of its rest volume stops the run (0: off)
   // Contacts between bodies (solver/body_collision.hpp): 0 turns them off.
   double contact_distance = 0;
   double contact_restitution = 0.2;

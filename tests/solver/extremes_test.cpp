@@ -165,6 +165,27 @@ TEST(Extremes, AFlatBodyWithPressureIsRefusedWithItsMessage) {
   }
 }
 
+// simulation.min_volume: a body that loses more than its share of volume stops the run as a
+// collapse, with the frame and the body; 0 (the default) never does.
+TEST(Extremes, ACollapseBelowMinVolumeStopsTheRunAndSaysWhere) {
+  Scene s = blob(50, 5e-4, "symplectic_euler");
+  s.bodies[0].pressure_n = 0;  // no gas: the blob crumples on the floor
+  s.bodies[0].weights.beta = 0;
+  const RunResult free = run_checked(s, 1200);
+  ASSERT_FALSE(free.failed) << free.error;
+  World<double> probe(s);
+  for (int f = 0; f < 1200; ++f) probe.advance_frame();
+  const double end = probe.stats()[Measure::enclosed_volume] / double(probe.bodies()[0].rest_volume);
+  ASSERT_LT(end, 0.9) << "the blob must lose volume for the test to mean anything";
+  s.min_volume = 0.5 * (1.0 + end);  // between where it ends and where it starts
+  const RunResult stopped = run_checked(s, 1200);
+  EXPECT_TRUE(stopped.failed);
+  EXPECT_LT(stopped.frames_done, 1200);
+  EXPECT_NE(stopped.error.find("collapse at frame " + std::to_string(stopped.frames_done + 1)), std::string::npos)
+      << stopped.error;
+  EXPECT_NE(stopped.error.find("simulation.min_volume"), std::string::npos) << stopped.error;
+}
+
 TEST(Extremes, SphWithNoNeighboursInRangeChangesNothing) {
   Scene with = blob(100, 5e-4, "symplectic_euler");
   with.bodies[0].sph_h = 1e-4;  // far below the point spacing: every point is alone
