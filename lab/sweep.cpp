@@ -49,15 +49,68 @@ double rest_volume_of(const Scene& scene) {
   return v;
 }
 
-std::string summary_row(const SweepRun& r, std::size_t axes) {
+// With --force-budget: each term's mean share of the terms' summed RMS over the run, and the ms
+// per frame of the phases that compute it (run/budget_table.hpp).
+std::string budget_columns() {
+  std::string out;
+  for (std::string_view t : kForceTermNames) out.append(",share_").append(t);
+  for (std::string_view t : kForceTermNames) out.append(",term_ms_").append(t);
+  return out;
+}
+
+std::string summary_row(const SweepRun& r, std::size_t axes, bool budget) {
   std::string row = std::to_string(r.index);
   for (std::size_t k = 0; k < axes; ++k) row.append(",").append(r.assignment[k].value);
   row.append(",");
   row += join(std::string(run_status(r.result)), std::to_string(r.result.frames_done), num(r.result.wall_seconds),
-              num(r.rest_volume), summary_fields(r.result.measures, r.rest_volume),
-              csv_quoted(r.csv.filename().string()), csv_quoted(r.result.error));
+              num(r.rest_volume), summary_fields(r.result.measures, r.rest_volume));
+  if (budget)
+    for (const auto* values : {&r.result.budget_share, &r.result.budget_ms})
+      for (double v : *values) row.append(",").append(num(v));
+  row.append(",").append(join(csv_quoted(r.csv.filename().string()), csv_quoted(r.result.error)));
   return row;
 }
+
+// The sweep's closing force budget: each term's share over the runs (median, min-max), its ms
+// per frame, and in how many runs it stayed under 1 % (what --force-budget's runs each print).
+class BudgetRollup {
+ public:
+  explicit BudgetRollup(const std::string& header) {
+    const std::vector<std::string> names = csv_fields(header);
+    for (std::size_t t = 0; t < kForceTermCount; ++t) {
+      const auto at = [&](const std::string& n) { return std::size_t(std::find(names.begin(), names.end(), n) - names.begin()); };
+      share_col_[t] = at("share_" + std::string(kForceTermNames[t]));
+      ms_col_[t] = at("term_ms_" + std::string(kForceTermNames[t]));
+    }
+  }
+  void add(const std::vector<std::string>& fields) {
+    for (std::size_t t = 0; t < kForceTermCount; ++t)
+      if (share_col_[t] < fields.size() && ms_col_[t] < fields.size()) {
+        share_[t].push_back(std::strtod(fields[share_col_[t]].c_str(), nullptr));
+        ms_[t].push_back(std::strtod(fields[ms_col_[t]].c_str(), nullptr));
+      }
+  }
+  void print(std::ostream& log) const {
+    if (share_[0].empty()) return;
+    char line[256];
+    std::snprintf(line, sizeof line, "sweep: force budget over %zu run(s) (share of the terms' summed RMS):\n  %-10s %22s %12s %14s\n",
+                  share_[0].size(), "term", "share median (min-max)", "ms/frame", "runs under 1 %");
+    log << line;
+    for (std::size_t t = 0; t < kForceTermCount; ++t) {
+      std::vector<double> s = share_[t], m = ms_[t];
+      std::sort(s.begin(), s.end());
+      std::sort(m.begin(), m.end());
+      const auto under = std::count_if(s.begin(), s.end(), [](double v) { return v < 0.01; });
+      std::snprintf(line, sizeof line, "  %-10s %7.2f%% (%.2f-%.2f%%) %12.3f %8td of %zu\n", std::string(kForceTermNames[t]).c_str(),
+                    100 * s[s.size() / 2], 100 * s.front(), 100 * s.back(), m[m.size() / 2], under, s.size());
+      log << line;
+    }
+  }
+
+ private:
+  std::array<std::size_t, kForceTermCount> share_col_{}, ms_col_{};
+  std::array<std::vector<double>, kForceTermCount> share_, ms_;
+};
 
 }  // namespace
 
@@ -76,8 +129,9 @@ SweepAxis parse_axis(std::string_view text) {
   return a;
 }
 
-std::string sweep_summary_columns() {
-  return "status,frames_done,wall_seconds,rest_volume," + summary_header() + ",csv,error";
+std::string sweep_summary_columns(bool force_budget) {
+  return "status,frames_done,wall_seconds,rest_volume," + summary_header() + (force_budget ? budget_columns() : "") +
+         ",csv,error";
 }
 
 void parse_shard(std::string_view text, SweepOptions& o) {
@@ -172,6 +226,7 @@ RunOutput execute_run(const SweepOptions& o, SweepRun& r, const Scene& scene, co
   ro.csv = dir / r.csv.filename();
   ro.summary = dir / (r.csv.stem().string() + ".summary.json");
   ro.progress = false;
+  if (o.force_budget) ro.force_budget = dir / (r.csv.stem().string() + ".budget.csv");
   if (!o.frames_dir.empty()) {
     ro.frames_dir = o.frames_dir / r.csv.stem();
     ro.every = o.every;
@@ -180,8 +235,9 @@ RunOutput execute_run(const SweepOptions& o, SweepRun& r, const Scene& scene, co
   std::ostringstream quiet;
   tbb::task_arena arena(threads);
   arena.execute([&] { r.result = run_scene(scene, ro, quiet); });
-  RunOutput out{r.index, summary_row(r, o.axes.size()), "", {{ro.csv.filename().string(), ""},
-                                                            {ro.summary.filename().string(), ""}}};
+  RunOutput out{r.index, summary_row(r, o.axes.size(), o.force_budget), "", {{ro.csv.filename().string(), ""},
+                                                                              {ro.summary.filename().string(), ""}}};
+  if (o.force_budget) out.files.push_back({ro.force_budget.filename().string(), ""});
   char note[256];
   std::snprintf(note, sizeof note, "%s: %s, %d frames, V/V0 %.3f", r.label.c_str(),
                 std::string(run_status(r.result)).c_str(), r.result.frames_done,
@@ -213,7 +269,8 @@ std::vector<SweepRun> run_sweep(const SweepOptions& o, std::ostream& log) {
   std::filesystem::create_directories(o.out);
   std::string header = "run";
   for (const SweepAxis& a : o.axes) header.append(",").append(a.key);
-  header.append(",").append(sweep_summary_columns());
+  header.append(",").append(sweep_summary_columns(o.force_budget));
+  BudgetRollup budget(header);
   const CsvFile::Context context = summary_context(o, all.size());
   const std::filesystem::path file = o.out / summary_name(o.shard, o.shards);
   const auto kept = o.resume ? complete_runs(o, file, header, context, log) : std::map<std::size_t, std::string>{};
@@ -239,7 +296,9 @@ std::vector<SweepRun> run_sweep(const SweepOptions& o, std::ostream& log) {
   const RunFinished finished = [&](const RunOutput& out, int /*rank*/, const std::string& in_flight) {
     ++done;
     summary.row(out.row);
-    const std::string status = csv_fields(out.row)[status_column];  // the rank that ran it knows the result
+    const std::vector<std::string> fields = csv_fields(out.row);
+    if (o.force_budget) budget.add(fields);
+    const std::string status = fields[status_column];  // the rank that ran it knows the result
     all[out.run].result.failed = status == "blew_up";
     if (status == "interrupted" && !all[out.run].result.interrupted_by) all[out.run].result.interrupted_by = 1;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
@@ -253,6 +312,7 @@ std::vector<SweepRun> run_sweep(const SweepOptions& o, std::ostream& log) {
   if (int sig = stop_requested())
     log << "sweep: stopped by signal " << sig << " after " << done << " of " << todo.size() << " run(s); "
         << file.filename().string() << " holds every run that ended (--resume " << o.out.string() << " finishes it)\n";
+  budget.print(log);
   std::vector<SweepRun> runs;
   for (std::size_t k : mine) runs.push_back(std::move(all[k]));
   return runs;

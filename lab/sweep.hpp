@@ -42,6 +42,7 @@ struct SweepOptions {
   std::string frame_format = "obj";
   std::size_t shard = 0, shards = 1;  // run only runs k with k % shards == shard
   bool resume = false;                // keep the complete runs already in `out`
+  bool force_budget = false;          // each run's force budget (STEM.budget.csv) and its shares in the summary
 };
 
 // "I/N" with 0 <= I < N; throws InputError naming the option.
@@ -62,6 +63,6 @@ struct SweepRun {
 std::vector<SweepRun> run_sweep(const SweepOptions& o, std::ostream& log);
 
 // The summary CSV's header (its columns after the run index and one column per axis key).
-[[nodiscard]] std::string sweep_summary_columns();
+[[nodiscard]] std::string sweep_summary_columns(bool force_budget = false);
 
 }  // namespace softlab::lab

@@ -54,6 +54,18 @@ void BudgetTable::add(const World<Real>& world, const ForceBudget<Real>& budget,
   ++frames_;
 }
 
+std::array<double, kForceTermCount> BudgetTable::shares() const {
+  std::array<double, kForceTermCount> out{};
+  for (std::size_t t = 0; t < kForceTermCount; ++t) out[t] = frames_ ? share_[t] / double(frames_) : 0.0;
+  return out;
+}
+
+std::array<double, kForceTermCount> BudgetTable::ms_per_frame() const {
+  std::array<double, kForceTermCount> out{};
+  for (std::size_t t = 0; t < kForceTermCount; ++t) out[t] = timed_frames_ ? 1e3 * seconds_[t] / double(timed_frames_) : 0.0;
+  return out;
+}
+
 std::string BudgetTable::summary() const {
   if (frames_ == 0) return {};
   char buf[256];

@@ -25,6 +25,9 @@ class BudgetTable {
   void add(const World<Real>& world, const ForceBudget<Real>& budget, long long frame, const PhaseTimes& times);
   void close() { csv_.close(); }
   [[nodiscard]] std::string summary() const;
+  // Each term's mean share of the summed RMS over the frames, and the ms per frame of its phases.
+  [[nodiscard]] std::array<double, kForceTermCount> shares() const;
+  [[nodiscard]] std::array<double, kForceTermCount> ms_per_frame() const;
 
  private:
   CsvFile csv_;

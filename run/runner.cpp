@@ -188,6 +188,8 @@ RunResult run(const Scene& scene, const RunOptions& o, std::ostream& log) {
   if (budget_table) {
     budget_table->close();
     result.force_budget = budget_table->summary();
+    result.budget_share = budget_table->shares();
+    result.budget_ms = budget_table->ms_per_frame();
   }
   // The summary goes last: the CSV is closed before it says the run is over.
   for (auto it = sinks.rbegin(); it != sinks.rend(); ++it) (*it)->finish(world, result);

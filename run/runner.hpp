@@ -4,8 +4,10 @@
 #pragma once
 
 #include "run/frame_table.hpp"
+#include "solver/force_budget.hpp"
 #include "solver/scene/scene.hpp"
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <iosfwd>
@@ -38,6 +40,7 @@ struct RunResult {
   std::uint64_t state_hash = 0;
   MeasureTrack measures;      // first, last, smallest and largest of each measure over the frames
   std::string force_budget;   // the force budget's summary (RunOptions::force_budget), or empty
+  std::array<double, kForceTermCount> budget_share{}, budget_ms{};  // per term (force_budget.hpp), when measured
   struct Fluid {              // per body with β > 0: its fluid strength and the gas constant it gives
     std::string body;
     double strength, k;

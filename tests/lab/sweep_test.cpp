@@ -92,6 +92,49 @@ TEST(Sweep, ABlownUpRunKeepsItsRowsAndTheOthersFinish) {
   EXPECT_NE(test::read_text(o.out / "summary.csv").find("blew_up"), std::string::npos);
 }
 
+// --force-budget: each run's budget file, each term's share in the summary (zero exactly where
+// its weight is), the same trajectory as without, and the closing per-term summary.
+TEST(Sweep, AForceBudgetSweepGivesEachRunsSharesAndAClosingSummary) {
+  const test::TempDir dir;
+  SweepOptions o;
+  o.scene = dir.file("tiny.toml", kScene).string();
+  o.axes = {parse_axis("beta=0,1")};
+  o.out = dir.path() / "out";
+  o.force_budget = true;
+  std::ostringstream log;
+  const auto runs = run_sweep(o, log);
+  ASSERT_EQ(runs.size(), 2u);
+  std::ifstream in(o.out / "summary.csv");
+  std::string line;
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(in, line))
+    if (!line.empty() && line[0] != '#') rows.push_back(csv_fields(line));
+  ASSERT_EQ(rows.size(), 3u);
+  const auto col = [&](const std::string& name) {
+    const auto at = std::find(rows[0].begin(), rows[0].end(), name);
+    EXPECT_NE(at, rows[0].end()) << name;
+    return std::size_t(at - rows[0].begin());
+  };
+  EXPECT_EQ(std::stod(rows[1][col("share_fluid")]), 0.0) << "beta = 0";
+  EXPECT_GT(std::stod(rows[2][col("share_fluid")]), 0.0) << "beta = 1";
+  for (std::size_t r : {1u, 2u}) {
+    double total = 0;
+    for (const char* t : {"body", "fluid", "volume", "gravity", "collision"}) total += std::stod(rows[r][col(std::string("share_") + t)]);
+    EXPECT_NEAR(total, 1.0, 1e-5) << "shares of the summed RMS (6 digits each)";
+    EXPECT_GT(std::stod(rows[r][col("term_ms_body")]), 0.0);
+  }
+  for (const SweepRun& r : runs) {
+    const std::string budget = test::read_text(o.out / (r.csv.stem().string() + ".budget.csv"));
+    EXPECT_NE(budget.find("frame,time,body,term,weight,rms,max"), std::string::npos) << r.label;
+    std::ostringstream quiet;
+    RunOptions plain;
+    plain.progress = plain.stop_on_signal = false;
+    EXPECT_EQ(run_scene(load_scene(o.scene, r.assignment), plain, quiet).state_hash, r.result.state_hash) << r.label;
+  }
+  EXPECT_NE(log.str().find("sweep: force budget over 2 run(s)"), std::string::npos) << log.str();
+  EXPECT_NE(log.str().find("fluid"), std::string::npos) << log.str();
+}
+
 TEST(Sweep, EveryCombinationIsValidatedBeforeTheFirstRun) {
   const test::TempDir dir;
   SweepOptions o;

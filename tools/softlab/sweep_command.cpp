@@ -28,6 +28,7 @@ struct SweepArgs {
   std::string shard;
   std::string resume;
   std::vector<std::string> merge;
+  bool force_budget = false;
 };
 
 lab::SweepOptions options_of(const SweepArgs& a) {
@@ -58,6 +59,7 @@ lab::SweepOptions options_of(const SweepArgs& a) {
   o.frames_dir = a.frames_out;
   o.every = a.every;
   o.frame_format = a.format;
+  o.force_budget = a.force_budget;
   return o;
 }
 
@@ -118,6 +120,9 @@ Handler add_sweep(CLI::App& sub) {
   sub.add_option("--format", a->format, "Mesh frame format: obj, ply, or vtp (ParaView, softlab view)")
       ->capture_default_str()
       ->check(CLI::IsMember({"obj", "ply", "vtp"}));
+  sub.add_flag("--force-budget", a->force_budget,
+               "Each run's force budget (RUN.budget.csv: each term of eq. 3.1 and the collision response per "
+               "frame), each term's share and ms/frame in summary.csv, and a closing per-term summary");
   return [a] { return sweep_command(*a); };
 }
 
