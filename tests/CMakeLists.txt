@@ -32,7 +32,7 @@ softlab_test(run_tests run/vtk_test.cpp run/budget_table_test.cpp)
 softlab_test(lab_tests lab/accuracy_test.cpp lab/sweep_test.cpp)
 target_link_libraries(lab_tests PRIVATE softlab_lab)
 # The seed's findings: minutes of simulation, so not under the sanitizers (label experiments).
-add_executable(experiments_tests experiments/findings_test.cpp)
+add_executable(experiments_tests experiments/findings_test.cpp experiments/fluid_map_test.cpp)
 target_link_libraries(experiments_tests PRIVATE softlab_lab GTest::gtest GTest::gtest_main)
 target_include_directories(experiments_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(experiments_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS experiments)
