@@ -69,9 +69,7 @@ def sweep(softlab, scene, out, sets, fixes, jobs):
 
 def fluid_k(out, row):
     """The gas constant the run used, from its summary JSON (empty without fluid)."""
-    summary = (out / row["csv"]).with_suffix(".summary.json") if row.get("csv") else None
-    if not summary or not summary.exists():
-        summary = out / (Path(row["csv"]).stem + ".summary.json")
+    summary = out / (Path(row["csv"]).stem + ".summary.json")
     try:
         fluid = json.loads(summary.read_text()).get("fluid") or []
         return "%.6g" % fluid[0]["k"] if fluid else ""

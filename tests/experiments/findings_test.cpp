@@ -2,8 +2,7 @@
 // runs than the committed results (results/experiments), sized for the test suite; the
 // findings this model does not reproduce are reported in results/experiments/README.md and
 // have no test here.
-#include "lab/sweep.hpp"
-#include "test_util.hpp"
+#include "labelled_sweep.hpp"
 
 #include <gtest/gtest.h>
 
@@ -43,21 +42,10 @@ double mean_of_last(const std::vector<double>& v, std::size_t n) {
   return s / double(n);
 }
 
-struct Sweep {
-  test::TempDir dir;
-  std::map<std::string, SweepRun> runs;  // by label
-  Sweep(const std::string& scene, std::vector<SweepAxis> axes, int frames, std::vector<Override> fixed = {}) {
-    SweepOptions o;
-    o.scene = scene;
-    o.axes = std::move(axes);
-    o.fixed = std::move(fixed);
-    o.frames = frames;
-    o.out = dir.path();
-    std::ostringstream log;
-    for (SweepRun& r : run_sweep(o, log)) {
-      EXPECT_EQ(run_status(r.result), "completed") << r.label << ": " << r.result.error;
-      runs[r.label] = std::move(r);
-    }
+struct Sweep : LabelledSweep {
+  Sweep(const std::string& scene, std::vector<SweepAxis> axes, int frames, std::vector<Override> fixed = {})
+      : LabelledSweep(scene, std::move(axes), frames, std::move(fixed)) {
+    for (const auto& [label, r] : runs) EXPECT_EQ(run_status(r.result), "completed") << label << ": " << r.result.error;
   }
   const SweepRun& operator[](const std::string& label) const { return runs.at(label); }
   [[nodiscard]] double rel_volume_tail(const std::string& label, std::size_t frames) const {

@@ -1,30 +1,15 @@
 // The fluid map's findings (tools/fluid_map.py, results/experiments/README.md "The fluid map"),
 // each as the direction it showed, on runs shorter than the map's. The wine-glass blob at
 // Table 5-1's weights; beta, the fluid strength S and the pressure form as the map sets them.
-#include "lab/sweep.hpp"
-#include "test_util.hpp"
+#include "labelled_sweep.hpp"
 
 #include <gtest/gtest.h>
-
-#include <map>
-#include <sstream>
 
 namespace softlab::lab {
 namespace {
 
-struct Map {
-  test::TempDir dir;
-  std::map<std::string, SweepRun> runs;  // by label
-  Map(const std::string& scene, std::vector<SweepAxis> axes, int frames, std::vector<Override> fixed) {
-    SweepOptions o;
-    o.scene = scene;
-    o.axes = std::move(axes);
-    o.fixed = std::move(fixed);
-    o.frames = frames;
-    o.out = dir.path();
-    std::ostringstream log;
-    for (SweepRun& r : run_sweep(o, log)) runs[r.label] = std::move(r);
-  }
+struct Map : LabelledSweep {
+  using LabelledSweep::LabelledSweep;
   [[nodiscard]] const RunResult& operator[](const std::string& label) const { return runs.at(label).result; }
   [[nodiscard]] double end(const std::string& label, Measure m) const { return runs.at(label).result.measures.end[m]; }
   [[nodiscard]] double volume_end(const std::string& label) const {
