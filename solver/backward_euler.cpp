@@ -106,9 +106,10 @@ void BackwardEuler<Real>::advance(SoftBody<Real>& body, Real dt, const ForceEval
   using Vector = typename BackwardEulerSystem<Real>::Vector;
   eval(body.x, body.v, body.f);
   const Vector rhs = system_.assemble(body, dt);
-  Vector dv;
-  const CgReport cg = conjugate_gradient(system_.matrix(), rhs, dv, static_cast<Real>(settings_.cg_tolerance),
-                                         settings_.cg_max_iterations);
+  Vector& dv = dv_;  // holds the last step's Δv: the warm start
+  const CgReport cg = conjugate_gradient(system_.matrix(), rhs, dv,
+                                         CgOptions{settings_.cg_tolerance, settings_.cg_max_iterations,
+                                                   settings_.cg_preconditioner, settings_.cg_warm_start});
   iterations_ = cg.iterations;
   error_ = cg.error;
 

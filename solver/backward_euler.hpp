@@ -1,6 +1,8 @@
 // Linearised backward Euler (Baraff & Witkin 1998), the implicit reference:
 //   (M − h ∂F/∂v − h² ∂F/∂x) Δv = h (F(t) + h ∂F/∂x v(t)),   v ← v + Δv, p ← p + h v,
-// solved by conjugate gradient with a diagonal preconditioner (solver/conjugate_gradient.hpp).
+// solved by conjugate gradient (solver/conjugate_gradient.hpp): by default block-Jacobi
+// preconditioned and started from the last step's Δv (simulation.cg_preconditioner,
+// simulation.cg_warm_start); the `solver_iterations` column reports its iterations per step.
 // The Jacobians are those of the weighted spring and damping forces (α·3.49–3.51); SPH,
 // pressure and gravity enter explicitly through F(t). Each spring's stiffness block is
 //   K_e = α k_s [d̂d̂ᵀ + max(0, 1 − l0/l)(I − d̂d̂ᵀ)],
@@ -54,12 +56,13 @@ class BackwardEuler final : public Integrator<Real> {
   [[nodiscard]] std::string_view name() const override { return "backward_euler"; }
   void advance(SoftBody<Real>& body, Real dt, const ForceEval<Real>& eval) override;
 
-  [[nodiscard]] int last_iterations() const { return iterations_; }
+  [[nodiscard]] int last_iterations() const override { return iterations_; }
   [[nodiscard]] double last_error() const { return error_; }
 
  private:
   IntegratorSettings settings_;
   BackwardEulerSystem<Real> system_;
+  typename BackwardEulerSystem<Real>::Vector dv_;
   int iterations_ = 0;
   double error_ = 0;
 };

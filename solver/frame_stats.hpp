@@ -11,8 +11,9 @@ namespace softlab {
 enum class Measure {
   time, kinetic_energy, spring_energy, enclosed_volume, bbox_volume, com_x, com_y, com_z, lowest_y,
   contacts, roughness, inside_walls, leaked, gas_N, target_volume, shape_change, undulation, wavelength,
+  solver_iterations,
 };
-inline constexpr std::size_t kMeasureCount = 18;
+inline constexpr std::size_t kMeasureCount = 19;
 
 // How a measure is printed: %.9g, %.6g, or a count.
 enum class Format { g9, g6, count };
@@ -43,6 +44,7 @@ inline constexpr std::array<MeasureInfo, kMeasureCount> kMeasures{{
     {"shape_change", Format::g6, "RMS distance from the rest shape after centring, over its RMS radius"},
     {"undulation", Format::g6, "RMS radial change from rest above spherical-harmonic degree 2, over the mean radius (solver/measures.hpp)"},
     {"wavelength", Format::g6, "mean spacing of those waves from their zero crossings along the springs, m (0: none)"},
+    {"solver_iterations", Format::count, "iterations of the last step's solve (CG, constraints, local/global), summed over bodies; 0: explicit"},
 }};
 
 struct FrameStats {

@@ -19,6 +19,14 @@ using ForceEval = std::function<void(std::span<const Vec3<Real>> x, std::span<co
 struct IntegratorSettings {
   double cg_tolerance = 1e-6;  // backward Euler: relative residual of the CG solve
   int cg_max_iterations = 200;
+  CgPreconditioner cg_preconditioner = CgPreconditioner::block_jacobi;
+  bool cg_warm_start = true;   // backward Euler: CG starts from the previous step's Δv
+  int iterations = 4;          // xpbd, fast_mass_spring: solver iterations per step
+
+  // The settings a scene gives.
+  [[nodiscard]] static IntegratorSettings of(const Scene& s) {
+    return {s.cg_tolerance, s.cg_max_iterations, s.cg_preconditioner, s.cg_warm_start, s.iterations};
+  }
 };
 
 template <class Real>
@@ -28,6 +36,11 @@ class Integrator {
   [[nodiscard]] virtual std::string_view name() const = 0;
   // Advances body.x and body.v by dt; leaves the force at the start of the step in body.f.
   virtual void advance(SoftBody<Real>& body, Real dt, const ForceEval<Real>& eval) = 0;
+  // Iterations of the latest step's solve (CG, constraint or local/global); 0 for explicit schemes.
+  [[nodiscard]] virtual int last_iterations() const { return 0; }
+  // Whether the spring term α·F_b (3.49, with its damping) is this scheme's own, as
+  // constraints or an implicit solve: then `eval` leaves it out of the composite force.
+  [[nodiscard]] virtual bool owns_springs() const { return false; }
 };
 
 // The integrators, in the order `softlab list` shows them: {name, one-line doc, factories}.

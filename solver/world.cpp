@@ -37,7 +37,7 @@ World<Real>::World(const Scene& scene, std::vector<SoftBody<Real>> bodies)
 template <class Real>
 void World<Real>::init_controls() {
   for (std::size_t k = 0; k < bodies_.size(); ++k)  // per body: schemes keep scratch between calls
-    integrators_.push_back(make_integrator<Real>(scene_.integrator, {scene_.cg_tolerance, scene_.cg_max_iterations}));
+    integrators_.push_back(make_integrator<Real>(scene_.integrator, IntegratorSettings::of(scene_)));
   if (scene_.contact_distance > 0)
     contact_ = std::make_unique<BodyCollision<Real>>(scene_.contact_distance, scene_.contact_restitution,
                                                      scene_.contact_backend);
@@ -58,12 +58,14 @@ void World<Real>::compute_forces(SoftBody<Real>& body, std::span<const Vec3<Real
 
 template <class Real>
 void World<Real>::forces_into(SoftBody<Real>& body, std::span<const Vec3<Real>> x,
-                              std::span<const Vec3<Real>> v, std::span<Vec3<Real>> f, PhaseTimes& times) {
+                              std::span<const Vec3<Real>> v, std::span<Vec3<Real>> f, PhaseTimes& times,
+                              bool springs) {
   const Weights& w = body.spec.weights;
   // F_i = α F_body + β F_fluid + γ F_volume + δ F_gravity                        (3.1)
   {
     ScopedTimer t(times, Phase::spring);  // the first term overwrites f: no zeroing pass
-    set_spring_forces<Real>(body, x, v, static_cast<Real>(w.alpha), static_cast<Real>(scene_.dt), f);
+    if (springs) set_spring_forces<Real>(body, x, v, static_cast<Real>(w.alpha), static_cast<Real>(scene_.dt), f);
+    else parallel_for_points(f.size(), [f](std::size_t i) { f[i].setZero(); });
   }
   if (w.beta > 0) {
     {
@@ -100,8 +102,9 @@ void World<Real>::step() {
     SoftBody<Real>& body = bodies_[k];
     PhaseTimes& times = body_times_[k];
     body.spec.pressure_n = breathing_gas(body.spec.breathing, k, time_, body.spec.pressure_n);
+    const bool springs = !integrators_[k]->owns_springs();
     const ForceEval<Real> eval = [&](std::span<const Vec3<Real>> x, std::span<const Vec3<Real>> v,
-                                     std::span<Vec3<Real>> f) { forces_into(body, x, v, f, times); };
+                                     std::span<Vec3<Real>> f) { forces_into(body, x, v, f, times, springs); };
     const auto t0 = std::chrono::steady_clock::now();
     try {
       integrators_[k]->advance(body, dt, eval);
@@ -250,6 +253,9 @@ FrameStats World<Real>::stats() const {
   s[Measure::shape_change] = shape;
   s[Measure::undulation] = wave_amplitude;
   s[Measure::wavelength] = waving ? wave_length / static_cast<double>(waving) : 0.0;
+  double iterations = 0;
+  for (const auto& integrator : integrators_) iterations += integrator->last_iterations();
+  s[Measure::solver_iterations] = iterations;
   return s;
 }
 

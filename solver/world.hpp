@@ -65,8 +65,9 @@ class World {
   void check_state() const;
   void check_collapse() const;
   void init_controls();
+  // springs = false leaves the spring term (3.49) out, for schemes that own it.
   void forces_into(SoftBody<Real>& body, std::span<const Vec3<Real>> x, std::span<const Vec3<Real>> v,
-                   std::span<Vec3<Real>> f, PhaseTimes& times);
+                   std::span<Vec3<Real>> f, PhaseTimes& times, bool springs = true);
 
   Scene scene_;
   std::vector<SoftBody<Real>> bodies_;

@@ -21,6 +21,7 @@ enum class DampingForm { axial, isotropic };            // eq. 2.4 along the spr
 enum class SphPressureForm { symmetric, seed_difference };  // Müller (L_i+L_j)/2ρ_j | eq. 3.54 as printed
 enum class VolumeMode { enclosed, bounding_box };       // divergence theorem | eq. 3.57's B
 enum class AreaMode { third, full };                    // area/3 per corner | whole area per corner
+enum class CgPreconditioner { none, jacobi, block_jacobi, incomplete_cholesky };  // backward Euler's CG
 
 
 struct Weights {  // eq. 3.1
@@ -117,6 +118,9 @@ struct Scene {
   std::string contact_backend = "dynamic_grid";
   double cg_tolerance = 1e-6;
   int cg_max_iterations = 200;
+  CgPreconditioner cg_preconditioner = CgPreconditioner::block_jacobi;
+  bool cg_warm_start = true;  // CG starts from the previous step's Δv
+  int iterations = 4;         // XPBD and fast mass-spring: solver iterations per step
   std::vector<BodySpec> bodies;
   std::vector<ColliderSpec> colliders;
   std::filesystem::path source;  // the file it came from (empty for a built-in text)

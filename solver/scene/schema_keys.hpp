@@ -143,6 +143,10 @@ inline constexpr std::array<Choice, 2> kArea{{{"third", "a third of each triangl
                                               {"full", "the whole area per corner"}}};
 inline constexpr std::array<Choice, 2> kMode{{{"points", "the seed's vertex points (4.3)"},
                                               {"triangles", "the exact solid"}}};
+inline constexpr std::array<Choice, 4> kPreconditioner{{{"none", "plain CG"},
+                                                        {"jacobi", "the matrix's diagonal"},
+                                                        {"block_jacobi", "each point's 3x3 diagonal block"},
+                                                        {"incomplete_cholesky", "zero fill-in, refactored every step"}}};
 inline constexpr std::array<Choice, 3> kColliderTypes{{{"plane", "a half-space: point, normal"},
                                                        {"sphere", "a sphere or ellipsoid: center, radius, radii, inside"},
                                                        {"mesh", "a rigid triangle mesh file: file, mode, threshold, depth"}}};
@@ -169,6 +173,11 @@ inline constexpr std::array kSimulationKeys{
                                      "fraction of the approaching speed two bodies keep"),
     key<&Scene::contact_backend>("contact_backend", "", "", C::backend, "neighbour search for body contacts"),
     key<&Scene::cg_max_iterations>("cg_max_iterations", "", "", C::at_least_one, "backward Euler: CG iterations per step"),
+    key<&Scene::cg_preconditioner>("cg_preconditioner", "", "", C::none, "backward Euler: CG preconditioner",
+                                   kPreconditioner),
+    key<&Scene::cg_warm_start>("cg_warm_start", "", "", C::none, "backward Euler: CG starts from the last step's dv"),
+    key<&Scene::iterations>("iterations", "iterations", "", C::at_least_one,
+                            "xpbd, fast_mass_spring: solver iterations per step"),
 };
 inline constexpr std::array kBodyKeys{
     key<&BodySpec::copies>("copies", "", "", C::none, "[nx, ny, nz]: a lattice of identical bodies"),

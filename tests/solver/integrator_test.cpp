@@ -230,6 +230,44 @@ TEST(Integrators, ConjugateGradientIsEigensWithSumsInAFixedOrder) {
   EXPECT_EQ(x.norm(), 0.0);
 }
 
+TEST(Integrators, PreconditionedCgGivesTheSameStepInFewerIterations) {
+  // On backward Euler systems at a small and a large step: each preconditioner and the warm
+  // start solve the system to the tolerance asked; block Jacobi needs fewer iterations than
+  // Jacobi (no more than plain CG: an icosphere's diagonal is nearly uniform), and incomplete
+  // Cholesky fewer than block Jacobi.
+  for (const auto& [mesh, dt] : {std::pair{icosphere(3, 0.5), 5e-3}, {uv_sphere(24, 23, 0.5), 1.0 / 60}}) {
+    BackwardEulerSystem<double> system;
+    SoftBody<double> b = moving_mesh_body(mesh, DampingForm::axial, 7);
+    for (auto& x : b.x) x *= 1.2;  // stretched: transverse stiffness in every block
+    const Eigen::VectorXd rhs = system.assemble(b, dt);
+    const double tol = 1e-8;
+    const auto solve = [&](CgPreconditioner p, Eigen::VectorXd& x, bool warm = false) {
+      const CgReport r = conjugate_gradient(system.matrix(), rhs, x, CgOptions{tol, 5000, p, warm});
+      EXPECT_LT((system.matrix() * x - rhs).norm(), tol * rhs.norm() * 1.0001) << int(p) << " dt " << dt;
+      EXPECT_LE(r.error, tol);
+      return r.iterations;
+    };
+    Eigen::VectorXd plain, jacobi, block, ic;
+    const int n_plain = solve(CgPreconditioner::none, plain);
+    const int n_jacobi = solve(CgPreconditioner::jacobi, jacobi);
+    const int n_block = solve(CgPreconditioner::block_jacobi, block);
+    const int n_ic = solve(CgPreconditioner::incomplete_cholesky, ic);
+    EXPECT_LE(n_jacobi, n_plain) << "dt " << dt;
+    EXPECT_LT(n_block, n_jacobi) << "dt " << dt;
+    EXPECT_LT(n_ic, n_block) << "dt " << dt;
+    // The same step within the tolerance: ‖x − x_plain‖ ≤ ‖A⁻¹‖ ‖r‖, bounded by the mass.
+    const double bound = 2 * tol * rhs.norm() / b.point_mass;
+    for (const Eigen::VectorXd* x : {&jacobi, &block, &ic}) EXPECT_LT((*x - plain).norm(), bound) << "dt " << dt;
+    // Warm: from the answer, no iteration; from a nearby guess (the last step's), fewer.
+    Eigen::VectorXd from_answer = plain;
+    EXPECT_EQ(solve(CgPreconditioner::block_jacobi, from_answer, true), 0);
+    Eigen::VectorXd nearby = 0.9 * plain;
+    EXPECT_LT(solve(CgPreconditioner::block_jacobi, nearby, true), n_block) << "dt " << dt;
+    Eigen::VectorXd wrong_size = Eigen::VectorXd::Ones(3);  // not a guess for this system: from 0
+    EXPECT_EQ(solve(CgPreconditioner::block_jacobi, wrong_size, true), n_block);
+  }
+}
+
 TEST(Integrators, Rk4) {
   const auto deriv = [](const State& s) -> State {
     const auto f = force(s);
