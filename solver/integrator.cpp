@@ -3,11 +3,13 @@
 #include "solver/integrator.hpp"
 
 #include "solver/backward_euler.hpp"
+#include "solver/fast_mass_spring.hpp"
 #include "solver/forward_euler.hpp"
 #include "solver/kang_desbrun.hpp"
 #include "solver/rk4.hpp"
 #include "solver/simplified_implicit.hpp"
 #include "solver/symplectic_euler.hpp"
+#include "solver/xpbd.hpp"
 
 #include <array>
 
@@ -27,6 +29,8 @@ constexpr std::array kIntegrators{
     scheme<SimplifiedImplicit>("simplified_implicit", "the seed's simplified implicit scheme (eq. 3.74)"),
     scheme<BackwardEuler>("backward_euler", "linearised backward Euler (Baraff-Witkin), conjugate gradient"),
     scheme<Rk4>("rk4", "classical Runge-Kutta, the accuracy reference"),
+    scheme<Xpbd>("xpbd", "extended position-based dynamics (Macklin 2016): springs as compliant constraints"),
+    scheme<FastMassSpring>("fast_mass_spring", "implicit Euler by local/global steps, one factor per topology (Liu 2013)"),
 };
 
 }  // namespace
