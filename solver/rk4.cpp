@@ -14,7 +14,9 @@ void Rk4<Real>::advance(SoftBody<Real>& body, Real dt, const ForceEval<Real>& ev
   // Stage s evaluates at (x + c_s dt k_{s−1}); weights 1, 2, 2, 1.
   const Real c[4] = {0, Real(0.5), Real(0.5), 1};
   const Real w[4] = {1, 2, 2, 1};
-  std::vector<Vec3<Real>> dx(n), dvel(n);  // the previous stage's slopes
+  // The previous stage's slopes, zero before the first: Eigen leaves a default Vec3 unset, and
+  // 0 · dt · (a NaN left on the heap) would poison the first stage.
+  std::vector<Vec3<Real>> dx(n, Vec3<Real>::Zero()), dvel(n, Vec3<Real>::Zero());
   for (int s = 0; s < 4; ++s) {
     parallel_for_points(n, [&](std::size_t i) {
       xs_[i] = body.x[i] + c[s] * dt * dx[i];
