@@ -3,6 +3,8 @@
 #include "solver/parallel.hpp"
 #include "solver/simulation_error.hpp"
 
+#include <Eigen/SparseCholesky>
+
 #include <cmath>
 #include <string>
 
@@ -11,27 +13,51 @@ namespace softlab {
 template <class Real>
 void FastMassSpring<Real>::factor(const SoftBody<Real>& body, double dt, double k, double c) {
   const auto n = static_cast<Eigen::Index>(body.size());
+  const double m = static_cast<double>(body.point_mass), s = dt * dt * k + dt * c;
   std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(4 * body.topology().edges.size());
-  for (const auto& [a, b] : body.topology().edges) {
-    entries.emplace_back(Eigen::Index(a), Eigen::Index(a), 1.0);
-    entries.emplace_back(Eigen::Index(b), Eigen::Index(b), 1.0);
-    entries.emplace_back(Eigen::Index(a), Eigen::Index(b), -1.0);
-    entries.emplace_back(Eigen::Index(b), Eigen::Index(a), -1.0);
+  entries.reserve(4 * body.topology().edges.size() + body.size());
+  for (Eigen::Index i = 0; i < n; ++i) entries.emplace_back(i, i, m);
+  for (const auto& [a, b] : body.topology().edges) {  // M + s L
+    entries.emplace_back(Eigen::Index(a), Eigen::Index(a), s);
+    entries.emplace_back(Eigen::Index(b), Eigen::Index(b), s);
+    entries.emplace_back(Eigen::Index(a), Eigen::Index(b), -s);
+    entries.emplace_back(Eigen::Index(b), Eigen::Index(a), -s);
   }
-  laplacian_ = Eigen::SparseMatrix<double>(n, n);
-  laplacian_.setFromTriplets(entries.begin(), entries.end());
-  Eigen::SparseMatrix<double> mass(n, n);
-  mass.setIdentity();
-  mass *= static_cast<double>(body.point_mass);
-  const Eigen::SparseMatrix<double> system = mass + (dt * dt * k + dt * c) * laplacian_;
-  solver_ = std::make_unique<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>(system);
-  if (solver_->info() != Eigen::Success)
+  Eigen::SparseMatrix<double> system(n, n);
+  system.setFromTriplets(entries.begin(), entries.end());
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(system);
+  if (ldlt.info() != Eigen::Success)
     throw SimulationError("fast_mass_spring: the factorisation of M + (h^2 k + h c) L failed for body '" +
                           body.spec.name + "'");
+  const auto l_view = ldlt.matrixL();
+  const Eigen::SparseMatrix<double>& l = l_view.nestedExpression();  // unit lower: no diagonal stored
+  const auto& p = ldlt.permutationP().indices();
+  perm_.assign(p.data(), p.data() + n);
+  lp_.assign(l.outerIndexPtr(), l.outerIndexPtr() + n + 1);
+  li_.assign(l.innerIndexPtr(), l.innerIndexPtr() + l.nonZeros());
+  lx_.assign(l.valuePtr(), l.valuePtr() + l.nonZeros());
+  const Eigen::VectorXd d = ldlt.vectorD();
+  d_.assign(d.data(), d.data() + n);
   factored_ = body.shape.get();
-  dt_ = dt, k_ = k, c_ = c, mass_ = static_cast<double>(body.point_mass);
+  dt_ = dt, k_ = k, c_ = c, mass_ = m;
   ++factorisations_;
+}
+
+template <class Real>
+void FastMassSpring<Real>::solve(std::vector<V3>& b) {
+  const std::size_t n = b.size();
+  std::vector<V3>& y = work_;
+  y.resize(n);
+  for (std::size_t i = 0; i < n; ++i) y[std::size_t(perm_[i])] = b[i];  // y = P b
+  for (std::size_t j = 0; j < n; ++j)                                    // y ← L⁻¹ y
+    for (int p = lp_[j]; p < lp_[j + 1]; ++p) y[std::size_t(li_[std::size_t(p)])] -= lx_[std::size_t(p)] * y[j];
+  for (std::size_t j = 0; j < n; ++j) y[j] /= d_[j];                    // y ← D⁻¹ y
+  for (std::size_t j = n; j-- > 0;) {                                    // y ← L⁻ᵀ y
+    V3 s = y[j];
+    for (int p = lp_[j]; p < lp_[j + 1]; ++p) s -= lx_[std::size_t(p)] * y[std::size_t(li_[std::size_t(p)])];
+    y[j] = s;
+  }
+  for (std::size_t i = 0; i < n; ++i) b[i] = y[std::size_t(perm_[i])];  // b = Pᵀ y
 }
 
 template <class Real>
@@ -49,50 +75,49 @@ void FastMassSpring<Real>::advance(SoftBody<Real>& body, Real dt, const ForceEva
 
   eval(body.x, body.v, body.f);  // everything but the springs
   const double m = static_cast<double>(body.point_mass);
-  const auto rows = static_cast<Eigen::Index>(n);
-  y_.resize(rows, 3);
-  Matrix xn(rows, 3);
-  for (std::size_t i = 0; i < n; ++i)
-    for (int j = 0; j < 3; ++j) {
-      const auto r = Eigen::Index(i);
-      xn(r, j) = static_cast<double>(body.x[i][j]);
-      y_(r, j) = xn(r, j) + h * static_cast<double>(body.v[i][j]) + h * h / m * static_cast<double>(body.f[i][j]);
-    }
-  const Matrix fixed = m * y_ + (h * c) * (laplacian_ * xn);  // M y + h c L x_n
-  x_ = y_;
-  d_.resize(static_cast<Eigen::Index>(edges.size()), 3);
   const Csr& ends = body.shape->spring_ends;
+  // Σ over point i's springs of ±q_e (+ where i is the spring's second end), in incidence order.
+  const auto gather = [&ends](std::size_t i, const auto& q) {
+    V3 s = V3::Zero();
+    for (Index p = ends.offsets[i]; p < ends.offsets[i + 1]; ++p) {
+      const Index item = ends.items[p];
+      if (item & 1) s += q(item >> 1);
+      else s -= q(item >> 1);
+    }
+    return s;
+  };
+  xn_.resize(n);
+  x_.resize(n);
+  fixed_.resize(n);
+  rhs_.resize(n);
+  dir_.resize(edges.size());
+  parallel_for_points(n, [&](std::size_t i) {
+    xn_[i] = body.x[i].template cast<double>();
+    x_[i] = xn_[i] + h * body.v[i].template cast<double>() + (h * h / m) * body.f[i].template cast<double>();  // y
+  });
+  // M y + h c L x_n, with (L x)_i = Σ ±(x_b − x_a) over i's springs = Σ_j (x_i − x_j).
+  parallel_for_points(n, [&](std::size_t i) {
+    const V3 lx = gather(i, [&](Index e) { return V3(xn_[edges[e][1]] - xn_[edges[e][0]]); });
+    fixed_[i] = m * x_[i] + (h * c) * lx;
+  });
   for (int it = 0; it < iterations_; ++it) {
     parallel_for_blocks(edges.size(), [&](std::size_t begin, std::size_t end) {  // local
       for (std::size_t e = begin; e < end; ++e) {
-        const auto r = Eigen::Index(e);
-        const Eigen::RowVector3d diff = x_.row(Eigen::Index(edges[e][1])) - x_.row(Eigen::Index(edges[e][0]));
+        const V3 diff = x_[edges[e][1]] - x_[edges[e][0]];
         const double len = diff.norm();
-        d_.row(r) = len > 0 ? (static_cast<double>(body.rest_length[e]) / len * diff).eval() : Eigen::RowVector3d::Zero();
+        dir_[e] = len > 0 ? V3(static_cast<double>(body.rest_length[e]) / len * diff) : V3::Zero();
       }
     });
-    rhs_ = fixed;
-    parallel_for_blocks(n, [&](std::size_t begin, std::size_t end) {  // + h² k J d, gathered
-      for (std::size_t i = begin; i < end; ++i) {
-        Eigen::RowVector3d s = Eigen::RowVector3d::Zero();
-        for (Index q = ends.offsets[i]; q < ends.offsets[i + 1]; ++q) {
-          const Index item = ends.items[q];
-          const Eigen::Index e = Eigen::Index(item >> 1);
-          if (item & 1) s += d_.row(e);  // i is the second end: + d_e
-          else s -= d_.row(e);
-        }
-        rhs_.row(Eigen::Index(i)) += (h * h * k) * s;
-      }
+    parallel_for_points(n, [&](std::size_t i) {  // + h² k J d, gathered
+      rhs_[i] = fixed_[i] + (h * h * k) * gather(i, [&](Index e) { return dir_[e]; });
     });
-    x_ = solver_->solve(rhs_);  // global
+    solve(rhs_);  // global
+    x_.swap(rhs_);
   }
   const double inv_h = 1.0 / h;
   parallel_for_points(n, [&](std::size_t i) {
-    for (int j = 0; j < 3; ++j) {
-      const auto r = Eigen::Index(i);
-      body.v[i][j] = static_cast<Real>((x_(r, j) - xn(r, j)) * inv_h);
-      body.x[i][j] = static_cast<Real>(x_(r, j));
-    }
+    body.v[i] = ((x_[i] - xn_[i]) * inv_h).template cast<Real>();
+    body.x[i] = x_[i].template cast<Real>();
   });
 }
 

@@ -14,8 +14,9 @@
 // L = Σ_e (e_b − e_a)(e_b − e_a)ᵀ is the springs' graph Laplacian and (J d)_i = Σ ±d_e, + where
 // i is the spring's second end. The matrix is one n × n matrix for all three coordinates and
 // does not change between steps: it is factored once per topology, step and stiffness (Eigen's
-// SimplicialLDLT), and each iteration is a local pass and three triangular solves. Starting
-// guess x = y; v ← (x − x_n)/h after `iterations` alternations.
+// SimplicialLDLT, fill-reducing AMD order), and each iteration is a local pass and one pair of
+// triangular solves that carries the three coordinates together (each factor entry is read once
+// for all three). Starting guess x = y; v ← (x − x_n)/h after `iterations` alternations.
 //
 // Damping: a constant matrix needs damping that does not turn with the springs, so the scheme
 // damps each spring's relative velocity in full (the Laplacian term, c = α k_d; for the isotropic
@@ -24,9 +25,6 @@
 
 #include "solver/integrator.hpp"
 
-#include <Eigen/SparseCholesky>
-
-#include <memory>
 #include <vector>
 
 namespace softlab {
@@ -42,17 +40,20 @@ class FastMassSpring final : public Integrator<Real> {
   [[nodiscard]] int factorisations() const { return factorisations_; }
 
  private:
-  using Matrix = Eigen::Matrix<double, Eigen::Dynamic, 3>;  // one row per point
+  using V3 = Vec3<double>;
   void factor(const SoftBody<Real>& body, double dt, double k, double c);
+  void solve(std::vector<V3>& b);  // b ← A⁻¹ b, in place
 
   int iterations_;
   int factorisations_ = 0;
   // What the factor was built for.
   const BodyTopology* factored_ = nullptr;
   double dt_ = 0, k_ = 0, c_ = 0, mass_ = 0;
-  std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>> solver_;
-  Eigen::SparseMatrix<double> laplacian_;
-  Matrix y_, rhs_, x_, d_;
+  // P A Pᵀ = L D Lᵀ: the permutation (row i of A is row perm_[i] of the factor), L's strictly
+  // lower part by columns, D.
+  std::vector<int> perm_, lp_, li_;
+  std::vector<double> lx_, d_;
+  std::vector<V3> xn_, fixed_, x_, rhs_, dir_, work_;
 };
 
 }  // namespace softlab
