@@ -57,9 +57,13 @@ TEST(Extremes, StiffnessUpToOneBillion) {
     const RunResult e = run_checked(blob(ks, 5e-4, "symplectic_euler"), 50);
     EXPECT_TRUE(e.failed) << ks;
     EXPECT_NE(e.error.find("point"), std::string::npos) << e.error;
-    // The linearised implicit scheme runs it.
+    // The linearised implicit scheme runs it, and so do the large-step schemes at 100× the step.
     const RunResult i = run_checked(blob(ks, 5e-4, "backward_euler"), 50);
     EXPECT_FALSE(i.failed) << ks << ": " << i.error;
+    for (const char* kind : {"xpbd", "fast_mass_spring"}) {
+      const RunResult large = run_checked(blob(ks, 0.05, kind), 20);
+      EXPECT_FALSE(large.failed) << kind << " at k_s " << ks << ": " << large.error;
+    }
   }
 }
 
@@ -67,7 +71,7 @@ TEST(Extremes, TimeStepOfATenthOfASecondWithEveryIntegrator) {
   for (const std::string& kind : integrator_names()) {
     const RunResult r = run_checked(blob(50, 0.1, kind), 30);
     SCOPED_TRACE(std::string(kind) + (r.failed ? ": " + r.error : ": ran"));
-    if (kind == "backward_euler") {
+    if (kind == "backward_euler" || kind == "xpbd" || kind == "fast_mass_spring") {
       EXPECT_FALSE(r.failed);
     }
   }
