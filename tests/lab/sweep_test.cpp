@@ -115,8 +115,15 @@ TEST(Sweep, AForceBudgetSweepGivesEachRunsSharesAndAClosingSummary) {
     EXPECT_NE(at, rows[0].end()) << name;
     return std::size_t(at - rows[0].begin());
   };
-  EXPECT_EQ(std::stod(rows[1][col("share_fluid")]), 0.0) << "beta = 0";
-  EXPECT_GT(std::stod(rows[2][col("share_fluid")]), 0.0) << "beta = 1";
+  // The summary lists runs as they end, which two threads may swap: find each by its β.
+  const auto row_of = [&](const std::string& beta) {
+    for (std::size_t r = 1; r < rows.size(); ++r)
+      if (rows[r][col("beta")] == beta) return r;
+    ADD_FAILURE() << "no run with beta = " << beta;
+    return std::size_t{1};
+  };
+  EXPECT_EQ(std::stod(rows[row_of("0")][col("share_fluid")]), 0.0) << "beta = 0";
+  EXPECT_GT(std::stod(rows[row_of("1")][col("share_fluid")]), 0.0) << "beta = 1";
   for (std::size_t r : {1u, 2u}) {
     double total = 0;
     for (const char* t : {"body", "fluid", "volume", "gravity", "collision"}) total += std::stod(rows[r][col(std::string("share_") + t)]);
