@@ -109,6 +109,13 @@ if(SOFTLAB_HAVE_MPI AND SOFTLAB_MPIRUN)
   set_tests_properties(cli.sweep_mpi PROPERTIES PASS_REGULAR_EXPRESSION "pass: MPI sweeps" TIMEOUT 600
                        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endif()
+# The cost map (bench/cost_map.cpp) in its quick form: its rows and what they must say. Not under
+# the sanitizers: Bullet's library is not built with them, and the map times nothing there.
+if(NOT SOFTLAB_SANITIZE)
+  add_test(NAME cli.cost_map COMMAND ${SOFTLAB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/cost_map_test.py
+           $<TARGET_FILE:softlab_costmap> ${CMAKE_CURRENT_BINARY_DIR}/cost_map)
+  set_tests_properties(cli.cost_map PROPERTIES PASS_REGULAR_EXPRESSION "pass: cost map" TIMEOUT 600)
+endif()
 # A real single-node Slurm, started inside the test (root; Debian slurm-wlm and munge): a job
 # array of 3 shards, merged, equals the one-process sweep. Skipped when not root or no Slurm.
 add_test(NAME cli.sweep_slurm_array COMMAND ${SOFTLAB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/slurm_array_test.py

@@ -1,0 +1,327 @@
+// softlab_costmap: what one simulated second costs at the accuracy it is simulated with, for
+// every integrator at every step it survives, and for Bullet 3's soft body at its own steps.
+//
+//   softlab_costmap [--quick] [--out DIR]      -> DIR/cost_map.csv (default results/accuracy)
+//
+// Cases: the default sphere (1,986 points, springs, gas, gravity, floor; no SPH), the
+// pressurised 162-point blob dropped on a floor, and (not --quick) the wine-glass blob. Each
+// run starts from the scene's rest state and simulates the case's duration; its cost is the wall
+// time of its steps per simulated second (1 thread). Its errors are against the engine's own
+// converged run, since Bullet's parameters are not softlab's: softlab's is RK4 at 1e-4 s,
+// Bullet's its own 1e-4 s run.
+//   settled volume   mean V/V0 over the last quarter of the run
+//   first contact    the first time the lowest point is within 5 cm of the floor
+//   bounce           the rise of the centre of mass after its lowest point following contact
+//   shape            RMS distance of the centred points from the reference's at 8 fixed times,
+//                    over the reference's RMS radius (mean of the 8)
+#include "bench/bullet_body.hpp"
+#include "run/thread_limit.hpp"
+#include "solver/integrator.hpp"
+#include "solver/mesh/generators.hpp"
+#include "solver/scene/library.hpp"
+#include "solver/simulation_error.hpp"
+#include "solver/world.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace softlab::bench {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr int kSamples = 8;
+
+struct Track {
+  std::string status = "completed", message;
+  long long steps = 0, done = 0;
+  double seconds = 0;  // wall time of the steps alone
+  double first_contact = kNaN, bounce = kNaN, settled_volume = kNaN, kinetic_end = kNaN;
+  std::vector<std::vector<Vec3d>> samples;  // positions at the sample times
+};
+
+double volume_of(const std::vector<Vec3d>& points, const std::vector<Triangle>& triangles) {
+  return signed_volume(Mesh{points, triangles});
+}
+
+// Runs `engine` (step(dt) -> false on a blow-up with its message, positions(), triangles(),
+// kinetic()) for `duration` s in steps of dt, recording the measures of the header.
+template <class Engine>
+Track run(Engine& engine, double dt, double duration) {
+  Track t;
+  t.steps = std::llround(duration / dt);
+  const std::vector<Triangle>& tris = engine.triangles();
+  const double v0 = volume_of(engine.positions(), tris);
+  const long long every = std::max<long long>(1, std::llround(1e-3 / dt));  // measures every ~1 ms
+  std::vector<double> com_y, time;
+  double volume_sum = 0;
+  long long volume_n = 0;
+  int next_sample = 0;
+  for (long long k = 1; k <= t.steps; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const bool ok = engine.step(dt, t.message);
+    t.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!ok) {
+      t.status = "blew_up";
+      return t;
+    }
+    t.done = k;
+    const double now = static_cast<double>(k) * dt;
+    const bool sample = next_sample < kSamples && now >= duration * (next_sample + 1) / kSamples - 0.5 * dt;
+    if (k % every != 0 && !sample && k != t.steps) continue;
+    const std::vector<Vec3d> x = engine.positions();
+    double lowest = std::numeric_limits<double>::infinity(), cy = 0;
+    for (const Vec3d& p : x) lowest = std::min(lowest, p.y()), cy += p.y() / static_cast<double>(x.size());
+    if (!std::isfinite(lowest)) {
+      t.status = "blew_up";
+      t.message = "a position is not finite";
+      return t;
+    }
+    if (std::isnan(t.first_contact) && lowest <= 0.05) t.first_contact = now;
+    com_y.push_back(cy);
+    time.push_back(now);
+    if (now >= 0.75 * duration) volume_sum += volume_of(x, tris) / v0, ++volume_n;
+    if (sample) t.samples.push_back(x), ++next_sample;
+  }
+  t.settled_volume = volume_n ? volume_sum / static_cast<double>(volume_n) : kNaN;
+  t.kinetic_end = engine.kinetic();
+  if (!std::isnan(t.first_contact)) {  // the lowest centre within 0.5 s of contact, then the rise
+    std::size_t low = 0;
+    bool found = false;
+    for (std::size_t i = 0; i < time.size(); ++i)
+      if (time[i] >= t.first_contact && time[i] <= t.first_contact + 0.5 && (!found || com_y[i] < com_y[low]))
+        low = i, found = true;
+    double high = com_y[low];
+    for (std::size_t i = low; i < time.size(); ++i) high = std::max(high, com_y[i]);
+    t.bounce = high - com_y[low];
+  }
+  return t;
+}
+
+// softlab's side: a World of one body.
+struct SoftlabEngine {
+  World<double> world;
+  std::vector<Triangle> tris;
+  explicit SoftlabEngine(const Scene& s) : world(s), tris(world.bodies()[0].triangles()) {}
+  bool step(double, std::string& message) {
+    try {
+      world.step();
+      return true;
+    } catch (const SimulationError& e) {
+      message = e.what();
+      return false;
+    }
+  }
+  [[nodiscard]] std::vector<Vec3d> positions() const {
+    std::vector<Vec3d> out;
+    for (const auto& p : world.bodies()[0].x) out.push_back(p);
+    return out;
+  }
+  [[nodiscard]] const std::vector<Triangle>& triangles() const { return tris; }
+  [[nodiscard]] double kinetic() const { return world.stats()[Measure::kinetic_energy]; }
+};
+
+#ifdef SOFTLAB_WITH_BULLET
+struct BulletEngine {
+  BulletSoftSphere body;
+  double mass;
+  BulletEngine(const Mesh& mesh, double m) : body(mesh, m), mass(m) {}
+  bool step(double dt, std::string&) {
+    body.step(dt);
+    return true;  // blow-ups show as non-finite positions
+  }
+  [[nodiscard]] std::vector<Vec3d> positions() const { return body.positions(); }
+  [[nodiscard]] const std::vector<Triangle>& triangles() const { return body.triangles(); }
+  [[nodiscard]] double kinetic() const {
+    const auto v = body.velocities();
+    double e = 0;
+    for (const Vec3d& u : v) e += 0.5 * mass / static_cast<double>(v.size()) * u.squaredNorm();
+    return e;
+  }
+};
+#endif
+
+struct CostCase {
+  std::string name;
+  Scene scene;
+  double duration;
+  bool bullet;  // Bullet enters this case (the same mesh and mass as a pressure body)
+};
+
+std::vector<CostCase> cases(bool quick) {
+  std::vector<CostCase> out;
+  Scene sphere = load_scene("default");
+  sphere.bodies[0].weights.beta = 0;  // the peers have no SPH
+  sphere.backend = "grid";
+  out.push_back({"sphere_floor", sphere, quick ? 0.3 : 4.0, true});
+  Scene blob = one_body_scene("blob_floor", blob_body({.name = "blob", .kd = 0.05, .pressure_n = 5,
+                                                       .weights = {1.0, 0.0, 1.0, 1.0}}));
+  blob.bodies[0].translate = {0, 0.6, 0};
+  blob.colliders.push_back(ColliderSpec{});
+  blob.gravity = {0, -9.81, 0};
+  out.push_back({"blob_floor", blob, quick ? 0.3 : 3.0, false});
+  if (!quick) out.push_back({"wine_glass", load_scene("wine_glass"), 2.0, false});
+  return out;
+}
+
+struct Scheme {
+  std::string integrator;
+  int iterations = 0;  // xpbd, fast_mass_spring
+  [[nodiscard]] std::string label() const {
+    return iterations ? integrator + "_it" + std::to_string(iterations) : integrator;
+  }
+};
+
+std::vector<Scheme> schemes(bool quick) {
+  std::vector<Scheme> out;
+  for (const std::string& k : integrator_names()) {
+    if (k == "xpbd" || k == "fast_mass_spring") {
+      for (int it : quick ? std::vector<int>{4} : std::vector<int>{4, 16, 64}) out.push_back({k, it});
+    } else if (!quick || k == "symplectic_euler" || k == "backward_euler") {
+      out.push_back({k, 0});
+    }
+  }
+  return out;
+}
+
+std::vector<double> steps(bool quick) {
+  if (quick) return {1e-3, 1.0 / 60};
+  return {1e-4, 5e-4, 1e-3, 1.0 / 480, 1.0 / 240, 1.0 / 120, 1.0 / 60, 1.0 / 30};
+}
+
+double shape_error(const Track& t, const Track& ref) {
+  if (t.samples.size() != ref.samples.size() || t.samples.empty()) return kNaN;
+  double sum = 0;
+  for (std::size_t s = 0; s < t.samples.size(); ++s) {
+    const auto& a = t.samples[s];
+    const auto& b = ref.samples[s];
+    if (a.size() != b.size()) return kNaN;
+    Vec3d ca = Vec3d::Zero(), cb = Vec3d::Zero();
+    for (std::size_t i = 0; i < a.size(); ++i) ca += a[i], cb += b[i];
+    ca /= static_cast<double>(a.size());
+    cb /= static_cast<double>(b.size());
+    double d2 = 0, r2 = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) d2 += ((a[i] - ca) - (b[i] - cb)).squaredNorm(), r2 += (b[i] - cb).squaredNorm();
+    sum += std::sqrt(d2 / r2);
+  }
+  return sum / static_cast<double>(t.samples.size());
+}
+
+std::string num(double v) {
+  if (!std::isfinite(v)) return "";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+struct Row {
+  std::string engine, case_name, scheme;
+  int iterations;
+  double dt;
+  Track track;
+};
+
+void write(std::ostream& csv, const Row& r, const Track& ref) {
+  const Track& t = r.track;
+  const bool ran = t.status == "completed";
+  const double ms_step = t.done ? 1e3 * t.seconds / static_cast<double>(t.done) : kNaN;
+  const auto rel = [&](double a, double b) { return ran ? std::abs(a - b) / std::abs(b) : kNaN; };
+  std::string message = t.message;
+  std::replace(message.begin(), message.end(), '"', '\'');
+  csv << r.engine << ',' << r.case_name << ',' << r.scheme << ',' << r.iterations << ',' << num(r.dt) << ','
+      << t.status << ',' << t.steps << ',' << t.done << ',' << num(ms_step) << ',' << num(ms_step / r.dt) << ','
+      << num(ran ? t.settled_volume : kNaN) << ',' << num(ran ? t.first_contact : kNaN) << ','
+      << num(ran ? t.bounce : kNaN) << ',' << num(ran ? t.kinetic_end : kNaN) << ','
+      << num(rel(t.settled_volume, ref.settled_volume)) << ','
+      << num(ran ? std::abs(t.first_contact - ref.first_contact) : kNaN) << ','
+      << num(ran ? std::abs(t.bounce - ref.bounce) : kNaN) << ',' << num(ran ? shape_error(t, ref) : kNaN) << ",\""
+      << message << "\"\n";
+}
+
+int run_map(bool quick, const std::filesystem::path& out) {
+  const ThreadLimit one_thread(1);
+  std::filesystem::create_directories(out);
+  std::ofstream csv(out / "cost_map.csv");
+  csv << "# cost map: wall ms per simulated second (1 thread) against the error from the engine's own converged run\n"
+      << "# softlab reference: rk4 at 1e-4 s; Bullet reference: its own 1e-4 s run\n"
+      << "engine,case,scheme,iterations,dt,status,steps,steps_done,ms_per_step,ms_per_simulated_second,"
+         "settled_volume_rel,first_contact_s,bounce_m,kinetic_end_j,err_settled_volume,err_first_contact_s,"
+         "err_bounce_m,err_shape_rms,message\n";
+  const double ref_dt = quick ? 5e-4 : 1e-4;
+  for (const CostCase& c : cases(quick)) {
+    std::cout << "cost map: case " << c.name << " (" << c.duration << " s simulated)\n" << std::flush;
+    const auto softlab_run = [&](const Scheme& s, double dt) {
+      Scene scene = c.scene;
+      scene.integrator = s.integrator;
+      if (s.iterations) scene.iterations = s.iterations;
+      scene.dt = dt;
+      scene.max_speed = 50;
+      SoftlabEngine e(scene);
+      return run(e, dt, c.duration);
+    };
+    const Track ref = softlab_run({"rk4", 0}, ref_dt);
+    std::vector<Row> rows;
+    for (const Scheme& s : schemes(quick))
+      for (double dt : steps(quick)) {
+        if (s.iterations > 16 && dt < 1e-3) continue;  // many iterations at small steps: off the front
+        Row r{"softlab", c.name, s.label(), s.iterations, dt, softlab_run(s, dt)};
+        write(csv, r, ref);
+        std::printf("  softlab %-22s dt %-9.3g %-9s V %-8.4g %.3f ms/step\n", s.label().c_str(), dt,
+                    r.track.status.c_str(), r.track.settled_volume,
+                    r.track.done ? 1e3 * r.track.seconds / double(r.track.done) : 0.0);
+        std::fflush(stdout);
+      }
+#ifdef SOFTLAB_WITH_BULLET
+    if (c.bullet) {
+      Mesh mesh = build_mesh(c.scene.bodies[0].mesh, c.scene.bodies[0].scale, c.scene.bodies[0].translate);
+      const auto bullet_run = [&](double dt) {
+        BulletEngine e(mesh, c.scene.bodies[0].mass);
+        return run(e, dt, c.duration);
+      };
+      const Track bref = bullet_run(ref_dt);
+      for (double dt : steps(quick)) {
+        Row r{"bullet", c.name, "bullet_softbody", 0, dt, bullet_run(dt)};
+        write(csv, r, bref);
+        std::printf("  bullet  %-22s dt %-9.3g %-9s V %-8.4g %.3f ms/step\n", "softbody", dt,
+                    r.track.status.c_str(), r.track.settled_volume,
+                    r.track.done ? 1e3 * r.track.seconds / double(r.track.done) : 0.0);
+        std::fflush(stdout);
+      }
+    }
+#endif
+  }
+  std::cout << "cost map: -> " << (out / "cost_map.csv").string() << "\n";
+  return 0;
+}
+
+}  // namespace
+}  // namespace softlab::bench
+
+int main(int argc, char** argv) {
+  bool quick = false;
+  std::filesystem::path out = "results/accuracy";
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--quick") quick = true;
+    else if (a == "--out" && i + 1 < argc) out = argv[++i];
+    else {
+      std::cerr << "usage: softlab_costmap [--quick] [--out DIR]\n";
+      return 2;
+    }
+  }
+  try {
+    return softlab::bench::run_map(quick, out);
+  } catch (const std::exception& e) {
+    std::cerr << "softlab_costmap: " << e.what() << "\n";
+    return 1;
+  }
+}
