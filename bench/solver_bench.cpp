@@ -9,6 +9,8 @@
 //                                               the same start; counter contacts_per_step
 //   solver_size/points:N/threads:T              an icosphere of 162 to 2,621,442 points, every force on (grid)
 //   integrator/NAME/points:1986/threads:2       cost per step of each scheme, default scene
+//   large_step/NAME/points:163842/threads:T     xpbd and fast_mass_spring at 1/60 s, symplectic
+//                                               Euler at 1 ms, on the icosphere without SPH
 //
 // Counters: points, and the mean wall time of each phase (ms_neighbors, ms_spring, ms_sph,
 // ms_pressure, ms_gravity, ms_integrate, ms_collide).
@@ -25,6 +27,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <utility>
 
 namespace softlab::bench {
 namespace {
@@ -105,6 +108,16 @@ void register_solver_benchmarks() {
     scene->backend = "grid";
     scene->integrator = integrator.name;
     add("integrator/" + std::string(integrator.name) + "/points:1986/threads:2", scene, 2);
+  }
+  // The large-step schemes where they pay: the 163,842-point icosphere without SPH at 1/60 s
+  // (their default 4 iterations), beside symplectic Euler at the 1 ms step it survives there.
+  for (const auto& [name, dt] : {std::pair<const char*, double>{"symplectic_euler", 1e-3}, {"xpbd", 1.0 / 60}, {"fast_mass_spring", 1.0 / 60}}) {
+    auto scene = std::make_shared<Scene>(default_scene_as_icosphere(7));
+    scene->bodies[0].weights.beta = 0;
+    scene->integrator = name;
+    scene->dt = dt;
+    for (int threads : {1, 2})
+      add("large_step/" + std::string(name) + "/points:163842/threads:" + std::to_string(threads), scene, threads);
   }
 }
 

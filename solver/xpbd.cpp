@@ -42,8 +42,14 @@ void Xpbd<Real>::advance(SoftBody<Real>& body, Real dt, const ForceEval<Real>& e
   using V3 = Vec3<Real>;
   const std::size_t n = body.size();
   const std::vector<Edge>& edges = body.topology().edges;
-  if (coloured_ != body.shape.get()) {
-    colours_ = colour_springs(n, edges);
+  if (coloured_ != body.shape.get()) {  // the springs in colour order, once per topology
+    const std::vector<std::vector<Index>> colours = colour_springs(n, edges);
+    order_.clear();
+    colour_begin_.assign(1, 0);
+    for (const std::vector<Index>& colour : colours) {
+      for (Index e : colour) order_.push_back({edges[e][0], edges[e][1], e});
+      colour_begin_.push_back(order_.size());
+    }
     coloured_ = body.shape.get();
   }
   eval(body.x, body.v, body.f);  // everything but the springs
@@ -58,30 +64,42 @@ void Xpbd<Real>::advance(SoftBody<Real>& body, Real dt, const ForceEval<Real>& e
   const Real ks = alpha * static_cast<Real>(body.spec.ks);
   Real c = alpha * static_cast<Real>(body.spec.kd);
   if (body.spec.damping == DampingForm::isotropic) c *= dt;
-  lambda_.assign(edges.size(), Real(0));
   if (ks > Real(0)) {
+    // Per spring in colour order: its rest length, its span at the start of the step (so that
+    // ∇C·(p − x) = n̂·((p_b − p_a) − (x_b − x_a)) reads only the two moving ends) and λ. The
+    // iterations then read these in sequence and the points at random.
+    const std::size_t m = order_.size();
+    span_.resize(m);
+    rest_.resize(m);
+    lambda_.assign(m, Real(0));
+    parallel_for_blocks(m, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t k = begin; k < end; ++k) {
+        span_[k] = body.x[order_[k].b] - body.x[order_[k].a];
+        rest_[k] = body.rest_length[order_[k].edge];
+      }
+    });
     const Real compliance = Real(1) / (ks * dt * dt);  // α̃
     const Real gamma = compliance * c * dt;             // α̃ h² c / h
     const Real denominator = (Real(1) + gamma) * (w + w) + compliance;
-    const std::vector<V3>& x = body.x;
     for (int it = 0; it < iterations_; ++it)
-      for (const std::vector<Index>& colour : colours_)
-        parallel_for_blocks(colour.size(), [&](std::size_t begin, std::size_t end) {
-          for (std::size_t k = begin; k < end; ++k) {
-            const Index e = colour[k];
-            const auto [a, b] = edges[e];
+      for (std::size_t colour = 0; colour + 1 < colour_begin_.size(); ++colour) {
+        const std::size_t first = colour_begin_[colour];
+        parallel_for_blocks(colour_begin_[colour + 1] - first, [&](std::size_t begin, std::size_t end) {
+          for (std::size_t k = first + begin; k < first + end; ++k) {
+            const Index a = order_[k].a, b = order_[k].b;
             const V3 d = p_[b] - p_[a];
             const Real len = d.norm();
             if (!(len > Real(0))) continue;  // no direction
             const V3 u = d / len;
-            const Real constraint = len - body.rest_length[e];
-            const Real moved = u.dot((p_[b] - x[b]) - (p_[a] - x[a]));  // ∇C·(p − x)
-            const Real dl = (-constraint - compliance * lambda_[e] - gamma * moved) / denominator;
-            lambda_[e] += dl;
+            const Real constraint = len - rest_[k];
+            const Real moved = u.dot(d - span_[k]);  // ∇C·(p − x)
+            const Real dl = (-constraint - compliance * lambda_[k] - gamma * moved) / denominator;
+            lambda_[k] += dl;
             p_[a] -= (w * dl) * u;
             p_[b] += (w * dl) * u;
           }
         });
+      }
   }
   const Real inv_dt = Real(1) / dt;
   parallel_for_points(n, [&](std::size_t i) {

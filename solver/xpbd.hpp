@@ -19,7 +19,9 @@
 //
 // Gauss–Seidel over a colouring of the springs: no two springs of a colour share a point, so a
 // colour's springs are projected in parallel with disjoint writes, and every thread count gives
-// the same bits. The colouring is greedy and computed once per topology.
+// the same bits. The colouring is greedy and computed once per topology; the springs are kept in
+// colour order beside their rest length, λ and span x_b − x_a at the step's start, so that an
+// iteration reads those in sequence and only the moving ends p at random.
 #pragma once
 
 #include "solver/integrator.hpp"
@@ -42,10 +44,15 @@ class Xpbd final : public Integrator<Real> {
   [[nodiscard]] bool owns_springs() const override { return true; }
 
  private:
+  struct Spring {
+    Index a, b, edge;  // its ends and its index in the topology's edge list
+  };
   int iterations_;
-  const BodyTopology* coloured_ = nullptr;  // the topology colours_ belongs to
-  std::vector<std::vector<Index>> colours_;
-  std::vector<Real> lambda_;
+  const BodyTopology* coloured_ = nullptr;  // the topology order_ belongs to
+  std::vector<Spring> order_;               // the springs colour by colour
+  std::vector<std::size_t> colour_begin_;   // colour c is order_[colour_begin_[c], colour_begin_[c + 1])
+  std::vector<Vec3<Real>> span_;            // per spring of order_: x_b − x_a at the step's start
+  std::vector<Real> rest_, lambda_;         // per spring of order_
   std::vector<Vec3<Real>> p_;
 };
 
