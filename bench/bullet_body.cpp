@@ -82,6 +82,8 @@ std::vector<Vec3d> BulletSoftSphere::positions() const {
   return out;
 }
 
+double BulletSoftSphere::margin() const { return world_->body->getCollisionShape()->getMargin(); }
+
 std::vector<Vec3d> BulletSoftSphere::velocities() const {
   std::vector<Vec3d> out;
   for (int i = 0; i < world_->body->m_nodes.size(); ++i) {

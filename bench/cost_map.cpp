@@ -1,16 +1,19 @@
 // softlab_costmap: what one simulated second costs at the accuracy it is simulated with, for
 // every integrator at every step it survives, and for Bullet 3's soft body at its own steps.
 //
-//   softlab_costmap [--quick] [--out DIR]      -> DIR/cost_map.csv (default results/accuracy)
+//   softlab_costmap [--quick] [--out DIR]   -> DIR/cost_map.csv (default results/accuracy)
+//   softlab_costmap --large [--out DIR]     -> DIR/cost_map_large.csv
 //
 // Cases: the default sphere (1,986 points, springs, gas, gravity, floor; no SPH), the
-// pressurised 162-point blob dropped on a floor, and (not --quick) the wine-glass blob. Each
-// run starts from the scene's rest state and simulates the case's duration; its cost is the wall
-// time of its steps per simulated second (1 thread). Its errors are against the engine's own
-// converged run, since Bullet's parameters are not softlab's: softlab's is RK4 at 1e-4 s,
-// Bullet's its own 1e-4 s run.
+// pressurised 162-point blob dropped on a floor, and (not --quick) the wine-glass blob, on 1
+// thread; with --large, the sphere's material on the 163,842-point icosphere on 2 threads (see
+// large_plan). Each run starts from the scene's rest state and simulates the case's duration;
+// its cost is the wall time of its steps per simulated second. Its errors are against the
+// engine's own converged run, since Bullet's parameters are not softlab's: on the small cases
+// softlab's is RK4 at 1e-4 s, Bullet's its own 1e-4 s run (the file's header names each case's).
 //   settled volume   mean V/V0 over the last quarter of the run
-//   first contact    the first time the lowest point is within 5 cm of the floor
+//   first contact    the first time the lowest point is within 5 cm of where the engine's floor
+//                    holds it (softlab: the floor; Bullet: its collision margin above it)
 //   bounce           the rise of the centre of mass after its lowest point following contact
 //   shape            RMS distance of the centred points from the reference's at 8 fixed times,
 //                    over the reference's RMS radius (mean of the 8)
@@ -30,8 +33,7 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
-#include <map>
-#include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -54,7 +56,7 @@ double volume_of(const std::vector<Vec3d>& points, const std::vector<Triangle>& 
 }
 
 // Runs `engine` (step(dt) -> false on a blow-up with its message, positions(), triangles(),
-// kinetic()) for `duration` s in steps of dt, recording the measures of the header.
+// kinetic(), rest_height()) for `duration` s in steps of dt, recording the measures of the header.
 template <class Engine>
 Track run(Engine& engine, double dt, double duration) {
   Track t;
@@ -86,7 +88,7 @@ Track run(Engine& engine, double dt, double duration) {
       t.message = "a position is not finite";
       return t;
     }
-    if (std::isnan(t.first_contact) && lowest <= 0.05) t.first_contact = now;
+    if (std::isnan(t.first_contact) && lowest <= engine.rest_height() + 0.05) t.first_contact = now;
     com_y.push_back(cy);
     time.push_back(now);
     if (now >= 0.75 * duration) volume_sum += volume_of(x, tris) / v0, ++volume_n;
@@ -128,6 +130,7 @@ struct SoftlabEngine {
   }
   [[nodiscard]] const std::vector<Triangle>& triangles() const { return tris; }
   [[nodiscard]] double kinetic() const { return world.stats()[Measure::kinetic_energy]; }
+  [[nodiscard]] static double rest_height() { return 0; }  // points rest on the floor
 };
 
 #ifdef SOFTLAB_WITH_BULLET
@@ -141,6 +144,7 @@ struct BulletEngine {
   }
   [[nodiscard]] std::vector<Vec3d> positions() const { return body.positions(); }
   [[nodiscard]] const std::vector<Triangle>& triangles() const { return body.triangles(); }
+  [[nodiscard]] double rest_height() const { return body.margin(); }  // Bullet's points rest on its margin
   [[nodiscard]] double kinetic() const {
     const auto v = body.velocities();
     double e = 0;
@@ -150,29 +154,6 @@ struct BulletEngine {
 };
 #endif
 
-struct CostCase {
-  std::string name;
-  Scene scene;
-  double duration;
-  bool bullet;  // Bullet enters this case (the same mesh and mass as a pressure body)
-};
-
-std::vector<CostCase> cases(bool quick) {
-  std::vector<CostCase> out;
-  Scene sphere = load_scene("default");
-  sphere.bodies[0].weights.beta = 0;  // the peers have no SPH
-  sphere.backend = "grid";
-  out.push_back({"sphere_floor", sphere, quick ? 0.3 : 4.0, true});
-  Scene blob = one_body_scene("blob_floor", blob_body({.name = "blob", .kd = 0.05, .pressure_n = 5,
-                                                       .weights = {1.0, 0.0, 1.0, 1.0}}));
-  blob.bodies[0].translate = {0, 0.6, 0};
-  blob.colliders.push_back(ColliderSpec{});
-  blob.gravity = {0, -9.81, 0};
-  out.push_back({"blob_floor", blob, quick ? 0.3 : 3.0, false});
-  if (!quick) out.push_back({"wine_glass", load_scene("wine_glass"), 2.0, false});
-  return out;
-}
-
 struct Scheme {
   std::string integrator;
   int iterations = 0;  // xpbd, fast_mass_spring
@@ -181,21 +162,79 @@ struct Scheme {
   }
 };
 
-std::vector<Scheme> schemes(bool quick) {
-  std::vector<Scheme> out;
+struct Run {
+  Scheme scheme;
+  double dt;
+};
+
+struct CostCase {
+  std::string name;
+  Scene scene;
+  double duration;
+  std::vector<Run> runs;       // softlab's
+  Run reference;               // softlab's converged run
+  std::vector<double> bullet;  // Bullet's steps (the same mesh and mass as a pressure body)
+  double bullet_reference;     // Bullet's converged step
+};
+
+struct Plan {
+  std::string file;
+  int threads;
+  std::vector<CostCase> cases;
+};
+
+// Every integrator at every step of `dts`; xpbd and fast mass-spring at each of `iterations`
+// (more than 16 only from 1 ms: many iterations at small steps are off the front).
+std::vector<Run> every_scheme(const std::vector<double>& dts, const std::vector<int>& iterations,
+                              bool quick) {
+  std::vector<Run> out;
   for (const std::string& k : integrator_names()) {
-    if (k == "xpbd" || k == "fast_mass_spring") {
-      for (int it : quick ? std::vector<int>{4} : std::vector<int>{4, 16, 64}) out.push_back({k, it});
-    } else if (!quick || k == "symplectic_euler" || k == "backward_euler") {
-      out.push_back({k, 0});
-    }
+    std::vector<Scheme> variants;
+    if (k == "xpbd" || k == "fast_mass_spring")
+      for (int it : iterations) variants.push_back({k, it});
+    else if (!quick || k == "symplectic_euler" || k == "backward_euler")
+      variants.push_back({k, 0});
+    for (const Scheme& s : variants)
+      for (double dt : dts)
+        if (s.iterations <= 16 || dt >= 1e-3) out.push_back({s, dt});
   }
   return out;
 }
 
-std::vector<double> steps(bool quick) {
-  if (quick) return {1e-3, 1.0 / 60};
-  return {1e-4, 5e-4, 1e-3, 1.0 / 480, 1.0 / 240, 1.0 / 120, 1.0 / 60, 1.0 / 30};
+Plan small_plan(bool quick) {
+  const std::vector<double> dts = quick ? std::vector<double>{1e-3, 1.0 / 60}
+                                        : std::vector<double>{1e-4, 5e-4, 1e-3, 1.0 / 480, 1.0 / 240, 1.0 / 120, 1.0 / 60, 1.0 / 30};
+  const std::vector<Run> runs = every_scheme(dts, quick ? std::vector<int>{4} : std::vector<int>{1, 4, 16, 64}, quick);
+  const Run reference{{"rk4"}, quick ? 5e-4 : 1e-4};
+  Plan plan{"cost_map.csv", 1, {}};
+  Scene sphere = load_scene("default");
+  sphere.bodies[0].weights.beta = 0;  // the peers have no SPH
+  sphere.backend = "grid";
+  plan.cases.push_back({"sphere_floor", sphere, quick ? 0.3 : 4.0, runs, reference, dts, reference.dt});
+  Scene blob = one_body_scene("blob_floor", blob_body({.name = "blob", .kd = 0.05, .pressure_n = 5,
+                                                       .weights = {1.0, 0.0, 1.0, 1.0}}));
+  blob.bodies[0].translate = {0, 0.6, 0};
+  blob.colliders.push_back(ColliderSpec{});
+  blob.gravity = {0, -9.81, 0};
+  plan.cases.push_back({"blob_floor", blob, quick ? 0.3 : 3.0, runs, reference, {}, 0});
+  if (!quick) plan.cases.push_back({"wine_glass", load_scene("wine_glass"), 2.0, runs, reference, {}, 0});
+  return plan;
+}
+
+// The default scene's material on the 163,842-point icosphere, no SPH, on 2 threads, for one
+// simulated second: the large-step schemes at 1/60 s against symplectic Euler at the largest
+// step it survives, each against symplectic Euler at 2.5e-4 s; Bullet at 1/60 s against its
+// own 1/240 s run (smaller Bullet steps cost minutes here).
+Plan large_plan() {
+  Plan plan{"cost_map_large.csv", 2, {}};
+  Scene s = default_scene_as_icosphere(7);
+  s.bodies[0].weights.beta = 0;
+  const double h = 1.0 / 60;
+  plan.cases.push_back({"icosphere_163842", s, 1.0,
+                        {{{"symplectic_euler"}, 1e-3}, {{"xpbd", 4}, h}, {{"xpbd", 16}, h},
+                         {{"fast_mass_spring", 4}, h}, {{"fast_mass_spring", 16}, h}},
+                        {{"symplectic_euler"}, 2.5e-4}, {h}, 1.0 / 240});
+  return plan;
 }
 
 double shape_error(const Track& t, const Track& ref) {
@@ -247,17 +286,26 @@ void write(std::ostream& csv, const Row& r, const Track& ref) {
       << message << "\"\n";
 }
 
-int run_map(bool quick, const std::filesystem::path& out) {
-  const ThreadLimit one_thread(1);
+int run_map(const Plan& plan, const std::filesystem::path& out) {
+  const ThreadLimit limit(plan.threads);
   std::filesystem::create_directories(out);
-  std::ofstream csv(out / "cost_map.csv");
-  csv << "# cost map: wall ms per simulated second (1 thread) against the error from the engine's own converged run\n"
-      << "# softlab reference: rk4 at 1e-4 s; Bullet reference: its own 1e-4 s run\n"
-      << "engine,case,scheme,iterations,dt,status,steps,steps_done,ms_per_step,ms_per_simulated_second,"
+  std::ofstream csv(out / plan.file);
+  if (!csv) throw std::runtime_error("cannot write " + (out / plan.file).string());
+  csv << "# cost map: wall ms per simulated second (" << plan.threads << (plan.threads == 1 ? " thread" : " threads")
+      << ") against the error from the engine's own converged run\n";
+  for (const CostCase& c : plan.cases)
+    csv << "# " << c.name << ": softlab reference " << c.reference.scheme.label() << " at " << num(c.reference.dt) << " s"
+        << (c.bullet.empty() ? std::string() : "; Bullet reference: its own " + num(c.bullet_reference) + " s run") << "\n";
+  csv << "engine,case,scheme,iterations,dt,status,steps,steps_done,ms_per_step,ms_per_simulated_second,"
          "settled_volume_rel,first_contact_s,bounce_m,kinetic_end_j,err_settled_volume,err_first_contact_s,"
          "err_bounce_m,err_shape_rms,message\n";
-  const double ref_dt = quick ? 5e-4 : 1e-4;
-  for (const CostCase& c : cases(quick)) {
+  const auto report = [](const Row& r) {
+    std::printf("  %-7s %-22s dt %-9.3g %-9s V %-8.4g %.3f ms/step\n", r.engine.c_str(), r.scheme.c_str(), r.dt,
+                r.track.status.c_str(), r.track.settled_volume,
+                r.track.done ? 1e3 * r.track.seconds / double(r.track.done) : 0.0);
+    std::fflush(stdout);
+  };
+  for (const CostCase& c : plan.cases) {
     std::cout << "cost map: case " << c.name << " (" << c.duration << " s simulated)\n" << std::flush;
     const auto softlab_run = [&](const Scheme& s, double dt) {
       Scene scene = c.scene;
@@ -268,38 +316,31 @@ int run_map(bool quick, const std::filesystem::path& out) {
       SoftlabEngine e(scene);
       return run(e, dt, c.duration);
     };
-    const Track ref = softlab_run({"rk4", 0}, ref_dt);
-    std::vector<Row> rows;
-    for (const Scheme& s : schemes(quick))
-      for (double dt : steps(quick)) {
-        if (s.iterations > 16 && dt < 1e-3) continue;  // many iterations at small steps: off the front
-        Row r{"softlab", c.name, s.label(), s.iterations, dt, softlab_run(s, dt)};
-        write(csv, r, ref);
-        std::printf("  softlab %-22s dt %-9.3g %-9s V %-8.4g %.3f ms/step\n", s.label().c_str(), dt,
-                    r.track.status.c_str(), r.track.settled_volume,
-                    r.track.done ? 1e3 * r.track.seconds / double(r.track.done) : 0.0);
-        std::fflush(stdout);
-      }
+    const Track ref = softlab_run(c.reference.scheme, c.reference.dt);
+    for (const Run& planned : c.runs) {
+      const Row r{"softlab", c.name, planned.scheme.label(), planned.scheme.iterations, planned.dt,
+                  softlab_run(planned.scheme, planned.dt)};
+      write(csv, r, ref);
+      report(r);
+    }
 #ifdef SOFTLAB_WITH_BULLET
-    if (c.bullet) {
-      Mesh mesh = build_mesh(c.scene.bodies[0].mesh, c.scene.bodies[0].scale, c.scene.bodies[0].translate);
+    if (!c.bullet.empty()) {
+      const BodySpec& b = c.scene.bodies[0];
+      const Mesh mesh = build_mesh(b.mesh, b.scale, b.translate);
       const auto bullet_run = [&](double dt) {
-        BulletEngine e(mesh, c.scene.bodies[0].mass);
+        BulletEngine e(mesh, b.mass);
         return run(e, dt, c.duration);
       };
-      const Track bref = bullet_run(ref_dt);
-      for (double dt : steps(quick)) {
-        Row r{"bullet", c.name, "bullet_softbody", 0, dt, bullet_run(dt)};
+      const Track bref = bullet_run(c.bullet_reference);
+      for (double dt : c.bullet) {
+        const Row r{"bullet", c.name, "bullet_softbody", 0, dt, bullet_run(dt)};
         write(csv, r, bref);
-        std::printf("  bullet  %-22s dt %-9.3g %-9s V %-8.4g %.3f ms/step\n", "softbody", dt,
-                    r.track.status.c_str(), r.track.settled_volume,
-                    r.track.done ? 1e3 * r.track.seconds / double(r.track.done) : 0.0);
-        std::fflush(stdout);
+        report(r);
       }
     }
 #endif
   }
-  std::cout << "cost map: -> " << (out / "cost_map.csv").string() << "\n";
+  std::cout << "cost map: -> " << (out / plan.file).string() << "\n";
   return 0;
 }
 
@@ -307,19 +348,20 @@ int run_map(bool quick, const std::filesystem::path& out) {
 }  // namespace softlab::bench
 
 int main(int argc, char** argv) {
-  bool quick = false;
+  bool quick = false, large = false;
   std::filesystem::path out = "results/accuracy";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--quick") quick = true;
+    else if (a == "--large") large = true;
     else if (a == "--out" && i + 1 < argc) out = argv[++i];
     else {
-      std::cerr << "usage: softlab_costmap [--quick] [--out DIR]\n";
+      std::cerr << "usage: softlab_costmap [--quick | --large] [--out DIR]\n";
       return 2;
     }
   }
   try {
-    return softlab::bench::run_map(quick, out);
+    return softlab::bench::run_map(large ? softlab::bench::large_plan() : softlab::bench::small_plan(quick), out);
   } catch (const std::exception& e) {
     std::cerr << "softlab_costmap: " << e.what() << "\n";
     return 1;
