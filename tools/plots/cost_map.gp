@@ -13,7 +13,7 @@ set logscale xy
 set format x "%.0e"
 set format y "%.0e"
 
-floor = 1e-6  # errors below this (the reference itself) are drawn on it
+floor = 1e-6  # errors below this are drawn on it: the reference run itself sits there
 csv = dir."/cost_map.csv"
 rows(c, s) = sprintf("< grep -v '^#' %s | awk -F, '$2==\"%s\" && $3==\"%s\" && $6==\"completed\"'", csv, c, s)
 # The front: completed softlab runs of a case by rising cost, kept while their error falls.
