@@ -31,7 +31,8 @@ class BulletSoftSphere {
   [[nodiscard]] std::vector<Vec3d> positions() const;
   [[nodiscard]] std::vector<Vec3d> velocities() const;
   [[nodiscard]] const std::vector<Triangle>& triangles() const { return triangles_; }
-  // The body's collision margin (Bullet's default, 0.25 m): its points rest this far above the floor.
+  // The body's collision margin (Bullet's default, 0.25 m): its points stay at least this far
+  // above the floor.
   [[nodiscard]] double margin() const;
 
  private:

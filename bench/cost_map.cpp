@@ -13,7 +13,8 @@
 // softlab's is RK4 at 1e-4 s, Bullet's its own 1e-4 s run (the file's header names each case's).
 //   settled volume   mean V/V0 over the last quarter of the run
 //   first contact    the first time the lowest point is within 5 cm of where the engine's floor
-//                    holds it (softlab: the floor; Bullet: its collision margin above it)
+//                    holds it (softlab: the floor; Bullet: its collision margin above it, though
+//                    its points mostly rest a few cm higher and the column stays empty)
 //   bounce           the rise of the centre of mass after its lowest point following contact
 //   shape            RMS distance of the centred points from the reference's at 8 fixed times,
 //                    over the reference's RMS radius (mean of the 8)
@@ -144,7 +145,7 @@ struct BulletEngine {
   }
   [[nodiscard]] std::vector<Vec3d> positions() const { return body.positions(); }
   [[nodiscard]] const std::vector<Triangle>& triangles() const { return body.triangles(); }
-  [[nodiscard]] double rest_height() const { return body.margin(); }  // Bullet's points rest on its margin
+  [[nodiscard]] double rest_height() const { return body.margin(); }  // Bullet's points stay above its margin
   [[nodiscard]] double kinetic() const {
     const auto v = body.velocities();
     double e = 0;
