@@ -23,7 +23,7 @@ def load(path):
     if rows and not need <= rows[0].keys():
         sys.exit("cost_front: %s: missing columns %s" % (path, ", ".join(sorted(need - rows[0].keys()))))
     for r in rows:
-        for k in ("dt", "ms_per_simulated_second", "err_settled_volume", "err_shape_rms", "settled_volume_rel"):
+        for k in ("dt", "ms_per_step", "ms_per_simulated_second", "err_settled_volume", "err_shape_rms", "settled_volume_rel"):
             try:
                 r[k] = float(r[k]) if r.get(k) not in (None, "") else None
             except ValueError:
@@ -66,13 +66,15 @@ def main():
                 r = good[0]
                 best[key] = r
                 print("| %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
-                    r["engine"], r["scheme"], step(r["dt"]), fmt(r["ms_per_simulated_second"]), fmt(float(r["ms_per_step"])),
+                    r["engine"], r["scheme"], step(r["dt"]), fmt(r["ms_per_simulated_second"]), fmt(r["ms_per_step"]),
                     fmt(r["settled_volume_rel"], 4), fmt(r["err_settled_volume"], 2), fmt(r["err_shape_rms"], 2),
                     step(largest) if largest else "—"))
             else:
                 print("| %s | %s | none within | | | | | | %s |" % (key[0], key[1], step(largest) if largest else "none"))
-        engines = dict.fromkeys(e for e, _ in best)
-        cheapest = {e: min((r for (k, _), r in best.items() if k == e), key=lambda r: r["ms_per_simulated_second"]) for e in engines}
+        cheapest = {}  # per engine, its cheapest run within
+        for (engine, _), r in best.items():
+            if engine not in cheapest or r["ms_per_simulated_second"] < cheapest[engine]["ms_per_simulated_second"]:
+                cheapest[engine] = r
         if cheapest:
             print()
             for e, r in cheapest.items():
