@@ -27,7 +27,8 @@ softlab_test(solver_tests
   solver/force_budget_test.cpp
   solver/undulation_test.cpp
   solver/fluid_strength_test.cpp
-  solver/large_step_test.cpp)
+  solver/large_step_test.cpp
+  solver/body_collision_test.cpp)
 softlab_test(poisoned_heap_tests solver/poisoned_heap_test.cpp)  # its own binary: it replaces operator new
 softlab_test(run_tests run/vtk_test.cpp run/budget_table_test.cpp)
 softlab_test(lab_tests lab/accuracy_test.cpp lab/sweep_test.cpp)
