@@ -3,7 +3,9 @@
 #include "solver/mesh/mesh_io.hpp"
 #include "solver/parallel.hpp"
 
+#include <algorithm>
 #include <atomic>
+#include <numeric>
 
 namespace softlab {
 
@@ -105,9 +107,25 @@ std::size_t resolve_collisions(SoftBody<Real>& body, std::span<const Collider<Re
   return total;
 }
 
+template <class Real>
+std::size_t resolve_collisions(std::vector<SoftBody<Real>>& bodies, std::span<const Collider<Real>> colliders) {
+  if (colliders.empty()) return 0;
+  std::vector<std::size_t> contacts(bodies.size(), 0);
+  const auto one = [&](std::size_t b) { contacts[b] = resolve_collisions<Real>(bodies[b], colliders); };
+  if (bodies.size() == 1 || std::any_of(colliders.begin(), colliders.end(), needs_vertices<Real>))
+    for (std::size_t b = 0; b < bodies.size(); ++b) one(b);
+  else
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, bodies.size(), 16), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t b = r.begin(); b != r.end(); ++b) one(b);
+    });
+  return std::accumulate(contacts.begin(), contacts.end(), std::size_t(0));
+}
+
 template struct Collider<float>;
 template struct Collider<double>;
 template std::size_t resolve_collisions<float>(SoftBody<float>&, std::span<const Collider<float>>);
 template std::size_t resolve_collisions<double>(SoftBody<double>&, std::span<const Collider<double>>);
+template std::size_t resolve_collisions<float>(std::vector<SoftBody<float>>&, std::span<const Collider<float>>);
+template std::size_t resolve_collisions<double>(std::vector<SoftBody<double>>&, std::span<const Collider<double>>);
 
 }  // namespace softlab

@@ -40,4 +40,10 @@ struct Collider {
 template <class Real>
 std::size_t resolve_collisions(SoftBody<Real>& body, std::span<const Collider<Real>> colliders);
 
+// The same for every body, bodies side by side (2,048 space blobs have 162 points each, too few
+// to split). Body by body when a collider is a points-mode mesh, whose vertex query runs one at
+// a time. The points meet the same colliders in the same order either way.
+template <class Real>
+std::size_t resolve_collisions(std::vector<SoftBody<Real>>& bodies, std::span<const Collider<Real>> colliders);
+
 }  // namespace softlab

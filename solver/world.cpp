@@ -132,9 +132,7 @@ void World<Real>::step() {
       collision_dv_.resize(nb);
       for (std::size_t k = 0; k < nb; ++k) collision_dv_[k] = bodies_[k].v;
     }
-    contacts_ = 0;
-    for (SoftBody<Real>& body : bodies_)
-      contacts_ += resolve_collisions<Real>(body, std::span<const Collider<Real>>(colliders_));
+    contacts_ = resolve_collisions<Real>(bodies_, std::span<const Collider<Real>>(colliders_));
     if (contact_) contacts_ += contact_->resolve(bodies_);
     if (record_collisions_)
       for (std::size_t k = 0; k < nb; ++k)
@@ -176,10 +174,10 @@ void World<Real>::check_collapse() const {
 template <class Real>
 void World<Real>::check_state() const {
   const Real max_v2 = static_cast<Real>(scene_.max_speed * scene_.max_speed);
-  for (const SoftBody<Real>& b : bodies_) {
-    // The lowest offending index, whatever the thread count.
-    const std::size_t none = std::numeric_limits<std::size_t>::max();
-    const std::size_t bad = tbb::parallel_reduce(
+  const std::size_t none = std::numeric_limits<std::size_t>::max();
+  // Each body's lowest offending index, whatever the thread count; bodies side by side.
+  const auto first_bad = [&](const SoftBody<Real>& b) {
+    return tbb::parallel_reduce(
         tbb::blocked_range<std::size_t>(0, b.size(), kPointGrain), none,
         [&](const tbb::blocked_range<std::size_t>& r, std::size_t found) {
           for (std::size_t i = r.begin(); i != r.end() && i < found; ++i)
@@ -188,7 +186,15 @@ void World<Real>::check_state() const {
           return found;
         },
         [](std::size_t a, std::size_t c) { return std::min(a, c); });
+  };
+  bad_point_.resize(bodies_.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, bodies_.size(), 16), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t k = r.begin(); k != r.end(); ++k) bad_point_[k] = first_bad(bodies_[k]);
+  });
+  for (std::size_t k = 0; k < bodies_.size(); ++k) {  // the lowest body that has one
+    const std::size_t bad = bad_point_[k];
     if (bad == none) continue;
+    const SoftBody<Real>& b = bodies_[k];
     std::ostringstream msg;
     msg << "blow-up at frame " << frames_ + 1 << " (step " << steps_ << ", t = " << time_
         << " s): body '" << b.spec.name << "' point " << bad << ": ";

@@ -75,6 +75,7 @@ class World {
   std::vector<std::unique_ptr<Integrator<Real>>> integrators_;  // one per body
   std::vector<PhaseTimes> body_times_;
   std::vector<std::string> body_errors_;
+  mutable std::vector<std::size_t> bad_point_;  // check_state: each body's first bad point
   std::unique_ptr<BodyCollision<Real>> contact_;  // between bodies, when scene.contact_distance > 0
   std::vector<LungState> lungs_;                  // per body (used by lung bodies)
   std::vector<RestHarmonics> rest_harmonics_;     // per body: the undulation measure's rest fit
