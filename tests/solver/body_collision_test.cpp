@@ -1,7 +1,9 @@
 // Contacts between bodies: the broad phase (only points inside another body's grown box are
 // searched) against an all-pairs reference written out here, bit for bit, with every backend.
+#include "run/thread_limit.hpp"
 #include "solver/body_collision.hpp"
 #include "solver/scene/library.hpp"
+#include "solver/world.hpp"
 
 #include <gtest/gtest.h>
 
@@ -106,6 +108,23 @@ TEST(BodyCollision, BodiesWhoseBoxesDoNotMeetAreNotSearched) {
   contact.resolve(bodies);
   EXPECT_GT(contact.last_candidates(), 0u);
   EXPECT_LT(contact.last_candidates(), 40u);
+}
+
+// 16 space blobs piled up (contacts from about step 280): the broad phase's parallel passes
+// give the same bits on one thread and on two.
+TEST(BodyCollision, PiledBlobsGiveTheSameBitsOnOneAndTwoThreads) {
+  const auto run = [](int threads, double contact_distance) {
+    const ThreadLimit limit(threads);
+    Scene scene = space_blobs_scene(16);
+    scene.contact_distance = contact_distance;
+    World<double> w(scene);
+    for (int k = 0; k < 340; ++k) w.step();
+    return w.state_hash();
+  };
+  const Scene scene = space_blobs_scene(16);
+  const std::uint64_t one = run(1, scene.contact_distance);
+  EXPECT_EQ(one, run(2, scene.contact_distance));
+  EXPECT_NE(one, run(1, 0.0));  // the blobs did touch: without contacts the state differs
 }
 
 }  // namespace
