@@ -8,18 +8,6 @@
 
 namespace softlab {
 
-namespace {
-
-// fn(b) for every body b, bodies side by side (most are small: 16 to a task).
-template <class Fn>
-void each_body(std::size_t bodies, Fn&& fn) {
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, bodies, 16), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t b = r.begin(); b != r.end(); ++b) fn(b);
-  });
-}
-
-}  // namespace
-
 template <class Real>
 BodyCollision<Real>::BodyCollision(double distance, double restitution, std::string_view backend)
     : distance_(static_cast<Real>(distance)),
@@ -32,7 +20,7 @@ Real BodyCollision<Real>::find_partners(const std::vector<SoftBody<Real>>& bodie
   using V3 = Vec3<Real>;
   lo_.resize(nb);
   hi_.resize(nb);
-  each_body(nb, [&](std::size_t b) {
+  parallel_for_bodies(nb, [&](std::size_t b) {
     V3 lo = V3::Constant(std::numeric_limits<Real>::infinity()), hi = -lo;
     for (const V3& p : bodies[b].x) {
       lo = lo.cwiseMin(p);
@@ -87,7 +75,7 @@ void BodyCollision<Real>::broad_phase(const std::vector<SoftBody<Real>>& bodies)
   for (std::size_t b = 0; b < nb; ++b) all_first_[b + 1] = all_first_[b] + bodies[b].size();
   kept_.resize(all_first_.back());
   first_.assign(nb + 1, 0);
-  each_body(nb, [&](std::size_t b) {
+  parallel_for_bodies(nb, [&](std::size_t b) {
     std::size_t count = 0;
     std::uint8_t* kept = kept_.data() + all_first_[b];
     const auto& x = bodies[b].x;
@@ -109,7 +97,7 @@ void BodyCollision<Real>::broad_phase(const std::vector<SoftBody<Real>>& bodies)
   mass_.resize(n);
   body_of_.resize(n);
   point_of_.resize(n);
-  each_body(nb, [&](std::size_t b) {
+  parallel_for_bodies(nb, [&](std::size_t b) {
     const SoftBody<Real>& body = bodies[b];
     const std::uint8_t* kept = kept_.data() + all_first_[b];
     std::size_t at = first_[b];

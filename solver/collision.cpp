@@ -115,9 +115,7 @@ std::size_t resolve_collisions(std::vector<SoftBody<Real>>& bodies, std::span<co
   if (bodies.size() == 1 || std::any_of(colliders.begin(), colliders.end(), needs_vertices<Real>))
     for (std::size_t b = 0; b < bodies.size(); ++b) one(b);
   else
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, bodies.size(), 16), [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t b = r.begin(); b != r.end(); ++b) one(b);
-    });
+    parallel_for_bodies(bodies.size(), one);
   return std::accumulate(contacts.begin(), contacts.end(), std::size_t(0));
 }
 

@@ -1,6 +1,6 @@
-// The two parallel patterns the solver uses. Both give results that do not depend on the number
-// of threads: per-point loops write only to their own point (gather, never scatter), and sums
-// are reduced over a fixed split of the range.
+// The parallel patterns the solver uses. All give results that do not depend on the number of
+// threads: per-point and per-body loops write only to their own point or body (gather, never
+// scatter), and sums are reduced over a fixed split of the range.
 #pragma once
 
 #include <tbb/blocked_range.h>
@@ -33,6 +33,15 @@ template <class Body>
 void parallel_for_points(std::size_t n, Body&& body) {
   parallel_for_blocks(n, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i != end; ++i) body(i);
+  });
+}
+
+// fn(b) for each of n bodies, side by side, 16 to a task: most multi-body scenes hold many
+// small bodies (2,048 space blobs of 162 points), each one block for the per-point loops.
+template <class Fn>
+void parallel_for_bodies(std::size_t n, Fn&& fn) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t b = r.begin(); b != r.end(); ++b) fn(b);
   });
 }
 

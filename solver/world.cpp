@@ -188,9 +188,7 @@ void World<Real>::check_state() const {
         [](std::size_t a, std::size_t c) { return std::min(a, c); });
   };
   bad_point_.resize(bodies_.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, bodies_.size(), 16), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t k = r.begin(); k != r.end(); ++k) bad_point_[k] = first_bad(bodies_[k]);
-  });
+  parallel_for_bodies(bodies_.size(), [&](std::size_t k) { bad_point_[k] = first_bad(bodies_[k]); });
   for (std::size_t k = 0; k < bodies_.size(); ++k) {  // the lowest body that has one
     const std::size_t bad = bad_point_[k];
     if (bad == none) continue;
