@@ -22,8 +22,16 @@
   std::memset(p, 0xff, n);
   return p;
 }
+// The nothrow pair too (std::stable_sort's temporary buffer uses it): a sanitizer's own nothrow
+// new would otherwise hand out memory that this file's delete frees with free().
+[[gnu::noinline]] void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  void* p = std::malloc(n ? n : 1);
+  if (p) std::memset(p, 0xff, n);
+  return p;
+}
 [[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
 [[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
 
 namespace softlab {
 namespace {
