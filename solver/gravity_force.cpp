@@ -7,7 +7,7 @@ namespace softlab {
 template <class Real>
 void accumulate_gravity_forces(const SoftBody<Real>& body, const Vec3<Real>& g, Real weight,
                                std::span<Vec3<Real>> f) {
-  const Vec3<Real> fg = weight * (body.point_mass * g);  // 3.58, weighted by δ (3.1)
+  const Vec3<Real> fg = gravity_force(body, g, weight);
   parallel_for_points(f.size(), [&](std::size_t i) { f[i] += fg; });
 }
 

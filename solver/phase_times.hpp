@@ -10,6 +10,8 @@
 
 namespace softlab {
 
+// gravity has a pass, and a time, of its own only when it cannot join the last force pass (see
+// World::forces_into); otherwise its cost is inside the spring or pressure phase.
 enum class Phase { neighbors, spring, sph, pressure, gravity, integrate, collide, step };
 inline constexpr std::size_t kPhaseCount = 8;
 inline constexpr std::array<std::string_view, kPhaseCount> kPhaseNames{

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 namespace softlab {
 
@@ -60,7 +61,9 @@ Real pressure_volume(const SoftBody<Real>& body, std::span<const Vec3<Real>> x) 
 
 template <class Real>
 void accumulate_pressure_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>> x,
-                                Real weight, std::span<Vec3<Real>> f) {
+                                Real weight, std::span<Vec3<Real>> f, const std::optional<Vec3<Real>>& plus) {
+  if (plus && !body.caps().empty())
+    throw std::logic_error("accumulate_pressure_forces: a body with caps cannot add a constant in the gather");
   const Real volume = pressure_volume(body, x);
   // Flat to rounding (a billionth of the rest volume) counts as flat: N/V would be noise.
   const Real flat = std::max(std::numeric_limits<Real>::min(), Real(1e-9) * std::abs(body.rest_volume));
@@ -88,12 +91,17 @@ void accumulate_pressure_forces(const SoftBody<Real>& body, std::span<const Vec3
     }
   });
   const Csr& incident = body.topology().point_triangles;
-  parallel_for_blocks(x.size(), [&](std::size_t begin, std::size_t end) {
+  const auto gather = [&]<bool Plus>(std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
       Vec3<Real> sum = Vec3<Real>::Zero();
       for (Index t : incident.row(i)) sum += normal[t];
       f[i] += scale * sum;  // 3.57, weighted by γ (3.1)
+      if constexpr (Plus) f[i] += *plus;
     }
+  };
+  parallel_for_blocks(x.size(), [&](std::size_t begin, std::size_t end) {
+    if (plus) gather.template operator()<true>(begin, end);
+    else gather.template operator()<false>(begin, end);
   });
   // The caps of an open mesh (serial: a loop has few points): each fan triangle's corner forces
   // on its two loop points, and its centroid corner's force shared by the whole loop.
@@ -119,7 +127,7 @@ void accumulate_pressure_forces(const SoftBody<Real>& body, std::span<const Vec3
   template Real body_volume<Real>(const SoftBody<Real>&, std::span<const Vec3<Real>>);         \
   template void accumulate_pressure_forces<Real>(const SoftBody<Real>&,                        \
                                                  std::span<const Vec3<Real>>, Real,            \
-                                                 std::span<Vec3<Real>>);
+                                                 std::span<Vec3<Real>>, const std::optional<Vec3<Real>>&);
 SOFTLAB_INSTANTIATE(float)
 SOFTLAB_INSTANTIATE(double)
 #undef SOFTLAB_INSTANTIATE

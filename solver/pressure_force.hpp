@@ -11,6 +11,9 @@
 
 #include "solver/soft_body.hpp"
 
+#include <optional>
+#include <span>
+
 namespace softlab {
 
 // Volume enclosed by the triangles, Σ p0·(p1 × p2) / 6 (bitwise reproducible sum).
@@ -31,9 +34,12 @@ template <class Real>
 [[nodiscard]] Real pressure_volume(const SoftBody<Real>& body, std::span<const Vec3<Real>> x);
 
 // f[i] += weight · F_v,i. Throws SimulationError when V <= 0 (a flat or inside-out body: P = N/V
-// is undefined).
+// is undefined). With plus, f[i] += plus afterwards too, in the same pass over the points (a
+// caller's last, constant term); a body with caps (open mesh) does not take one, as its cap
+// forces come after the pass.
 template <class Real>
 void accumulate_pressure_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>> x,
-                                Real weight, std::span<Vec3<Real>> f);
+                                Real weight, std::span<Vec3<Real>> f,
+                                const std::optional<Vec3<Real>>& plus = std::nullopt);
 
 }  // namespace softlab

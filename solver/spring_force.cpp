@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace softlab {
 
@@ -107,10 +108,11 @@ void spring_forces_per_edge(const SoftBody<Real>& body, std::span<const Vec3<Rea
   });
 }
 
-// f[i] (+)= weight · Σ ±out[e] over point i's springs, in its incidence order.
-template <class Real, bool Overwrite>
+// f[i] (+)= weight · Σ ±out[e] over point i's springs, in its incidence order, then + plus when
+// Plus (the caller's last term, added here instead of in a pass of its own).
+template <class Real, bool Overwrite, bool Plus>
 void gather_spring_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>> per_edge, Real weight,
-                          std::span<Vec3<Real>> f) {
+                          const Vec3<Real>& plus, std::span<Vec3<Real>> f) {
   const Csr& ends = body.shape->spring_ends;
   const Index* offsets = ends.offsets.data();
   const Index* items = ends.items.data();
@@ -137,20 +139,26 @@ void gather_spring_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>
       fi[0] = (Overwrite ? Real(0) : fi[0]) + weight * sx;
       fi[1] = (Overwrite ? Real(0) : fi[1]) + weight * sy;
       fi[2] = (Overwrite ? Real(0) : fi[2]) + weight * sz;
+      if constexpr (Plus) {
+        fi[0] += plus.x();
+        fi[1] += plus.y();
+        fi[2] += plus.z();
+      }
     }
   });
 }
 
 template <class Real, bool Overwrite>
 void spring_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>> x, std::span<const Vec3<Real>> v,
-                   Real weight, Real dt, std::span<Vec3<Real>> f) {
+                   Real weight, Real dt, std::span<Vec3<Real>> f, const std::optional<Vec3<Real>>& plus) {
   body.edge_force.resize(body.topology().edges.size());
 
   if (body.spec.damping == DampingForm::axial)
     spring_forces_per_edge<Real, DampingForm::axial>(body, x, v, dt, body.edge_force);
   else
     spring_forces_per_edge<Real, DampingForm::isotropic>(body, x, v, dt, body.edge_force);
-  gather_spring_forces<Real, Overwrite>(body, body.edge_force, weight, f);
+  if (plus) gather_spring_forces<Real, Overwrite, true>(body, body.edge_force, weight, *plus, f);
+  else gather_spring_forces<Real, Overwrite, false>(body, body.edge_force, weight, Vec3<Real>::Zero(), f);
 }
 
 }  // namespace
@@ -159,13 +167,14 @@ template <class Real>
 void accumulate_spring_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>> x,
                               std::span<const Vec3<Real>> v, Real weight, Real dt,
                               std::span<Vec3<Real>> f) {
-  spring_forces<Real, false>(body, x, v, weight, dt, f);
+  spring_forces<Real, false>(body, x, v, weight, dt, f, std::nullopt);
 }
 
 template <class Real>
 void set_spring_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>> x,
-                       std::span<const Vec3<Real>> v, Real weight, Real dt, std::span<Vec3<Real>> f) {
-  spring_forces<Real, true>(body, x, v, weight, dt, f);
+                       std::span<const Vec3<Real>> v, Real weight, Real dt, std::span<Vec3<Real>> f,
+                       const std::optional<Vec3<Real>>& plus) {
+  spring_forces<Real, true>(body, x, v, weight, dt, f, plus);
 }
 
 template <class Real>
@@ -183,7 +192,8 @@ double spring_energy(const SoftBody<Real>& body, std::span<const Vec3<Real>> x) 
                                                std::span<const Vec3<Real>>, Real, Real,                \
                                                std::span<Vec3<Real>>);                                 \
   template void set_spring_forces<Real>(const SoftBody<Real>&, std::span<const Vec3<Real>>,            \
-                                        std::span<const Vec3<Real>>, Real, Real, std::span<Vec3<Real>>); \
+                                        std::span<const Vec3<Real>>, Real, Real, std::span<Vec3<Real>>, \
+                                        const std::optional<Vec3<Real>>&);                             \
   template double spring_energy<Real>(const SoftBody<Real>&, std::span<const Vec3<Real>>);
 SOFTLAB_INSTANTIATE(float)
 SOFTLAB_INSTANTIATE(double)

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 namespace softlab {
@@ -61,13 +62,23 @@ void World<Real>::forces_into(SoftBody<Real>& body, std::span<const Vec3<Real>> 
                               std::span<const Vec3<Real>> v, std::span<Vec3<Real>> f, PhaseTimes& times,
                               bool springs) {
   const Weights& w = body.spec.weights;
+  const bool sph = w.beta > 0, pressure = w.gamma > 0 && body.spec.pressure_n > 0;
+  // δ F_gravity is the same at every point, so the pass that writes the forces last adds it too
+  // (the pressure gather, or the spring gather when nothing follows it), as a pass of its own
+  // would add it: the sum keeps its order and its bits, and the points are read once less.
+  std::optional<Vec3<Real>> gravity;
+  if (w.delta > 0) gravity = gravity_force<Real>(body, gravity_, static_cast<Real>(w.delta));
+  const bool gravity_in_springs = gravity && springs && !sph && !pressure;
+  const bool gravity_in_pressure = gravity && pressure && body.caps().empty();
   // F_i = α F_body + β F_fluid + γ F_volume + δ F_gravity                        (3.1)
   {
     ScopedTimer t(times, Phase::spring);  // the first term overwrites f: no zeroing pass
-    if (springs) set_spring_forces<Real>(body, x, v, static_cast<Real>(w.alpha), static_cast<Real>(scene_.dt), f);
+    if (springs)
+      set_spring_forces<Real>(body, x, v, static_cast<Real>(w.alpha), static_cast<Real>(scene_.dt), f,
+                              gravity_in_springs ? gravity : std::nullopt);
     else parallel_for_points(f.size(), [f](std::size_t i) { f[i].setZero(); });
   }
-  if (w.beta > 0) {
+  if (sph) {
     {
       ScopedTimer t(times, Phase::neighbors);
       find_sph_neighbors(body, x);
@@ -76,11 +87,12 @@ void World<Real>::forces_into(SoftBody<Real>& body, std::span<const Vec3<Real>> 
     compute_sph_density(body, x);
     accumulate_sph_forces<Real>(body, x, v, static_cast<Real>(w.beta), f);
   }
-  if (w.gamma > 0 && body.spec.pressure_n > 0) {
+  if (pressure) {
     ScopedTimer t(times, Phase::pressure);
-    accumulate_pressure_forces<Real>(body, x, static_cast<Real>(w.gamma), f);
+    accumulate_pressure_forces<Real>(body, x, static_cast<Real>(w.gamma), f,
+                                     gravity_in_pressure ? gravity : std::nullopt);
   }
-  if (w.delta > 0) {
+  if (gravity && !gravity_in_springs && !gravity_in_pressure) {
     ScopedTimer t(times, Phase::gravity);
     accumulate_gravity_forces<Real>(body, gravity_, static_cast<Real>(w.delta), f);
   }

@@ -226,6 +226,22 @@ TEST(Weights, AZeroWeightTermIsNotComputed) {
   EXPECT_EQ(w.frame_times()[Phase::neighbors], 0.0);
   EXPECT_EQ(w.frame_times()[Phase::sph], 0.0);
   EXPECT_EQ(w.frame_times()[Phase::pressure], 0.0);
+  EXPECT_EQ(w.frame_times()[Phase::gravity], 0.0);  // added in the spring gather, no pass of its own
+  EXPECT_GT(w.frame_times()[Phase::spring], 0.0);
+  // ... but added: the springs' forces cancel in the sum, so the body falls at g.
+  Vec3d mean_v = Vec3d::Zero();
+  for (const Vec3d& v : w.bodies()[0].v) mean_v += v;
+  mean_v /= static_cast<double>(w.bodies()[0].size());
+  EXPECT_NEAR(mean_v.y(), s.gravity.y() * s.dt, 1e-9);
+}
+
+TEST(Weights, GravityHasAPassOfItsOwnOnlyAfterTheFluidTerm) {
+  BodySpec spec = springs_only(10.0, 0.1, 1.0);
+  spec.weights = {1.0, 1.0, 0.0, 1.0};  // SPH is the last term before gravity
+  spec.sph_h = 0.1;
+  Scene s = icosphere_scene(2, 0.2, spec);
+  World<double> w(s);
+  w.step();
   EXPECT_GT(w.frame_times()[Phase::gravity], 0.0);
 }
 

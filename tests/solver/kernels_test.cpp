@@ -112,6 +112,13 @@ void check_kernels(double tolerance) {
       std::vector<Vec3<Real>> added(b.size(), Vec3<Real>::Zero());
       accumulate_spring_forces<Real>(b, b.x, b.v, Real(1), dt, added);
       EXPECT_EQ(added, springs);  // accumulating into zeros == overwriting, to the bit
+      // A constant last term (gravity) added in the gather == a pass of its own, to the bit.
+      const Vec3<Real> g(Real(0.25), Real(-9.81), Real(1e-3));
+      std::vector<Vec3<Real>> with_g(b.size(), Vec3<Real>::Constant(Real(7)));
+      set_spring_forces<Real>(b, b.x, b.v, Real(1), dt, with_g, g);
+      for (Vec3<Real>& fi : added) fi += g;
+      EXPECT_EQ(with_g, added);
+      EXPECT_NE(with_g, springs);
 
       std::vector<Vec3<Real>> pressure(b.size(), Vec3<Real>::Zero());
       accumulate_pressure_forces<Real>(b, b.x, Real(1), pressure);
@@ -119,6 +126,14 @@ void check_kernels(double tolerance) {
         EXPECT_LE(relative_difference(pressure, reference_pressure(b)), tolerance);
       }
       EXPECT_GT(relative_difference(pressure, std::vector<Vec3<Real>>(b.size(), Vec3<Real>::Zero())), 0.0);
+      std::vector<Vec3<Real>> pressure_g(b.size(), Vec3<Real>::Zero());
+      if (b.caps().empty()) {
+        accumulate_pressure_forces<Real>(b, b.x, Real(1), pressure_g, g);
+        for (Vec3<Real>& fi : pressure) fi += g;
+        EXPECT_EQ(pressure_g, pressure);
+      } else {  // the caps' forces follow the gather, so the constant cannot join it
+        EXPECT_THROW(accumulate_pressure_forces<Real>(b, b.x, Real(1), pressure_g, g), std::logic_error);
+      }
     }
 }
 
