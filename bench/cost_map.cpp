@@ -114,7 +114,7 @@ Track run(Engine& engine, double dt, double duration) {
 struct SoftlabEngine {
   World<double> world;
   std::vector<Triangle> tris;
-  explicit SoftlabEngine(const Scene& s) : world(s), tris(world.bodies()[0].triangles()) {}
+  explicit SoftlabEngine(const Scene& s) : world(s), tris(world.bodies()[0].user_triangles()) {}
   bool step(double, std::string& message) {
     try {
       world.step();
@@ -124,10 +124,9 @@ struct SoftlabEngine {
       return false;
     }
   }
-  [[nodiscard]] std::vector<Vec3d> positions() const {
-    std::vector<Vec3d> out;
-    for (const auto& p : world.bodies()[0].x) out.push_back(p);
-    return out;
+  [[nodiscard]] std::vector<Vec3d> positions() const {  // in the mesh's numbering, as Bullet's
+    const SoftBody<double>& b = world.bodies()[0];
+    return b.in_user_order(b.x);
   }
   [[nodiscard]] const std::vector<Triangle>& triangles() const { return tris; }
   [[nodiscard]] double kinetic() const { return world.stats()[Measure::kinetic_energy]; }

@@ -77,7 +77,7 @@ template <class Real>
 std::vector<Vec3d> positions(const World<Real>& w) {
   std::vector<Vec3d> out;
   for (const auto& b : w.bodies())
-    for (const auto& p : b.x) out.push_back(p.template cast<double>());
+    for (const auto& p : b.in_user_order(b.x)) out.push_back(p.template cast<double>());
   return out;
 }
 

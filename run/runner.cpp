@@ -66,13 +66,13 @@ class MeshFrameSink final : public FrameSink<Real> {
     if (vtk_) return vtk_->write(world, frame, budget_);
     for (std::size_t k = 0; k < world.bodies().size(); ++k) {
       const auto& b = world.bodies()[k];
-      std::vector<Vec3d> pts(b.size());
-      for (std::size_t i = 0; i < b.size(); ++i) pts[i] = b.x[i].template cast<double>();
+      std::vector<Vec3d> pts(b.size());  // in the user's numbering, as the mesh was given
+      for (std::size_t i = 0; i < b.size(); ++i) pts[b.user_point(i)] = b.x[i].template cast<double>();
       char name[64];
       std::snprintf(name, sizeof name, "frame_%06lld_body%zu.", frame, k);
       const auto path = o_.frames_dir / (std::string(name) + o_.frame_format);
-      if (o_.frame_format == "ply") write_ply(path, pts, b.triangles());
-      else write_obj(path, pts, b.triangles());
+      if (o_.frame_format == "ply") write_ply(path, pts, b.user_triangles());
+      else write_obj(path, pts, b.user_triangles());
     }
   }
   const RunOptions& o_;

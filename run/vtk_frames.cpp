@@ -47,31 +47,35 @@ Mesh display_mesh(const ColliderSpec& c, const Vec3d& center, double plane_size)
 
 }  // namespace
 
+// Every array in the user's numbering of the body's points and triangles (SoftBody::user_point).
 template <class Real>
 VtkPolyData body_frame(const World<Real>& world, std::size_t k, const ForceBudget<Real>* budget) {
   const SoftBody<Real>& b = world.bodies()[k];
   VtkPolyData d;
   d.time = world.time();
-  d.points = VtkArray::of<Real>("Points", flat(b.x), 3);
+  const std::vector<Vec3<Real>> x = b.in_user_order(b.x);
+  d.points = VtkArray::of<Real>("Points", flat(x), 3);
   d.triangles.reserve(3 * b.triangles().size());
-  for (const Triangle& t : b.triangles()) d.triangles.insert(d.triangles.end(), t.begin(), t.end());
-  d.point_data.push_back(VtkArray::of<Real>("velocity", flat(b.v), 3));
+  for (const Triangle& t : b.user_triangles()) d.triangles.insert(d.triangles.end(), t.begin(), t.end());
+  d.point_data.push_back(VtkArray::of<Real>("velocity", flat(b.in_user_order(b.v)), 3));
   if (b.spec.weights.beta > 0 && b.density.size() == b.size()) {
-    d.point_data.push_back(VtkArray::of<Real>("density", std::span<const Real>(b.density)));
-    d.point_data.push_back(VtkArray::of<Real>("pressure", std::span<const Real>(b.pressure)));
+    d.point_data.push_back(VtkArray::of<Real>("density", std::span<const Real>(b.in_user_order(b.density))));
+    d.point_data.push_back(VtkArray::of<Real>("pressure", std::span<const Real>(b.in_user_order(b.pressure))));
   }
   std::vector<std::uint8_t> contact(b.size(), 0);
   for (std::size_t i = 0; i < b.size(); ++i)
     for (const Collider<Real>& c : world.colliders()) {
       Vec3<Real> n;
-      if (c.distance(b.x[i], n) <= Real(kContactDistance)) contact[i] = 1;
+      if (c.distance(x[i], n) <= Real(kContactDistance)) contact[i] = 1;
     }
   d.point_data.push_back(VtkArray::of<std::uint8_t>("contact", contact));
   if (budget)
     for (std::size_t t = 0; t < kForceTermCount; ++t) {
       const bool computed = ForceTerm(t) == ForceTerm::collision ? !world.colliders().empty() || world.scene().contact_distance > 0
                                                                  : term_weight(b.spec, ForceTerm(t)) > 0;
-      if (computed) d.point_data.push_back(VtkArray::of<Real>("force_" + std::string(kForceTermNames[t]), flat(budget->force(k, ForceTerm(t))), 3));
+      if (computed)
+        d.point_data.push_back(VtkArray::of<Real>("force_" + std::string(kForceTermNames[t]),
+                                                  flat(b.in_user_order(budget->force(k, ForceTerm(t)))), 3));
     }
   return d;
 }

@@ -2,6 +2,7 @@
 
 #include "solver/mesh/generators.hpp"
 #include "solver/mesh/mesh_io.hpp"
+#include "solver/mesh/point_order.hpp"
 #include "solver/pressure_force.hpp"
 #include "solver/fluid_strength.hpp"
 #include "solver/sph_force.hpp"
@@ -19,8 +20,11 @@ Mesh build_mesh(const MeshSource& s, double scale_factor, const Vec3d& offset) {
 }
 
 std::shared_ptr<const BodyTopology> share_topology(std::vector<Triangle> triangles, MeshTopology mesh,
-                                                  std::vector<std::vector<Index>> caps) {
+                                                  std::vector<std::vector<Index>> caps,
+                                                  std::vector<Index> user_point, std::vector<Index> user_triangle) {
   auto t = std::make_shared<BodyTopology>();
+  t->user_point = std::move(user_point);
+  t->user_triangle = std::move(user_triangle);
   t->triangles = std::move(triangles);
   t->mesh = std::move(mesh);
   t->caps = std::move(caps);
@@ -112,15 +116,20 @@ SoftBody<Real> make_soft_body(const BodySpec& spec, const Mesh& mesh_in, std::st
 
   SoftBody<Real> b;
   b.spec = spec;
-  MeshTopology topology = build_topology(mesh);
-  if (!topology.consistent_winding)
+  // Checked in the user's numbering, so an error names the mesh's own triangles and points.
+  const MeshTopology user_topology = build_topology(mesh);
+  if (!user_topology.consistent_winding)
     throw InputError(who + ": triangles are not consistently wound (normals would point both ways)");
-  if (spec.weights.gamma > 0 && spec.pressure_n > 0 && topology.closed() && signed_volume(mesh) <= 0)
+  if (spec.weights.gamma > 0 && spec.pressure_n > 0 && user_topology.closed() && signed_volume(mesh) <= 0)
     throw InputError(who + ": the closed mesh is wound inward (negative volume); flip its faces");
+  // Stored so that a point's springs and triangles lie near it in memory (solver/mesh/point_order.hpp).
+  Renumbered stored = renumber(mesh, reverse_cuthill_mckee(user_topology, mesh.points.size()));
+  MeshTopology topology = build_topology(stored.mesh);
   std::vector<std::vector<Index>> caps;
-  if (!topology.closed()) caps = boundary_loops(mesh);
-  b.shape = share_topology(mesh.triangles, std::move(topology), std::move(caps));
-  init_body(b, mesh.points, backend, options);
+  if (!topology.closed()) caps = boundary_loops(stored.mesh);
+  b.shape = share_topology(stored.mesh.triangles, std::move(topology), std::move(caps), std::move(stored.point_from),
+                           std::move(stored.triangle_from));
+  init_body(b, stored.mesh.points, backend, options);
   if (spec.weights.gamma > 0 && (spec.pressure_n > 0 || spec.lung.on || spec.breathing.period > 0) &&
       !b.caps().empty() && !(b.rest_volume > 0))
   {

@@ -29,17 +29,24 @@ struct BodyTopology {
   // Each point's springs as signed ends, in point_edges' order: 2e when the point is edge e's
   // first end, 2e + 1 when it is the second (the gather adds or subtracts the spring's force).
   Csr spring_ends;
+  // The user's numbering (the mesh as loaded, unreferenced points dropped): stored point i is the
+  // mesh's point user_point[i], stored triangle t its triangle user_triangle[t]. The body is
+  // stored renumbered (solver/mesh/point_order.hpp); empty means stored as given.
+  std::vector<Index> user_point, user_triangle;
 
-  // The same topology: built from the same triangles, springs and point count.
+  // The same topology: built from the same triangles, springs, point count and numbering.
   [[nodiscard]] bool same_as(const BodyTopology& o, std::size_t points, std::size_t other_points) const {
-    return points == other_points && triangles == o.triangles && mesh.edges == o.mesh.edges;
+    return points == other_points && triangles == o.triangles && mesh.edges == o.mesh.edges &&
+           user_point == o.user_point && user_triangle == o.user_triangle;
   }
 };
 
 // Builds the shared part of a body from its topology (fills spring_ends).
 [[nodiscard]] std::shared_ptr<const BodyTopology> share_topology(std::vector<Triangle> triangles,
                                                                  MeshTopology mesh,
-                                                                 std::vector<std::vector<Index>> caps);
+                                                                 std::vector<std::vector<Index>> caps,
+                                                                 std::vector<Index> user_point = {},
+                                                                 std::vector<Index> user_triangle = {});
 
 template <class Real>
 struct SoftBody {
@@ -77,6 +84,28 @@ struct SoftBody {
   [[nodiscard]] std::size_t size() const { return x.size(); }
   // Springs at point i (n_i of eqs. 3.70 and 3.74).
   [[nodiscard]] std::size_t springs_at(std::size_t i) const { return topology().point_edges.row_size(i); }
+
+  // Stored point i's number in the user's mesh (BodyTopology::user_point).
+  [[nodiscard]] std::size_t user_point(std::size_t i) const {
+    return shape->user_point.empty() ? i : shape->user_point[i];
+  }
+  // Per-point values (positions, velocities, a per-point field) in the user's numbering.
+  template <class T>
+  [[nodiscard]] std::vector<T> in_user_order(const std::vector<T>& values) const {
+    std::vector<T> out(values.size());
+    for (std::size_t i = 0; i < values.size(); ++i) out[user_point(i)] = values[i];
+    return out;
+  }
+  // The triangles as the user's mesh lists them, corners in the user's numbering.
+  [[nodiscard]] std::vector<Triangle> user_triangles() const {
+    const std::vector<Triangle>& tris = triangles();
+    std::vector<Triangle> out(tris.size());
+    for (std::size_t t = 0; t < tris.size(); ++t) {
+      const std::size_t u = shape->user_triangle.empty() ? t : shape->user_triangle[t];
+      for (int c = 0; c < 3; ++c) out[u][c] = static_cast<Index>(user_point(tris[t][c]));
+    }
+    return out;
+  }
 };
 
 // Lets bodies with the same topology hold one copy of it (World does this for its bodies).

@@ -282,9 +282,10 @@ std::uint64_t World<Real>::state_hash() const {
     const auto* p = static_cast<const unsigned char*>(data);
     for (std::size_t k = 0; k < bytes; ++k) h = (h ^ p[k]) * 1099511628211ULL;
   };
-  for (const SoftBody<Real>& b : bodies_) {
-    mix(b.x.data(), b.x.size() * sizeof(Vec3<Real>));
-    mix(b.v.data(), b.v.size() * sizeof(Vec3<Real>));
+  for (const SoftBody<Real>& b : bodies_) {  // in the user's numbering: the stored order is ours
+    const std::vector<Vec3<Real>> x = b.in_user_order(b.x), v = b.in_user_order(b.v);
+    mix(x.data(), x.size() * sizeof(Vec3<Real>));
+    mix(v.data(), v.size() * sizeof(Vec3<Real>));
   }
   return h;
 }

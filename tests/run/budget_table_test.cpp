@@ -46,7 +46,7 @@ TEST(BudgetTable, VtpFramesCarryEachComputedTermsForce) {
   for (ForceTerm t : {ForceTerm::body, ForceTerm::fluid, ForceTerm::gravity, ForceTerm::collision}) {
     const VtkArray* a = d.point_array("force_" + std::string(kForceTermNames[std::size_t(t)]));
     ASSERT_NE(a, nullptr) << kForceTermNames[std::size_t(t)];
-    const auto& f = budget.force(0, t);
+    const auto f = w.bodies()[0].in_user_order(budget.force(0, t));  // frames use the mesh's numbering
     ASSERT_EQ(a->bytes.size(), f.size() * sizeof(f[0]));
     EXPECT_EQ(std::memcmp(a->bytes.data(), f.data(), a->bytes.size()), 0);
   }

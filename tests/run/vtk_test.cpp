@@ -33,20 +33,31 @@ void check_round_trip() {
   const SoftBody<Real>& b = w.bodies()[0];
   EXPECT_EQ(d.time, w.time());
   EXPECT_EQ(d.points.type, sizeof(Real) == 8 ? VtkType::float64 : VtkType::float32);
-  EXPECT_TRUE((same_bits<Real>(d.points, b.x)));
+  // Everything in the mesh's own numbering: stored point i is the file's point user_point(i).
+  std::vector<Vec3<Real>> x(b.size()), v(b.size());
+  std::vector<Real> density(b.size()), pressure(b.size());
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    x[b.user_point(i)] = b.x[i];
+    v[b.user_point(i)] = b.v[i];
+    density[b.user_point(i)] = b.density[i];
+    pressure[b.user_point(i)] = b.pressure[i];
+  }
+  EXPECT_TRUE((same_bits<Real>(d.points, x)));
   ASSERT_NE(d.point_array("velocity"), nullptr);
-  EXPECT_TRUE((same_bits<Real>(*d.point_array("velocity"), b.v)));
+  EXPECT_TRUE((same_bits<Real>(*d.point_array("velocity"), v)));
   ASSERT_NE(d.point_array("density"), nullptr);
-  EXPECT_TRUE((same_bits<Real>(*d.point_array("density"), b.density)));
-  EXPECT_TRUE((same_bits<Real>(*d.point_array("pressure"), b.pressure)));
+  EXPECT_TRUE((same_bits<Real>(*d.point_array("density"), density)));
+  EXPECT_TRUE((same_bits<Real>(*d.point_array("pressure"), pressure)));
+  // The triangles as the scene's mesh lists them.
+  const Mesh mesh = build_mesh(w.scene().bodies[0].mesh, w.scene().bodies[0].scale, w.scene().bodies[0].translate);
   std::vector<std::uint32_t> tris;
-  for (const Triangle& t : b.triangles()) tris.insert(tris.end(), t.begin(), t.end());
+  for (const Triangle& t : mesh.triangles) tris.insert(tris.end(), t.begin(), t.end());
   EXPECT_EQ(d.triangles, tris);
   // contact: 1 exactly where the point lies on the floor (y = 0) to within kContactDistance.
   const std::vector<double> contact = d.point_array("contact")->as_doubles();
   std::size_t touching = 0;
   for (std::size_t i = 0; i < b.size(); ++i) {
-    EXPECT_EQ(contact[i], double(b.x[i].y()) <= kContactDistance ? 1.0 : 0.0) << "point " << i;
+    EXPECT_EQ(contact[i], double(x[i].y()) <= kContactDistance ? 1.0 : 0.0) << "point " << i;
     touching += contact[i] == 1.0;
   }
   EXPECT_GT(touching, 0u);
@@ -59,8 +70,14 @@ TEST(VtkFrames, FrameZeroHasTheRestDensityAndNoPressure) {
   const World<double> w(load_scene("default"));
   const VtkPolyData d = body_frame(w, 0);
   const SoftBody<double>& b = w.bodies()[0];
-  EXPECT_TRUE((same_bits<double>(*d.point_array("density"), b.rest_density)));
+  EXPECT_TRUE((same_bits<double>(*d.point_array("density"), b.in_user_order(b.rest_density))));
   for (double p : d.point_array("pressure")->as_doubles()) ASSERT_EQ(p, 0.0);
+  // The body is stored renumbered, but frame 0 lists the mesh's own points in its own order.
+  const Mesh mesh = build_mesh(w.scene().bodies[0].mesh, w.scene().bodies[0].scale, w.scene().bodies[0].translate);
+  EXPECT_TRUE((same_bits<double>(d.points, mesh.points)));
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < b.size(); ++i) moved += b.user_point(i) != i;
+  EXPECT_GT(moved, b.size() / 2);  // (so the check above is not of an unchanged order)
 }
 
 TEST(VtkFrames, CollidersAreSurfacesTaggedByIndex) {

@@ -101,8 +101,8 @@ TEST(OpenMeshCaps, CloseTheVolumeAndKeepForcesBalancedAndConservative) {
   const Mesh m = open_sphere();
   SoftBody<double> b = make_soft_body<double>(spec, m, "brute");
   ASSERT_EQ(b.caps().size(), 1u);
-  const double full = enclosed_volume<double>(make_soft_body<double>(spec, icosphere(2, 0.5), "brute").x,
-                                              icosphere(2, 0.5).triangles);
+  const SoftBody<double> closed = make_soft_body<double>(spec, icosphere(2, 0.5), "brute");
+  const double full = enclosed_volume<double>(closed.x, closed.triangles());
   const double capped = body_volume<double>(b, b.x);
   EXPECT_GT(capped, 0.97 * full);  // the cap replaces a small spherical cap by a flat fan
   EXPECT_LT(capped, full);
