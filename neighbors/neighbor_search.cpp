@@ -2,6 +2,7 @@
 
 #include "neighbors/csr_builder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -9,20 +10,39 @@ namespace softlab::neighbors {
 
 namespace {
 
+// The k-th of `count` indices spread over [0, n) by the Weyl sequence frac(k·step): spread in
+// index space whatever the numbering means. A sample by stride would follow a spatial numbering
+// (bodies are stored in breadth-first rings, solver/mesh/point_order.hpp), and a query taken
+// from the same stride would find the sample's points of its own ring.
+std::size_t spread_index(std::size_t k, double step, std::size_t n) {
+  const double f = static_cast<double>(k) * step;
+  return std::min(n - 1, static_cast<std::size_t>((f - std::floor(f)) * static_cast<double>(n)));
+}
+
 // Σ over `queries` sampled query points of their hits among `others` sampled indexed points,
-// scaled to all of them: about 260,000 distance tests, gathered once (no division inside).
+// scaled to all of them: about 260,000 distance tests, gathered once (no division inside). When
+// the queries are the indexed points themselves (same_set), a query does not count itself: an
+// answer lists a point's neighbours without it.
 template <class Real>
-double sampled_entries(std::span<const Vec3<Real>> queries, std::span<const Vec3<Real>> points, Real radius) {
+double sampled_entries(std::span<const Vec3<Real>> queries, std::span<const Vec3<Real>> points, Real radius,
+                       bool same_set) {
   const std::size_t nq = queries.size(), n = points.size();
   const Real r2 = radius * radius;
   const std::size_t q_count = std::min<std::size_t>(64, nq), others = std::min<std::size_t>(4096, n);
+  constexpr double kSampleStep = 0.6180339887498949, kQueryStep = 0.41421356237309515;  // φ − 1, √2 − 1
   double hits = 0;
   std::vector<Vec3<Real>> sample(others);
-  for (std::size_t k = 0; k < others; ++k) sample[k] = points[k * n / others];
+  std::vector<std::size_t> sample_index(others);
+  for (std::size_t k = 0; k < others; ++k) {
+    sample_index[k] = n == others ? k : spread_index(k, kSampleStep, n);
+    sample[k] = points[sample_index[k]];
+  }
   for (std::size_t q = 0; q < q_count; ++q) {
-    const Vec3<Real>& p = queries[q * nq / q_count];
+    const std::size_t qi = nq == q_count ? q : spread_index(q, kQueryStep, nq);
+    const Vec3<Real>& p = queries[qi];
     std::size_t count = 0;
-    for (const Vec3<Real>& o : sample) count += distance2(p, o) <= r2;
+    for (std::size_t k = 0; k < others; ++k)
+      count += distance2(p, sample[k]) <= r2 && !(same_set && sample_index[k] == qi);
     hits += static_cast<double>(count);
   }
   return hits / static_cast<double>(q_count) * static_cast<double>(n) / static_cast<double>(others) *
@@ -55,7 +75,7 @@ double NeighborSearch<Real>::estimated_entries() const {
   const std::size_t n = points_.size();
   const double all = static_cast<double>(n) * static_cast<double>(n > 0 ? n - 1 : 0);
   if (all <= kMaxEntries) return all;  // cannot exceed the limit whatever the radius
-  return sampled_entries(points_, points_, radius_);
+  return sampled_entries(points_, points_, radius_, true);
 }
 
 template <class Real>
@@ -76,7 +96,7 @@ template <class Real>
 void NeighborSearch<Real>::query_points(std::span<const Vec3<Real>> queries, Csr& out) const {
   check_finite(name(), "query point", queries);
   const double all = static_cast<double>(queries.size()) * static_cast<double>(points_.size());
-  check_answer_size(all <= kMaxEntries ? all : sampled_entries(queries, points_, radius_));
+  check_answer_size(all <= kMaxEntries ? all : sampled_entries(queries, points_, radius_, false));
   do_query_points(queries, out);
 }
 
