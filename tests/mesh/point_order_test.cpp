@@ -4,7 +4,9 @@
 #include "solver/mesh/generators.hpp"
 #include "solver/mesh/point_order.hpp"
 #include "solver/scene/library.hpp"
+#include "solver/simulation_error.hpp"
 #include "solver/soft_body.hpp"
+#include "solver/world.hpp"
 #include "test_util.hpp"
 
 #include <algorithm>
@@ -90,6 +92,22 @@ TEST(PointOrder, ABodyIsStoredRenumberedAndShowsTheMeshsNumbering) {
   EXPECT_LT(spring_bandwidth(b.topology()), spring_bandwidth(build_topology(m)) / 10);
   EXPECT_EQ(b.in_user_order(b.x), m.points);
   EXPECT_EQ(b.user_triangles(), m.triangles);
+}
+
+TEST(PointOrder, ABlowUpNamesThePointByTheMeshsNumber) {
+  Scene s = icosphere_scene(3, 0.5, springs_only(10, 0, 1));  // undamped: the kick stays on its point
+  World<double> w(s);
+  SoftBody<double>& b = w.bodies()[0];
+  std::size_t stored = 0;  // the stored point that is the mesh's point 100
+  while (b.user_point(stored) != 100) ++stored;
+  ASSERT_NE(stored, 100u);
+  b.v[stored] = Vec3d(1e6, 0, 0);
+  try {
+    w.step();
+    FAIL() << "no blow-up";
+  } catch (const SimulationError& e) {
+    EXPECT_NE(std::string(e.what()).find("point 100: speed"), std::string::npos) << e.what();
+  }
 }
 
 TEST(PointOrder, AnOpenSheetIsRenumberedToo) {
