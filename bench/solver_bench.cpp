@@ -8,7 +8,10 @@
 //                                               to 0.35 s, the lower blobs landed and touching) from
 //                                               the same start; counter contacts_per_step
 //   solver_size/points:N/threads:T              an icosphere of 162 to 2,621,442 points, every force on (grid)
-//   integrator/NAME/points:1986/threads:2       cost per step of each scheme, default scene
+//   integrator/NAME/points:1986/threads:2       cost per step of each scheme, default scene: every
+//                                               repetition times the same 100 steps from the start
+//                                               (forward Euler, unstable at the scene's dt, leaves
+//                                               max_speed near step 200)
 //   large_step/NAME/points:163842/threads:T     xpbd and fast_mass_spring at 1/60 s, symplectic
 //                                               Euler at 1 ms, on the icosphere without SPH
 //
@@ -75,11 +78,13 @@ void blob_stretch(benchmark::State& state, const Scene& scene, int threads) {
   state.counters["ms_collide"] = 1e3 * sum[Phase::collide] / n;
 }
 
-void add(const std::string& name, std::shared_ptr<const Scene> scene, int threads) {
-  benchmark::RegisterBenchmark(name.c_str(), [scene, threads](benchmark::State& s) {
+benchmark::internal::Benchmark* add(const std::string& name, std::shared_ptr<const Scene> scene, int threads) {
+  return benchmark::RegisterBenchmark(name.c_str(), [scene, threads](benchmark::State& s) {
     step_scene(s, *scene, threads);
   })->Unit(benchmark::kMillisecond)->UseRealTime();
 }
+
+constexpr int kIntegratorSteps = 100;
 
 void register_solver_benchmarks() {
   for (const BuiltinScene& b : builtin_scenes())
@@ -107,7 +112,7 @@ void register_solver_benchmarks() {
     auto scene = std::make_shared<Scene>(load_scene("default"));
     scene->backend = "grid";
     scene->integrator = integrator.name;
-    add("integrator/" + std::string(integrator.name) + "/points:1986/threads:2", scene, 2);
+    add("integrator/" + std::string(integrator.name) + "/points:1986/threads:2", scene, 2)->Iterations(kIntegratorSteps);
   }
   // The large-step schemes where they pay: the 163,842-point icosphere without SPH at 1/60 s
   // (their default 4 iterations), beside symplectic Euler at the 1 ms step it survives there.
