@@ -91,12 +91,13 @@ void accumulate_pressure_forces(const SoftBody<Real>& body, std::span<const Vec3
     }
   });
   const Csr& incident = body.topology().point_triangles;
+  const Vec3<Real> add = plus.value_or(Vec3<Real>::Zero());  // read once, not through the optional
   const auto gather = [&]<bool Plus>(std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
       Vec3<Real> sum = Vec3<Real>::Zero();
       for (Index t : incident.row(i)) sum += normal[t];
       f[i] += scale * sum;  // 3.57, weighted by γ (3.1)
-      if constexpr (Plus) f[i] += *plus;
+      if constexpr (Plus) f[i] += add;
     }
   };
   parallel_for_blocks(x.size(), [&](std::size_t begin, std::size_t end) {

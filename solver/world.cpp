@@ -206,7 +206,8 @@ void World<Real>::check_state() const {
     if (bad == none) continue;
     const SoftBody<Real>& b = bodies_[k];
     std::ostringstream msg;
-    msg << "blow-up at frame " << frames_ + 1 << " (step " << steps_ << ", t = " << time_  // point: the mesh's number
+    // The point by the mesh's own number: the body is stored renumbered.
+    msg << "blow-up at frame " << frames_ + 1 << " (step " << steps_ << ", t = " << time_
         << " s): body '" << b.spec.name << "' point " << b.user_point(bad) << ": ";
     if (!b.x[bad].allFinite()) msg << "position is not finite (" << b.x[bad].transpose() << ")";
     else if (!b.v[bad].allFinite()) msg << "velocity is not finite (" << b.v[bad].transpose() << ")";
