@@ -3,8 +3,8 @@
 
     sweep_kill_test.py SOFTLAB WORKDIR
 
-Runs the same 8-run sweep three times: whole; killed (SIGKILL as soon as two runs have their
-summary rows, the others in flight or not begun); and `--resume` of the killed folder. The
+Runs the same 8-run sweep three times: whole; killed (SIGKILL as soon as two runs have ended, with
+their summary rows, the others in flight or not begun); and `--resume` of the killed folder. The
 resumed folder's summary rows and run CSVs must equal the whole sweep's, timing columns aside,
 and the resume must keep the runs the kill left complete.
 """
@@ -42,12 +42,18 @@ def same_results(whole, other):
     return True
 
 
-def data_rows(path):
+def finished_rows(path):
+    """Rows of a summary for runs that ended (`completed` or `blew_up`): the rows --resume keeps.
+    An `interrupted` row is a run cut short, which it redoes."""
     try:
         with open(path) as f:
-            return sum(1 for line in f if line[:1].isdigit() and line.endswith("\n"))
+            lines = [line for line in f if not line.startswith("#") and line.endswith("\n")]
     except FileNotFoundError:
         return 0
+    if not lines:
+        return 0
+    status = next(csv.reader(lines[:1])).index("status")
+    return sum(1 for r in csv.reader(lines[1:]) if len(r) > status and r[status] != "interrupted")
 
 
 def main():
@@ -58,11 +64,11 @@ def main():
 
     proc = subprocess.Popen([softlab, *SWEEP, "--out", killed], stderr=subprocess.DEVNULL, stdout=subprocess.DEVNULL)
     summary = os.path.join(killed, "summary.csv")
-    while proc.poll() is None and data_rows(summary) < 2:
+    while proc.poll() is None and finished_rows(summary) < 2:
         time.sleep(0.005)
     proc.send_signal(signal.SIGKILL)
     proc.wait()
-    done = data_rows(summary)
+    done = finished_rows(summary)
     print("killed with %d of 8 runs in summary.csv (exit %d)" % (done, proc.returncode))
     if proc.returncode != -signal.SIGKILL or done >= 8:
         print("FAIL: the sweep ended before the kill; nothing was tested")

@@ -6,12 +6,14 @@
 Runs as root too: every mpirun gets --allow-run-as-root --oversubscribe (3 ranks on 2 cores).
 1. mpirun -np 2 and -np 3 sweeps write the summary rows and run CSVs of the one-process sweep
    (timing columns aside).
-2. One rank killed with SIGKILL part-way ends the job; --resume under mpirun finishes it, equal
-   to the uninterrupted sweep. The same for the whole job killed (its process group).
+2. One rank killed with SIGKILL part-way (while it holds a run) ends the job; --resume under
+   mpirun keeps the runs that ended, redoes the rest, and equals the uninterrupted sweep. The
+   same for the whole job killed (its process group).
 3. A bad --set value is refused once, by rank 0, before any run.
 4. `softlab accuracy --quick` on 2 ranks writes the CSV files of one process (timing columns aside).
 """
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -19,9 +21,12 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import csv  # noqa: E402
-from sweep_kill_test import SWEEP, data_rows, same_results  # noqa: E402
+from sweep_kill_test import SWEEP, finished_rows, same_results  # noqa: E402
 
 MPIRUN = ["mpirun", "--allow-run-as-root", "--oversubscribe"]
+# The kills' sweep: every run lasts its 600 frames (SWEEP's α = 2 and 4 blow up within a few
+# dozen), so the rank killed holding a run cannot end it first, whatever the machine's speed.
+KILL_SWEEP = ["sweep", "default", "--set", "alpha=0.25,0.5,0.75,1", "--set", "gamma=0,1", "--frames", "600", "--jobs", "2"]
 
 
 def rows(path, drop):
@@ -45,29 +50,50 @@ def rank_pids(mpirun_pid):
     return out
 
 
+def rank1_holds_a_run(log):
+    """True when rank 0's latest progress line shows rank 1 with a run in flight."""
+    try:
+        with open(log) as f:
+            lines = [line for line in f if " done, " in line and " in flight " in line]
+    except FileNotFoundError:
+        return False
+    return bool(lines) and re.search(r"\br1:( \d+)+", lines[-1]) is not None
+
+
 def killed_then_resumed(softlab, whole, out, what):
-    proc = subprocess.Popen([*MPIRUN, "-np", "2", softlab, *SWEEP, "--out", out], stdout=subprocess.DEVNULL,
-                            stderr=subprocess.DEVNULL, start_new_session=True)
+    """Kills one rank (rank 1, while it holds a run, which no other rank will finish) or the
+    whole job once two runs have ended; --resume must keep those and finish the sweep."""
+    os.makedirs(out, exist_ok=True)
+    log = os.path.join(out, "..", os.path.basename(out) + ".log")
+    with open(log, "w") as err:
+        proc = subprocess.Popen([*MPIRUN, "-np", "2", softlab, *KILL_SWEEP, "--out", out], stdout=subprocess.DEVNULL,
+                                stderr=err, start_new_session=True)
     summary = os.path.join(out, "summary.csv")
-    while proc.poll() is None and data_rows(summary) < 2:
+    start = time.monotonic()
+    while proc.poll() is None and (finished_rows(summary) < 2 or (what == "one rank" and not rank1_holds_a_run(log))):
         time.sleep(0.005)
+    waited = time.monotonic() - start
     if what == "one rank":
         pids = rank_pids(proc.pid)
         if 1 not in pids:
             print("FAIL: rank 1 not found among mpirun's children")
             return False
         os.kill(pids[1], signal.SIGKILL)
-    else:
-        os.killpg(proc.pid, signal.SIGKILL)
+    else:  # mpirun and every rank: the ranks are in process groups of their own, in mpirun's session
+        subprocess.run(["pkill", "-KILL", "-s", str(proc.pid)])
     proc.wait()
-    done = data_rows(summary)
-    print("%s killed with %d of 8 runs in summary.csv (mpirun exit %d)" % (what, done, proc.returncode))
+    while subprocess.run(["pgrep", "-s", str(proc.pid)], capture_output=True).returncode == 0:
+        time.sleep(0.01)  # until no rank is left to write another row
+    done = finished_rows(summary)
+    print("%s killed after %.0f s with %d of 8 runs ended in summary.csv (mpirun exit %d)" %
+          (what, waited, done, proc.returncode))
     if done >= 8:
-        print("FAIL: the sweep ended before the kill; nothing was tested")
+        with open(log) as f:
+            print("FAIL: the sweep ended before the kill; nothing was tested. Its log:\n" + f.read())
         return False
-    run = subprocess.run([*MPIRUN, "-np", "2", softlab, *SWEEP, "--resume", out], capture_output=True, text=True)
-    if run.returncode != 0 or "kept from the last sweep" not in run.stderr:
-        print("FAIL: resume exit %d:\n%s" % (run.returncode, run.stderr))
+    run = subprocess.run([*MPIRUN, "-np", "2", softlab, *KILL_SWEEP, "--resume", out], capture_output=True, text=True)
+    if run.returncode != 0 or "%d kept from the last sweep" % done not in run.stderr:
+        print("FAIL: resume exit %d, expected %d kept:\n%s" % (run.returncode, done, run.stderr))
         return False
     return same_results(whole, out)
 
@@ -84,8 +110,11 @@ def main():
         same = run.returncode == 0 and same_results(whole, out)
         print("mpirun -np %d: %s" % (p, "same as one process" if same else "DIFFERENT (exit %d)" % run.returncode))
         ok &= same
+    whole_kill = os.path.join(work, "whole_kill")
+    subprocess.run([softlab, *KILL_SWEEP, "--out", whole_kill], check=True, stdout=subprocess.DEVNULL,
+                   stderr=subprocess.DEVNULL)
     for what in ("one rank", "whole job"):
-        resumed = killed_then_resumed(softlab, whole, os.path.join(work, what.replace(" ", "_")), what)
+        resumed = killed_then_resumed(softlab, whole_kill, os.path.join(work, what.replace(" ", "_")), what)
         print("%s killed, then --resume: %s" % (what, "same as uninterrupted" if resumed else "DIFFERENT"))
         ok &= resumed
     bad = subprocess.run([*MPIRUN, "-np", "3", softlab, "sweep", "default", "--set", "alpha=1,-2", "--frames", "5",
