@@ -2,6 +2,7 @@
 // the per-endpoint evaluation they replace, written out here as the reference: every point
 // sums its springs' and triangles' terms itself. Three meshes (a UV sphere, an icosphere, an
 // open head with its caps), both damping forms, deformed and moving states.
+#include "run/thread_limit.hpp"
 #include "solver/mesh/generators.hpp"
 #include "solver/mesh/mesh_io.hpp"
 #include "solver/pressure_force.hpp"
@@ -168,6 +169,41 @@ void check_sph(double tolerance) {
 TEST(Kernels, SphForcesEqualThePerPairEvaluation) {
   check_sph<double>(1e-12);
   check_sph<float>(1e-5);
+}
+
+// A spring body is stored as given (no point renumbering), so springs to random points join
+// ends anywhere in memory; a 40,962-point icosphere splits into many blocks of points. Both give
+// the reference's forces, and 1 and 2 threads give the same bits.
+TEST(Kernels, SpringForcesDoNotDependOnHowFarApartInMemoryTheEndsAre) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
+  const std::size_t n = 20000;
+  std::vector<Vec3d> points(n);
+  for (auto& p : points) p = Vec3d(coordinate(rng), coordinate(rng), coordinate(rng));
+  std::vector<Edge> springs;
+  std::uniform_int_distribution<Index> anywhere(0, Index(n - 1));
+  for (Index i = 0; i < n; ++i) {
+    springs.push_back({i, Index((i + 1) % n)});
+    if (const Index j = anywhere(rng); j != i) springs.push_back({i, j});
+  }
+  BodySpec spec = springs_only(80.0, 0.3, 1.0);
+  std::vector<std::pair<std::string, SoftBody<double>>> bodies;
+  bodies.emplace_back("random springs", make_spring_body<double>(spec, points, springs, "grid"));
+  bodies.emplace_back("icosphere(6)", moving_body<double>(icosphere(6, 0.5), DampingForm::axial, 4));
+  std::normal_distribution<double> noise(0.0, 0.01);
+  for (auto& x : bodies.front().second.x) x += Vec3d(noise(rng), noise(rng), noise(rng));
+  for (auto& v : bodies.front().second.v) v = 10.0 * Vec3d(noise(rng), noise(rng), noise(rng));
+  for (const auto& [name, b] : bodies) {
+    SCOPED_TRACE(name);
+    std::vector<std::vector<Vec3d>> by_threads;
+    for (int threads : {1, 2}) {
+      const ThreadLimit limit(threads);
+      by_threads.emplace_back(b.size(), Vec3d::Constant(7.0));
+      set_spring_forces<double>(b, b.x, b.v, 1.0, 1e-3, by_threads.back());
+    }
+    EXPECT_LE(relative_difference(by_threads[0], reference_springs(b, 1e-3)), 1e-12);
+    EXPECT_EQ(by_threads[0], by_threads[1]);
+  }
 }
 
 TEST(Kernels, IdenticalBodiesShareOneTopology) {
