@@ -7,9 +7,10 @@
 //                                               the no-SPH step of an icosphere body (default
 //                                               scene's material), as the Bullet/Jolt peers run it
 //
-// Kernel counters: the mean ms of each phase, and spring_GBps / pressure_GBps: the bytes each
-// phase must touch at the least (below), divided by its time. Divide by the triad's GBps at the
-// same thread count for the fraction of the roofline the phase reaches.
+// Kernel counters: the mean ms of each phase; ms_untimed, the step less its phases (what no timer
+// holds); and spring_GBps / pressure_GBps: the bytes each phase must touch at the least (below),
+// divided by its time. Divide by the triad's GBps at the same thread count for the fraction of
+// the roofline the phase reaches.
 //
 //   spring:   x, v (read), f (read + write), per edge its two endpoints and rest length, per
 //             point its incident-spring list (CSR offsets + items)
@@ -89,6 +90,11 @@ void kernel_step(benchmark::State& state, const Scene& scene, int threads) {
   const auto rate = [&](Phase p, double bytes) {
     return sum[p] > 0 ? bytes * iters / sum[p] / 1e9 : 0.0;
   };
+  // What of the step no phase timer holds (the loop over bodies, the timers themselves).
+  double outside = sum[Phase::step];
+  for (std::size_t p = 0; p < kPhaseCount; ++p)
+    if (static_cast<Phase>(p) != Phase::step) outside -= sum.seconds[p];
+  state.counters["ms_untimed"] = 1e3 * outside / iters;
   state.counters["spring_GBps"] = rate(Phase::spring, spring_bytes(body));
   state.counters["pressure_GBps"] = rate(Phase::pressure, pressure_bytes(body));
 }

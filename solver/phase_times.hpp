@@ -12,10 +12,12 @@ namespace softlab {
 
 // gravity has a pass, and a time, of its own only when it cannot join the last force pass (see
 // World::forces_into); otherwise its cost is inside the spring or pressure phase.
-enum class Phase { neighbors, spring, sph, pressure, gravity, integrate, collide, step };
-inline constexpr std::size_t kPhaseCount = 8;
+// check is the blow-up check of every point after the step (finite, below max_speed); step is
+// the whole step, so every pass of it is inside one of the phases before.
+enum class Phase { neighbors, spring, sph, pressure, gravity, integrate, collide, check, step };
+inline constexpr std::size_t kPhaseCount = 9;
 inline constexpr std::array<std::string_view, kPhaseCount> kPhaseNames{
-    "neighbors", "spring", "sph", "pressure", "gravity", "integrate", "collide", "step"};
+    "neighbors", "spring", "sph", "pressure", "gravity", "integrate", "collide", "check", "step"};
 
 struct PhaseTimes {
   std::array<double, kPhaseCount> seconds{};

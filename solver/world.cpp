@@ -152,9 +152,12 @@ void World<Real>::step() {
   }
   ++steps_;
   time_ = static_cast<double>(steps_) * scene_.dt;
+  {
+    ScopedTimer t(step_times_, Phase::check);
+    check_state();  // a blow-up throws: its frame is not written, so its times need not be kept
+  }
   step_times_[Phase::step] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   frame_times_ += step_times_;
-  check_state();
 }
 
 template <class Real>

@@ -22,7 +22,7 @@ std::string without_timings(const std::string& csv) {
     std::stringstream ls(line);
     for (std::string cell; std::getline(ls, cell, ',');) f.push_back(cell);
     for (std::size_t k = 0; k < f.size(); ++k)
-      if (k < 11 || k > 18) out += f[k] + ",";  // columns 11..18 are ms_neighbors .. ms_step
+      if (k < 11 || k > 19) out += f[k] + ",";  // columns 11..19 are ms_neighbors .. ms_step
     out += "\n";
   }
   return out;
