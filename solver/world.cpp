@@ -189,12 +189,25 @@ void World<Real>::check_collapse() const {
 template <class Real>
 void World<Real>::check_state() const {
   const Real max_v2 = static_cast<Real>(scene_.max_speed * scene_.max_speed);
+  const Real loose_v2 = max_v2 * Real(0.999);  // below it, no rounding can make a speed exceed max_v2
   const std::size_t none = std::numeric_limits<std::size_t>::max();
   // Each body's lowest offending index, whatever the thread count; bodies side by side.
   const auto first_bad = [&](const SoftBody<Real>& b) {
     return tbb::parallel_reduce(
         tbb::blocked_range<std::size_t>(0, b.size(), kPointGrain), none,
         [&](const tbb::blocked_range<std::size_t>& r, std::size_t found) {
+          if (found <= r.begin()) return found;
+          // First without a branch per point: six times 0 sum to 0 when all six coordinates are
+          // finite (NaN otherwise), and the speed test is looser than the exact one below, so a
+          // block it passes has no bad point; the exact test then finds the first, if any.
+          bool suspect = false;
+          for (std::size_t i = r.begin(); i != r.end(); ++i) {
+            const Vec3<Real>& x = b.x[i];
+            const Vec3<Real>& v = b.v[i];
+            const Real zero = (x.x() * 0 + x.y() * 0) + (x.z() * 0 + v.x() * 0) + (v.y() * 0 + v.z() * 0);
+            suspect |= !(zero == Real(0)) | !(v.squaredNorm() <= loose_v2);
+          }
+          if (!suspect) return found;
           for (std::size_t i = r.begin(); i != r.end() && i < found; ++i)
             if (!b.x[i].allFinite() || !b.v[i].allFinite() || !(b.v[i].squaredNorm() <= max_v2))
               return i;

@@ -9,6 +9,7 @@
 #include "run/thread_limit.hpp"
 
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace softlab {
@@ -78,6 +79,52 @@ TEST(BlowUp, NaNIsReportedAsNotFinite) {
     ADD_FAILURE() << "expected a blow-up";
   } catch (const SimulationError& e) {
     EXPECT_NE(std::string(e.what()).find("not finite"), std::string::npos) << e.what();
+  }
+}
+
+// The check after each step sweeps blocks of points without a branch per point, then looks at a
+// suspect block point by point. Whatever the kind of bad value and its block, the point named is
+// the first bad one of the state the step left (found here point by point), and a speed just
+// under max_speed is not a blow-up.
+TEST(BlowUp, TheCheckNamesTheFirstBadPointOfAnyKindInAnyBlock) {
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+  Scene scene = icosphere_scene(4, 0.5, springs_only(1.0, 0.0, 1.0));  // 2,562 points: three blocks
+  scene.gravity = Vec3d::Zero();
+  scene.integrator = "symplectic_euler";
+  const double max_speed = scene.max_speed;
+  struct Case {
+    std::size_t at;
+    Vec3d v;
+    const char* says;
+  };
+  for (const Case& c : {Case{2100, {0, 0, nan}, "position is not finite"},  // (a NaN velocity moves
+                        Case{1500, {0, -inf, 0}, "position is not finite"},  //  its point there)
+                        Case{7, {0, 0, max_speed * (1 + 1e-9)}, "exceeds max_speed"},
+                        Case{1300, {max_speed * (1 - 1e-6), 0, 0}, nullptr}}) {
+    SCOPED_TRACE(c.at);
+    World<double> w(scene);
+    SoftBody<double>& b = w.bodies()[0];
+    b.v[c.at] = c.v;
+    if (c.says) b.v[2500] = c.v;  // a second bad point further on
+    std::string msg = "no blow-up";
+    try {
+      w.step();
+    } catch (const SimulationError& e) {
+      msg = e.what();
+    }
+    if (!c.says) {
+      EXPECT_EQ(msg, "no blow-up");
+      continue;
+    }
+    std::size_t first = b.size();
+    for (std::size_t i = 0; i < b.size() && first == b.size(); ++i)
+      if (!b.x[i].allFinite() || !b.v[i].allFinite() || !(b.v[i].norm() <= max_speed)) first = i;
+    ASSERT_LT(first, b.size());
+    if (c.v.allFinite()) {
+      EXPECT_EQ(first, c.at);  // a finite speed touches no other point in a step
+    }
+    EXPECT_NE(msg.find("point " + std::to_string(b.user_point(first)) + ":"), std::string::npos) << msg;
+    EXPECT_NE(msg.find(c.says), std::string::npos) << msg;
   }
 }
 
