@@ -60,11 +60,21 @@ Real Collider<Real>::distance(const Vec3<Real>& x, Vec3<Real>& n, std::span<cons
 namespace {
 
 // Pushes point i out of collider c and changes its velocity (the response described in the header).
+// Inlined into the per-point loop, with a plane's distance written out here: the floor is met by
+// every point of every step, and a call per point cost as much as the test.
 template <class Real>
-bool respond(SoftBody<Real>& body, std::size_t i, const Collider<Real>& c, std::span<const Index> near) {
+[[gnu::always_inline]] inline bool respond(SoftBody<Real>& body, std::size_t i, const Collider<Real>& c,
+                                           std::span<const Index> near) {
   Vec3<Real> n;
-  const Real s = c.distance(body.x[i], n, near);
-  if (!(s < Real(0))) return false;
+  Real s;
+  if (c.kind == ColliderSpec::Kind::plane) {  // Collider::distance's plane case
+    s = c.normal.dot(body.x[i] - c.point);
+    if (!(s < Real(0))) return false;
+    n = c.normal;
+  } else {
+    s = c.distance(body.x[i], n, near);
+    if (!(s < Real(0))) return false;
+  }
   body.x[i] -= s * n;  // back onto the surface
   Vec3<Real>& v = body.v[i];
   const Real vn = v.dot(n);
@@ -96,10 +106,11 @@ std::size_t resolve_collisions(SoftBody<Real>& body, std::span<const Collider<Re
     while (last < colliders.size() && !needs_vertices(colliders[last])) ++last;
     const bool vertices = needs_vertices(colliders[first]);
     if (vertices) colliders[first].shape->near_vertices(body.x, near);
-    total += deterministic_sum(body.size(), std::size_t(0), [&](std::size_t i) -> std::size_t {
+    total += deterministic_block_sum(body.size(), std::size_t(0), [&](std::size_t begin, std::size_t end) {
       std::size_t contacts = 0;
-      for (std::size_t k = first; k < last; ++k)
-        contacts += respond(body, i, colliders[k], vertices && k == first ? near.row(i) : std::span<const Index>{});
+      for (std::size_t i = begin; i < end; ++i)
+        for (std::size_t k = first; k < last; ++k)
+          contacts += respond(body, i, colliders[k], vertices && k == first ? near.row(i) : std::span<const Index>{});
       return contacts;
     });
     first = last;

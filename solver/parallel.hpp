@@ -58,4 +58,15 @@ T deterministic_sum(std::size_t n, T zero, Term&& term) {
       [](T a, const T& b) { return T(a + b); });
 }
 
+// Σ block(begin, end) over the blocks of the same fixed split of [0, n) as deterministic_sum:
+// for a per-point loop whose body should inline into its loop (a call per point can cost as
+// much as the work), with a count or another sum whose order does not matter.
+template <class T, class Block>
+T deterministic_block_sum(std::size_t n, T zero, Block&& block) {
+  return tbb::parallel_deterministic_reduce(
+      tbb::blocked_range<std::size_t>(0, n, 1024), zero,
+      [&](const tbb::blocked_range<std::size_t>& r, T acc) { return T(acc + block(r.begin(), r.end())); },
+      [](T a, const T& b) { return T(a + b); });
+}
+
 }  // namespace softlab
