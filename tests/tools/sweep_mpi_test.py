@@ -8,7 +8,7 @@ Runs as root too: every mpirun gets --allow-run-as-root --oversubscribe (3 ranks
    (timing columns aside).
 2. One rank killed with SIGKILL part-way (while it holds a run) ends the job; --resume under
    mpirun keeps the runs that ended, redoes the rest, and equals the uninterrupted sweep. The
-   same for the whole job killed (its process group).
+   same for the whole job killed (mpirun and every rank, each in a process group of its own).
 3. A bad --set value is refused once, by rank 0, before any run.
 4. `softlab accuracy --quick` on 2 ranks writes the CSV files of one process (timing columns aside).
 """
