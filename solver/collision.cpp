@@ -33,6 +33,16 @@ Collider<Real>::Collider(const ColliderSpec& s)
   }
 }
 
+namespace {
+
+// A plane's signed distance, the one expression of both Collider::distance and respond().
+template <class Real>
+Real plane_distance(const Collider<Real>& c, const Vec3<Real>& x) {
+  return c.normal.dot(x - c.point);
+}
+
+}  // namespace
+
 template <class Real>
 Real Collider<Real>::distance(const Vec3<Real>& x, Vec3<Real>& n) const {
   if (kind == ColliderSpec::Kind::mesh) return shape->distance(x, n);
@@ -43,7 +53,7 @@ template <class Real>
 Real Collider<Real>::distance(const Vec3<Real>& x, Vec3<Real>& n, std::span<const Index> near) const {
   if (kind == ColliderSpec::Kind::plane) {
     n = normal;
-    return normal.dot(x - point);
+    return plane_distance(*this, x);
   }
   if (kind == ColliderSpec::Kind::mesh) return shape->distance(x, n, near);
   const Vec3<Real> d = x - center;
@@ -68,7 +78,7 @@ template <class Real>
   Vec3<Real> n;
   Real s;
   if (c.kind == ColliderSpec::Kind::plane) {  // Collider::distance's plane case
-    s = c.normal.dot(body.x[i] - c.point);
+    s = plane_distance(c, body.x[i]);
     if (!(s < Real(0))) return false;
     n = c.normal;
   } else {
