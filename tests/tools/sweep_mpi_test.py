@@ -70,11 +70,14 @@ def killed_then_resumed(softlab, whole, out, what):
                                 stderr=err, start_new_session=True)
     summary = os.path.join(out, "summary.csv")
     start = time.monotonic()
+    pids = {}  # found before the wait, so that no process listing delays the kill
+    while what == "one rank" and proc.poll() is None and 1 not in pids and time.monotonic() - start < 60:
+        pids = rank_pids(proc.pid)
+        time.sleep(0.005)
     while proc.poll() is None and (finished_rows(summary) < 2 or (what == "one rank" and not rank1_holds_a_run(log))):
         time.sleep(0.005)
     waited = time.monotonic() - start
     if what == "one rank":
-        pids = rank_pids(proc.pid)
         if 1 not in pids:
             print("FAIL: rank 1 not found among mpirun's children")
             return False
