@@ -1,12 +1,14 @@
 #include "solver/pressure_force.hpp"
 
 #include "solver/parallel.hpp"
+#include "solver/point_simd.hpp"
 #include "solver/simulation_error.hpp"
 
 #include <algorithm>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 namespace softlab {
 
@@ -59,6 +61,64 @@ Real pressure_volume(const SoftBody<Real>& body, std::span<const Vec3<Real>> x) 
                                                   : bounding_box_volume<Real>(x);
 }
 
+namespace {
+
+// The caps of an open mesh (serial: a loop has few points): each fan triangle's corner forces
+// on its two loop points, and its centroid corner's force shared by the whole loop.
+template <class Real>
+void add_cap_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>> x, Real scale, std::span<Vec3<Real>> f) {
+  for (const auto& loop : body.caps()) {
+    const std::size_t m = loop.size();
+    const Vec3<Real> g = centroid(x, loop);
+    Vec3<Real> to_centroid = Vec3<Real>::Zero();
+    for (std::size_t k = 0; k < m; ++k) {
+      const Index a = loop[(k + 1) % m], b = loop[k];
+      const Vec3<Real> an = scale * (x[b] - x[a]).cross(g - x[a]);
+      f[a] += an;
+      f[b] += an;
+      to_centroid += an;
+    }
+    for (Index k : loop) f[k] += to_centroid / static_cast<Real>(m);
+  }
+}
+
+#if SOFTLAB_POINT_AVX512
+// accumulate_pressure_forces' normals and gather with a point per 256-bit vector, each lane the
+// scalar loops' operations in their order; `normal` has a spare after its last.
+void normals_and_gather_simd(std::span<const Vec3d> x, std::span<const Triangle> tris, const Csr& incident,
+                             double scale, const Vec3d* plus, std::vector<Vec3d>& normal, std::span<Vec3d> f) {
+  using namespace point_simd;
+  const double* px = scalars(x);
+  double* pn = scalars(std::span<Vec3d>(normal));
+  double* pf = scalars(f);
+  parallel_for_blocks(tris.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t t = begin; t < end; ++t) {
+      const Triangle& tri = tris[t];
+      const __m256d x0 = load3(px + 3 * std::size_t{tri[0]});
+      store3(pn + 3 * t, cross3(_mm256_sub_pd(load3(px + 3 * std::size_t{tri[1]}), x0),
+                                _mm256_sub_pd(load3(px + 3 * std::size_t{tri[2]}), x0)));
+    }
+  });
+  const __m256d s = _mm256_set1_pd(scale);
+  const __m256d a = plus ? _mm256_setr_pd(plus->x(), plus->y(), plus->z(), 0.0) : _mm256_setzero_pd();
+  const Index* offsets = incident.offsets.data();
+  const Index* items = incident.items.data();
+  parallel_for_blocks(x.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      __m256d sum = _mm256_setzero_pd();
+      for (Index k = offsets[i]; k < offsets[i + 1]; ++k)
+        sum = _mm256_add_pd(sum, load3_padded(pn + 3 * std::size_t{items[k]}));
+      double* fi = pf + 3 * i;
+      __m256d r = _mm256_add_pd(load3(fi), _mm256_mul_pd(s, sum));  // 3.57, weighted by γ (3.1)
+      if (plus) r = _mm256_add_pd(r, a);
+      store3(fi, r);
+    }
+  });
+}
+#endif
+
+}  // namespace
+
 template <class Real>
 void accumulate_pressure_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>> x,
                                 Real weight, std::span<Vec3<Real>> f, const std::optional<Vec3<Real>>& plus) {
@@ -83,15 +143,23 @@ void accumulate_pressure_forces(const SoftBody<Real>& body, std::span<const Vec3
   // incidence order (the sum of the per-corner evaluation this replaces, term for term).
   const std::vector<Triangle>& tris = body.triangles();
   std::vector<Vec3<Real>>& normal = body.triangle_normal;
-  normal.resize(tris.size());
+  normal.resize(tris.size() + 1);  // one spare after the last: the gather reads four lanes
+  const Csr& incident = body.topology().point_triangles;
+  const Vec3<Real> add = plus.value_or(Vec3<Real>::Zero());  // read once, not through the optional
+#if SOFTLAB_POINT_AVX512
+  if constexpr (std::is_same_v<Real, double>)
+    if (point_simd::enabled()) {
+      normals_and_gather_simd(x, tris, incident, scale, plus ? &add : nullptr, normal, f);
+      add_cap_forces(body, x, scale, f);
+      return;
+    }
+#endif
   parallel_for_blocks(tris.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t t = begin; t < end; ++t) {
       const Triangle& tri = tris[t];
       normal[t] = (x[tri[1]] - x[tri[0]]).cross(x[tri[2]] - x[tri[0]]);
     }
   });
-  const Csr& incident = body.topology().point_triangles;
-  const Vec3<Real> add = plus.value_or(Vec3<Real>::Zero());  // read once, not through the optional
   const auto gather = [&]<bool Plus>(std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
       Vec3<Real> sum = Vec3<Real>::Zero();
@@ -104,23 +172,8 @@ void accumulate_pressure_forces(const SoftBody<Real>& body, std::span<const Vec3
     if (plus) gather.template operator()<true>(begin, end);
     else gather.template operator()<false>(begin, end);
   });
-  // The caps of an open mesh (serial: a loop has few points): each fan triangle's corner forces
-  // on its two loop points, and its centroid corner's force shared by the whole loop.
-  for (const auto& loop : body.caps()) {
-    const std::size_t m = loop.size();
-    const Vec3<Real> g = centroid(x, loop);
-    Vec3<Real> to_centroid = Vec3<Real>::Zero();
-    for (std::size_t k = 0; k < m; ++k) {
-      const Index a = loop[(k + 1) % m], b = loop[k];
-      const Vec3<Real> an = scale * (x[b] - x[a]).cross(g - x[a]);
-      f[a] += an;
-      f[b] += an;
-      to_centroid += an;
-    }
-    for (Index k : loop) f[k] += to_centroid / static_cast<Real>(m);
-  }
+  add_cap_forces(body, x, scale, f);
 }
-
 #define SOFTLAB_INSTANTIATE(Real)                                                               \
   template Real enclosed_volume<Real>(std::span<const Vec3<Real>>, std::span<const Triangle>); \
   template Real bounding_box_volume<Real>(std::span<const Vec3<Real>>);                        \

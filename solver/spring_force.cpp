@@ -1,10 +1,12 @@
 #include "solver/spring_force.hpp"
 
 #include "solver/parallel.hpp"
+#include "solver/spring_gather.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <type_traits>
 
 namespace softlab {
 
@@ -21,34 +23,11 @@ struct SpringArgs {
   Real* out;          // each spring's force on its first end
 };
 
-template <class Real>
-struct Differences {
-  Real *dx, *dy, *dz, *dvx, *dvy, *dvz;
-};
-
-// d = p_b − p_a and Δv = v_b − v_a of n springs. Kept scalar: an AVX-512 kernel gathering the
-// endpoints with vgatherdpd measured slower here than scalar loads (the gathers held about 70 %
-// of its profile).
-template <class Real>
-[[gnu::noinline, gnu::optimize("no-tree-vectorize")]] void gather_differences(
-    const Index* __restrict ab, const Real* __restrict xs, const Real* __restrict vs, std::size_t n,
-    Differences<Real> d) {
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t a = 3 * std::size_t{ab[2 * k]}, b = 3 * std::size_t{ab[2 * k + 1]};
-    d.dx[k] = xs[b] - xs[a];
-    d.dy[k] = xs[b + 1] - xs[a + 1];
-    d.dz[k] = xs[b + 2] - xs[a + 2];
-    d.dvx[k] = vs[b] - vs[a];
-    d.dvy[k] = vs[b + 1] - vs[a + 1];
-    d.dvz[k] = vs[b + 2] - vs[a + 2];
-  }
-}
-
 // Springs [begin, end) in blocks: first the endpoint differences of a block are gathered into
-// small arrays (scalar loads: random access is what the memory system does best one at a time),
-// then the arithmetic runs over those arrays, which the compiler vectorises (sqrt and division
-// are correctly rounded in every lane, so each result is the one scalar code gives). The
-// operations and their order are those of the vector expressions in the comments.
+// small arrays (solver/spring_gather.hpp), then the arithmetic runs over those arrays, which
+// the compiler vectorises (sqrt and division are correctly rounded in every lane, so each result
+// is the one scalar code gives). The operations and their order are those of the vector
+// expressions in the comments.
 template <class Real, DampingForm Damping>
 void springs_in_blocks(const SpringArgs<Real>& p, std::size_t begin, std::size_t end) {
   constexpr std::size_t kBlock = 256;  // 6 arrays of it: 12 KiB in double, inside L1
@@ -108,8 +87,39 @@ void spring_forces_per_edge(const SoftBody<Real>& body, std::span<const Vec3<Rea
   });
 }
 
+#if SOFTLAB_POINT_AVX512
+// gather_spring_forces' loop (below) with a point per 256-bit vector, each lane the scalar
+// loop's operations in its order. per_edge has a spare force after its last.
+template <bool Overwrite, bool Plus>
+void gather_spring_forces_simd(const Csr& ends, const double* pe, double weight, const Vec3d& plus, double* pf,
+                               std::size_t n) {
+  using namespace point_simd;
+  const Index* offsets = ends.offsets.data();
+  const Index* items = ends.items.data();
+  // s − p is s + (−p) in IEEE arithmetic: the sign is a flipped bit, without a branch.
+  const __m256d signs[2] = {_mm256_setzero_pd(), _mm256_set1_pd(-0.0)};
+  const __m256d w = _mm256_set1_pd(weight);
+  const __m256d add = _mm256_setr_pd(plus.x(), plus.y(), plus.z(), 0.0);
+  parallel_for_blocks(n, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      __m256d sum = _mm256_setzero_pd();
+      for (Index k = offsets[i]; k < offsets[i + 1]; ++k) {
+        const Index item = items[k];
+        sum = _mm256_add_pd(sum, _mm256_xor_pd(load3_padded(pe + 3 * std::size_t{item >> 1}), signs[item & 1]));
+      }
+      double* fi = pf + 3 * i;
+      // 3.49, weighted by α (3.1)
+      __m256d r = _mm256_add_pd(Overwrite ? _mm256_setzero_pd() : load3(fi), _mm256_mul_pd(w, sum));
+      if constexpr (Plus) r = _mm256_add_pd(r, add);
+      store3(fi, r);
+    }
+  });
+}
+#endif
+
 // f[i] (+)= weight · Σ ±out[e] over point i's springs, in its incidence order, then + plus when
-// Plus (the caller's last term, added here instead of in a pass of its own).
+// Plus (the caller's last term, added here instead of in a pass of its own). per_edge has a
+// spare force after its last (the SIMD twin reads each as four lanes).
 template <class Real, bool Overwrite, bool Plus>
 void gather_spring_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>> per_edge, Real weight,
                           const Vec3<Real>& plus, std::span<Vec3<Real>> f) {
@@ -118,6 +128,10 @@ void gather_spring_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>
   const Index* items = ends.items.data();
   const Real* pe = scalars(per_edge);
   Real* pf = scalars(f);
+#if SOFTLAB_POINT_AVX512
+  if constexpr (std::is_same_v<Real, double>)
+    if (point_simd::enabled()) return gather_spring_forces_simd<Overwrite, Plus>(ends, pe, weight, plus, pf, f.size());
+#endif
   parallel_for_blocks(f.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
       Real sx = 0, sy = 0, sz = 0;
@@ -151,14 +165,15 @@ void gather_spring_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>
 template <class Real, bool Overwrite>
 void spring_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>> x, std::span<const Vec3<Real>> v,
                    Real weight, Real dt, std::span<Vec3<Real>> f, const std::optional<Vec3<Real>>& plus) {
-  body.edge_force.resize(body.topology().edges.size());
-
+  // One spare force after the last: the gather reads each force as four lanes.
+  body.edge_force.resize(body.topology().edges.size() + 1);
+  const std::span<Vec3<Real>> per_edge = std::span(body.edge_force).first(body.topology().edges.size());
   if (body.spec.damping == DampingForm::axial)
-    spring_forces_per_edge<Real, DampingForm::axial>(body, x, v, dt, body.edge_force);
+    spring_forces_per_edge<Real, DampingForm::axial>(body, x, v, dt, per_edge);
   else
-    spring_forces_per_edge<Real, DampingForm::isotropic>(body, x, v, dt, body.edge_force);
-  if (plus) gather_spring_forces<Real, Overwrite, true>(body, body.edge_force, weight, *plus, f);
-  else gather_spring_forces<Real, Overwrite, false>(body, body.edge_force, weight, Vec3<Real>::Zero(), f);
+    spring_forces_per_edge<Real, DampingForm::isotropic>(body, x, v, dt, per_edge);
+  if (plus) gather_spring_forces<Real, Overwrite, true>(body, per_edge, weight, *plus, f);
+  else gather_spring_forces<Real, Overwrite, false>(body, per_edge, weight, Vec3<Real>::Zero(), f);
 }
 
 }  // namespace

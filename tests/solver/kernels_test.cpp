@@ -9,9 +9,12 @@
 #include "solver/scene/library.hpp"
 #include "solver/sph_force.hpp"
 #include "solver/spring_force.hpp"
+#include "solver/point_simd.hpp"
+#include "solver/spring_gather.hpp"
 #include "solver/world.hpp"
 #include "test_util.hpp"
 
+#include <iostream>
 #include <random>
 
 namespace softlab {
@@ -204,6 +207,86 @@ TEST(Kernels, SpringForcesDoNotDependOnHowFarApartInMemoryTheEndsAre) {
     EXPECT_LE(relative_difference(by_threads[0], reference_springs(b, 1e-3)), 1e-12);
     EXPECT_EQ(by_threads[0], by_threads[1]);
   }
+}
+
+// The spring kernel's endpoint gather: the AVX-512 twin (where built) gives the scalar loop's
+// bits, for every count of springs around its 8-spring vectors and for ends at both ends of the
+// arrays (the last point is loaded with a masked lane past its end).
+TEST(Kernels, TheSpringGatherTwinsGiveTheSameBits) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> coordinate(-3.0, 3.0);
+  const std::size_t points = 37;
+  std::vector<double> x(3 * points), v(3 * points);
+  for (double& c : x) c = coordinate(rng);
+  for (double& c : v) c = coordinate(rng);
+  std::uniform_int_distribution<Index> anywhere(0, Index(points - 1));
+  for (std::size_t n : {0, 1, 7, 8, 9, 16, 23, 100}) {
+    std::vector<Index> ab(2 * n);
+    for (Index& e : ab) e = anywhere(rng);
+    if (n > 0) ab[0] = Index(points - 1), ab[2 * n - 1] = Index(points - 1), ab[1] = 0;
+    std::vector<std::vector<double>> scalar(6, std::vector<double>(n, 7.0)), chosen = scalar;
+    const auto view = [](std::vector<std::vector<double>>& a) {
+      return Differences<double>{a[0].data(), a[1].data(), a[2].data(), a[3].data(), a[4].data(), a[5].data()};
+    };
+    gather_differences_scalar<double>(ab.data(), x.data(), v.data(), n, view(scalar));
+    gather_differences<double>(ab.data(), x.data(), v.data(), n, view(chosen));
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t a = ab[2 * k], b = ab[2 * k + 1];
+      ASSERT_EQ(scalar[0][k], x[3 * b] - x[3 * a]) << k;
+      ASSERT_EQ(scalar[5][k], v[3 * b + 2] - v[3 * a + 2]) << k;
+    }
+    EXPECT_EQ(chosen, scalar) << n << " springs";
+  }
+#if SOFTLAB_POINT_AVX512
+  std::cout << "[ checked  ] the AVX-512 gather against the scalar one\n";
+#endif
+}
+
+// The AVX-512 paths of the spring and pressure kernels (solver/point_simd.hpp), where built,
+// against their scalar twins: the same forces to the bit, on every mesh, damping form and
+// variant (overwrite or accumulate, a constant added or not), and the same trajectories.
+struct ScalarKernels {
+  ScalarKernels() { point_simd::set_enabled(false); }
+  ~ScalarKernels() { point_simd::set_enabled(true); }
+  ScalarKernels(const ScalarKernels&) = delete;
+  ScalarKernels& operator=(const ScalarKernels&) = delete;
+};
+
+TEST(Kernels, TheSimdPathsGiveTheScalarTwinsBits) {
+  const Vec3d g(0.25, -9.81, 1e-3);
+  const auto forces = [&g](const SoftBody<double>& b) {
+    std::vector<std::vector<Vec3d>> out(5, std::vector<Vec3d>(b.size(), Vec3d::Constant(0.5)));
+    set_spring_forces<double>(b, b.x, b.v, 1.5, 1e-3, out[0]);
+    set_spring_forces<double>(b, b.x, b.v, 1.5, 1e-3, out[1], g);
+    accumulate_spring_forces<double>(b, b.x, b.v, 1.5, 1e-3, out[2]);
+    accumulate_pressure_forces<double>(b, b.x, 0.75, out[3]);
+    if (b.caps().empty()) accumulate_pressure_forces<double>(b, b.x, 0.75, out[4], g);
+    return out;
+  };
+  for (const auto& [name, mesh] : meshes())
+    for (DampingForm damping : {DampingForm::axial, DampingForm::isotropic}) {
+      SCOPED_TRACE(name);
+      const SoftBody<double> b = moving_body<double>(mesh, damping, 9);
+      const auto simd = forces(b);
+      const ScalarKernels scalar;
+      const auto twin = forces(b);
+      for (std::size_t k = 0; k < simd.size(); ++k) EXPECT_TRUE(simd[k] == twin[k]) << "forces " << k;
+    }
+  for (const Scene& scene : {load_scene("default"), default_scene_as_icosphere(4)}) {
+    const auto hash = [&scene] {
+      World<double> w(scene);
+      for (int f = 0; f < 30; ++f) w.advance_frame();
+      return w.state_hash();
+    };
+    const std::uint64_t simd = hash();
+    const ScalarKernels scalar;
+    EXPECT_EQ(simd, hash()) << scene.name;
+  }
+#if SOFTLAB_POINT_AVX512
+  std::cout << "[ checked  ] the AVX-512 paths against the scalar twins\n";
+#else
+  std::cout << "[ skipped  ] this build has no AVX-512 paths: both runs took the scalar ones\n";
+#endif
 }
 
 TEST(Kernels, IdenticalBodiesShareOneTopology) {
