@@ -6,6 +6,8 @@
 //   kernels/springs_pressure_gravity_floor/points:N/threads:T
 //                                               the no-SPH step of an icosphere body (default
 //                                               scene's material), as the Bullet/Jolt peers run it
+//   kernels_scalar/...                          the same with the kernels' scalar twins, in a
+//                                               build with AVX-512 paths: what those paths gain
 //
 // Kernel counters: the mean ms of each phase; ms_untimed, the step less its phases (what no timer
 // holds); and spring_GBps / pressure_GBps: the bytes each phase must touch at the least (below),
@@ -18,6 +20,7 @@
 //             incident-triangle list (the enclosed-volume sum reads x and the corners again)
 #include "bench/bench_registry.hpp"
 #include "run/thread_limit.hpp"
+#include "solver/point_simd.hpp"
 #include "solver/scene/library.hpp"
 #include "solver/scene/scene.hpp"
 #include "solver/world.hpp"
@@ -71,8 +74,9 @@ double pressure_bytes(const SoftBody<Real>& b) {
   return n * 3.0 * sizeof(Vec3<Real>) + t * 3.0 * sizeof(Index) + incidence * sizeof(Index);
 }
 
-void kernel_step(benchmark::State& state, const Scene& scene, int threads) {
+void kernel_step(benchmark::State& state, const Scene& scene, int threads, bool simd = true) {
   const ThreadLimit limit(threads);
+  point_simd::set_enabled(simd);
   World<double> world(scene);
   for (int k = 0; k < 20; ++k) world.step();  // past the first steps' allocations and page faults
   PhaseTimes sum;
@@ -97,6 +101,7 @@ void kernel_step(benchmark::State& state, const Scene& scene, int threads) {
   state.counters["ms_untimed"] = 1e3 * outside / iters;
   state.counters["spring_GBps"] = rate(Phase::spring, spring_bytes(body));
   state.counters["pressure_GBps"] = rate(Phase::pressure, pressure_bytes(body));
+  point_simd::set_enabled(true);
 }
 
 // The default scene's material on an icosphere, without the fluid term: springs, gas, gravity,
@@ -121,6 +126,11 @@ void register_kernel_benchmarks() {
       benchmark::RegisterBenchmark(("kernels/springs_pressure_gravity_floor/points:" + std::to_string(n) + "/threads:" + std::to_string(threads)).c_str(),
                                    [scene, threads](benchmark::State& s) { kernel_step(s, *scene, threads); })
           ->Unit(benchmark::kMillisecond)->UseRealTime();
+    if (SOFTLAB_POINT_AVX512 && sub >= 6)
+      for (int threads : {1, 2})
+        benchmark::RegisterBenchmark(("kernels_scalar/springs_pressure_gravity_floor/points:" + std::to_string(n) + "/threads:" + std::to_string(threads)).c_str(),
+                                     [scene, threads](benchmark::State& s) { kernel_step(s, *scene, threads, false); })
+            ->Unit(benchmark::kMillisecond)->UseRealTime();
   }
 }
 

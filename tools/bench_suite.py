@@ -11,7 +11,7 @@ Suites (each a filter over build/release/bench/softlab_bench):
     table4-1   the collision grid, 1,000..7,000 points, cell 5..30, NP rule -> table4-1.csv
     solver     solver steps per scene/backend/threads, sphere sizes,
                integrators, the Bullet peer, the no-SPH kernels beside
-               the STREAM triad roofline                                  -> solver.csv
+               the STREAM triad roofline, the kernels' scalar twins          -> solver.csv
     blobs      space blobs (seed 5.2): ms per frame against the number of
                162-point blobs, 1 and 2 threads; how many fit in 16.6 ms  -> blobs.csv
     all        every suite above
@@ -36,7 +36,7 @@ SUITES = {
     "fig4-7": r"^neighbors/[^/]+/points:([0-9]|[1-5][0-9]|60)00/",
     "scaling": r"^neighbors/[^/]+/points:(20000|100000|1000000)/|^neighbors_kdtree_leaf/|^neighbors_order/",
     "table4-1": r"^collision_grid/",
-    "solver": r"^solver/|^solver_size/|^integrator/|^peer/|^kernels/|^roofline/",
+    "solver": r"^solver/|^solver_size/|^integrator/|^peer/|^kernels/|^kernels_scalar/|^roofline/",
     "blobs": r"^space_blobs/",
 }
 
