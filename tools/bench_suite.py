@@ -201,7 +201,10 @@ def run(suite, out, bench, repetitions, min_time):
            "--benchmark_out_format=json", "--benchmark_min_time=%g" % min_time]
     if repetitions > 1:
         # Every repetition goes to the JSON (for the min-max), only the aggregates to the screen.
-        cmd += ["--benchmark_repetitions=%d" % repetitions, "--benchmark_display_aggregates_only=true"]
+        # Repetitions of all the rows run in a random order, so a slow spell of the machine
+        # spreads over every row instead of falling on the few that ran in it.
+        cmd += ["--benchmark_repetitions=%d" % repetitions, "--benchmark_display_aggregates_only=true",
+                "--benchmark_enable_random_interleaving=true"]
     print("running:", " ".join(cmd), flush=True)
     started = datetime.datetime.now()
     subprocess.run(cmd, check=True)
