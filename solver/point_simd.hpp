@@ -1,9 +1,10 @@
 // AVX-512 (F + VL) access to points stored as three doubles each (x0 y0 z0 x1 ..., the layout of
 // a span of Vec3d): one point in the low three lanes of a 256-bit vector, the fourth lane zero.
-// The fourth lane is neither read (a masked load) nor written, so the last point of an array is
-// loaded and stored like any other. The kernels that use it keep a scalar twin for other builds; each
-// lane does the operations of the scalar code, in its order, so both give the same bits (the
-// portable build's reference hashes are those of the native one: ctest --preset counts).
+// Nothing past a point's three coordinates is read or written (but by load3_padded), so the last
+// point of an array is loaded and stored like any other. The kernels that use it keep a scalar
+// twin for other builds; each lane does the operations of the scalar code, in its order, so both
+// give the same bits (the portable build's reference hashes are those of the native one:
+// ctest --preset counts).
 #pragma once
 
 #if defined(__AVX512F__) && defined(__AVX512VL__)
@@ -26,11 +27,11 @@ inline bool& enabled_flag() {
 inline void set_enabled(bool on) { enabled_flag() = on; }
 
 #if SOFTLAB_POINT_AVX512
+// A 128-bit and a 64-bit load, and three stores: on this AMD Zen 4 host, masked 256-bit loads
+// and stores made the kernels 1.3–1.6× slower than their scalar twins.
 inline __m256d load3(const double* p) {
   return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p)), _mm_load_sd(p + 2), 1);
 }
-// Three stores, not a masked one: on AMD Zen 4 a masked 256-bit store made these kernels 1.3–1.6×
-// slower (its masked lane seems to stall the next point's load behind it).
 inline void store3(double* p, __m256d v) {
   const __m128d lo = _mm256_castpd256_pd128(v);
   _mm_storel_pd(p, lo);

@@ -174,6 +174,7 @@ void accumulate_pressure_forces(const SoftBody<Real>& body, std::span<const Vec3
   });
   add_cap_forces(body, x, scale, f);
 }
+
 #define SOFTLAB_INSTANTIATE(Real)                                                               \
   template Real enclosed_volume<Real>(std::span<const Vec3<Real>>, std::span<const Triangle>); \
   template Real bounding_box_volume<Real>(std::span<const Vec3<Real>>);                        \

@@ -4,7 +4,7 @@
 //
 // Two implementations of one contract, tested against each other (tests/solver/kernels_test):
 // scalar loads, and AVX-512 (F + VL) in double when the build targets it, which loads each
-// endpoint whole (one masked 4-lane load: its three coordinates, a zero) and transposes eight
+// endpoint whole (point_simd::load3: its three coordinates, a zero) and transposes eight
 // springs' differences in registers, for half the loads and instructions of the scalar loop.
 // Each difference is the one subtraction either way, so the two agree bit for bit.
 #pragma once

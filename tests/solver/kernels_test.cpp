@@ -211,7 +211,7 @@ TEST(Kernels, SpringForcesDoNotDependOnHowFarApartInMemoryTheEndsAre) {
 
 // The spring kernel's endpoint gather: the AVX-512 twin (where built) gives the scalar loop's
 // bits, for every count of springs around its 8-spring vectors and for ends at both ends of the
-// arrays (the last point is loaded with a masked lane past its end).
+// arrays (the last point's load must not read past the array).
 TEST(Kernels, TheSpringGatherTwinsGiveTheSameBits) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> coordinate(-3.0, 3.0);
