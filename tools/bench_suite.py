@@ -10,8 +10,8 @@ Suites (each a filter over build/release/bench/softlab_bench):
                random vs Morton-ordered input                              -> neighbors_scaling.csv
     table4-1   the collision grid, 1,000..7,000 points, cell 5..30, NP rule -> table4-1.csv
     solver     solver steps per scene/backend/threads, sphere sizes,
-               integrators, the Bullet peer, the no-SPH kernels beside
-               the STREAM triad roofline, the kernels' scalar twins          -> solver.csv
+               integrators, the Bullet peer, the no-SPH kernels (and their
+               scalar twins) beside the STREAM triad roofline             -> solver.csv
     blobs      space blobs (seed 5.2): ms per frame against the number of
                162-point blobs, 1 and 2 threads; how many fit in 16.6 ms  -> blobs.csv
     all        every suite above
