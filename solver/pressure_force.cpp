@@ -12,13 +12,66 @@
 
 namespace softlab {
 
+namespace {
+
+// One pass over the triangles: each one's doubled area normal n_t = (p1 − p0) × (p2 − p0) into
+// normal[t] when Normals, and 6V = Σ p0 · (p1 × p2) when Volume (the divergence theorem), summed
+// over deterministic_sum's fixed split of the triangles, each block from zero in triangle order
+// (bitwise the same for any thread count). The pressure force takes both from one read of the
+// corners; enclosed_volume takes the sum alone.
+template <class Real, bool Normals, bool Volume>
+Real triangle_pass(std::span<const Vec3<Real>> x, std::span<const Triangle> tris, Vec3<Real>* normal) {
+  const auto block = [&](std::size_t begin, std::size_t end) {
+    Real six_v = 0;
+    for (std::size_t t = begin; t < end; ++t) {
+      const Triangle& tri = tris[t];
+      const Vec3<Real>& p0 = x[tri[0]];
+      const Vec3<Real>& p1 = x[tri[1]];
+      const Vec3<Real>& p2 = x[tri[2]];
+      if constexpr (Normals) normal[t] = (p1 - p0).cross(p2 - p0);
+      if constexpr (Volume) six_v += p0.dot(p1.cross(p2));
+    }
+    return six_v;
+  };
+#if SOFTLAB_POINT_AVX512
+  if constexpr (std::is_same_v<Real, double>)
+    if (point_simd::enabled()) {
+      // The same with a point per 256-bit vector, each lane the scalar loop's operations; the
+      // dot product adds its products as Eigen's does, (x + y) + z.
+      const auto block_simd = [&](std::size_t begin, std::size_t end) {
+        using namespace point_simd;
+        const double* px = scalars(x);
+        double* pn = reinterpret_cast<double*>(normal);
+        double six_v = 0;
+        for (std::size_t t = begin; t < end; ++t) {
+          const Triangle& tri = tris[t];
+          const __m256d p0 = load3(px + 3 * std::size_t{tri[0]});
+          const __m256d p1 = load3(px + 3 * std::size_t{tri[1]});
+          const __m256d p2 = load3(px + 3 * std::size_t{tri[2]});
+          if constexpr (Normals) store3(pn + 3 * t, cross3(_mm256_sub_pd(p1, p0), _mm256_sub_pd(p2, p0)));
+          if constexpr (Volume) {
+            const __m256d prod = _mm256_mul_pd(p0, cross3(p1, p2));
+            const __m128d xy = _mm256_castpd256_pd128(prod);
+            six_v += _mm_cvtsd_f64(_mm_add_sd(_mm_add_sd(xy, _mm_unpackhi_pd(xy, xy)), _mm256_extractf128_pd(prod, 1)));
+          }
+        }
+        return six_v;
+      };
+      if constexpr (Volume) return deterministic_block_sum(tris.size(), 0.0, block_simd);
+      parallel_for_blocks(tris.size(), block_simd);
+      return 0;
+    }
+#endif
+  if constexpr (Volume) return deterministic_block_sum(tris.size(), Real(0), block);
+  parallel_for_blocks(tris.size(), block);
+  return 0;
+}
+
+}  // namespace
+
 template <class Real>
 Real enclosed_volume(std::span<const Vec3<Real>> x, std::span<const Triangle> tris) {
-  const Real six_v = deterministic_sum(tris.size(), Real(0), [&](std::size_t t) {
-    const Triangle& tri = tris[t];
-    return x[tri[0]].dot(x[tri[1]].cross(x[tri[2]]));
-  });
-  return six_v / Real(6);
+  return triangle_pass<Real, false, true>(x, tris, nullptr) / Real(6);
 }
 
 template <class Real>
@@ -42,17 +95,23 @@ Vec3<Real> centroid(std::span<const Vec3<Real>> x, const std::vector<Index>& loo
   return g / static_cast<Real>(loop.size());
 }
 
-}  // namespace
-
+// The body's volume from its triangles' (enclosed_volume), its caps added.
 template <class Real>
-Real body_volume(const SoftBody<Real>& body, std::span<const Vec3<Real>> x) {
-  Real six_v = Real(6) * enclosed_volume<Real>(x, body.triangles());
+Real body_volume_from(const SoftBody<Real>& body, std::span<const Vec3<Real>> x, Real triangles_volume) {
+  Real six_v = Real(6) * triangles_volume;
   for (const auto& loop : body.caps()) {  // fan triangles (loop[k+1], loop[k], g)
     const Vec3<Real> g = centroid(x, loop);
     for (std::size_t k = 0; k < loop.size(); ++k)
       six_v += x[loop[(k + 1) % loop.size()]].dot(x[loop[k]].cross(g));
   }
   return six_v / Real(6);
+}
+
+}  // namespace
+
+template <class Real>
+Real body_volume(const SoftBody<Real>& body, std::span<const Vec3<Real>> x) {
+  return body_volume_from(body, x, enclosed_volume<Real>(x, body.triangles()));
 }
 
 template <class Real>
@@ -83,27 +142,18 @@ void add_cap_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>> x, R
 }
 
 #if SOFTLAB_POINT_AVX512
-// accumulate_pressure_forces' normals and gather with a point per 256-bit vector, each lane the
-// scalar loops' operations in their order; `normal` has a spare after its last.
-void normals_and_gather_simd(std::span<const Vec3d> x, std::span<const Triangle> tris, const Csr& incident,
-                             double scale, const Vec3d* plus, std::vector<Vec3d>& normal, std::span<Vec3d> f) {
+// accumulate_pressure_forces' gather with a point per 256-bit vector, each lane the scalar loop's
+// operations in its order; `normal` has a spare after its last.
+void gather_simd(const Csr& incident, const std::vector<Vec3d>& normal, double scale, const Vec3d* plus,
+                 std::span<Vec3d> f) {
   using namespace point_simd;
-  const double* px = scalars(x);
-  double* pn = scalars(std::span<Vec3d>(normal));
+  const double* pn = scalars(std::span<const Vec3d>(normal));
   double* pf = scalars(f);
-  parallel_for_blocks(tris.size(), [&](std::size_t begin, std::size_t end) {
-    for (std::size_t t = begin; t < end; ++t) {
-      const Triangle& tri = tris[t];
-      const __m256d x0 = load3(px + 3 * std::size_t{tri[0]});
-      store3(pn + 3 * t, cross3(_mm256_sub_pd(load3(px + 3 * std::size_t{tri[1]}), x0),
-                                _mm256_sub_pd(load3(px + 3 * std::size_t{tri[2]}), x0)));
-    }
-  });
   const __m256d s = _mm256_set1_pd(scale);
   const __m256d a = plus ? _mm256_setr_pd(plus->x(), plus->y(), plus->z(), 0.0) : _mm256_setzero_pd();
   const Index* offsets = incident.offsets.data();
   const Index* items = incident.items.data();
-  parallel_for_blocks(x.size(), [&](std::size_t begin, std::size_t end) {
+  parallel_for_blocks(f.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
       __m256d sum = _mm256_setzero_pd();
       for (Index k = offsets[i]; k < offsets[i + 1]; ++k)
@@ -124,7 +174,16 @@ void accumulate_pressure_forces(const SoftBody<Real>& body, std::span<const Vec3
                                 Real weight, std::span<Vec3<Real>> f, const std::optional<Vec3<Real>>& plus) {
   if (plus && !body.caps().empty())
     throw std::logic_error("accumulate_pressure_forces: a body with caps cannot add a constant in the gather");
-  const Real volume = pressure_volume(body, x);
+  // Each triangle's doubled area normal once, then each point gathers its triangles' in its
+  // incidence order (the sum of the per-corner evaluation this replaces, term for term). The
+  // enclosed volume comes from the normals' pass.
+  const std::vector<Triangle>& tris = body.triangles();
+  std::vector<Vec3<Real>>& normal = body.triangle_normal;
+  normal.resize(tris.size() + 1);  // one spare after the last: the gather reads four lanes
+  const Real volume =
+      body.spec.volume == VolumeMode::enclosed
+          ? body_volume_from(body, x, triangle_pass<Real, true, true>(x, tris, normal.data()) / Real(6))
+          : (triangle_pass<Real, true, false>(x, tris, normal.data()), bounding_box_volume<Real>(x));
   // Flat to rounding (a billionth of the rest volume) counts as flat: N/V would be noise.
   const Real flat = std::max(std::numeric_limits<Real>::min(), Real(1e-9) * std::abs(body.rest_volume));
   if (!(volume > flat))
@@ -139,27 +198,16 @@ void accumulate_pressure_forces(const SoftBody<Real>& body, std::span<const Vec3
   const Real corner = body.spec.area == AreaMode::third ? Real(1) / Real(3) : Real(1);
   // a_t n̂_t = ½ (p1 − p0) × (p2 − p0); the same expression for all three corners.
   const Real scale = weight * p * corner * Real(0.5);
-  // Each triangle's doubled area normal once, then each point gathers its triangles' in its
-  // incidence order (the sum of the per-corner evaluation this replaces, term for term).
-  const std::vector<Triangle>& tris = body.triangles();
-  std::vector<Vec3<Real>>& normal = body.triangle_normal;
-  normal.resize(tris.size() + 1);  // one spare after the last: the gather reads four lanes
   const Csr& incident = body.topology().point_triangles;
   const Vec3<Real> add = plus.value_or(Vec3<Real>::Zero());  // read once, not through the optional
 #if SOFTLAB_POINT_AVX512
   if constexpr (std::is_same_v<Real, double>)
     if (point_simd::enabled()) {
-      normals_and_gather_simd(x, tris, incident, scale, plus ? &add : nullptr, normal, f);
+      gather_simd(incident, normal, scale, plus ? &add : nullptr, f);
       add_cap_forces(body, x, scale, f);
       return;
     }
 #endif
-  parallel_for_blocks(tris.size(), [&](std::size_t begin, std::size_t end) {
-    for (std::size_t t = begin; t < end; ++t) {
-      const Triangle& tri = tris[t];
-      normal[t] = (x[tri[1]] - x[tri[0]]).cross(x[tri[2]] - x[tri[0]]);
-    }
-  });
   const auto gather = [&]<bool Plus>(std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
       Vec3<Real> sum = Vec3<Real>::Zero();

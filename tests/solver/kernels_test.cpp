@@ -5,6 +5,7 @@
 #include "run/thread_limit.hpp"
 #include "solver/mesh/generators.hpp"
 #include "solver/mesh/mesh_io.hpp"
+#include "solver/parallel.hpp"
 #include "solver/point_simd.hpp"
 #include "solver/pressure_force.hpp"
 #include "solver/scene/library.hpp"
@@ -287,6 +288,33 @@ TEST(Kernels, TheSimdPathsGiveTheScalarTwinsBits) {
 #else
   std::cout << "[ skipped  ] this build has no AVX-512 paths: both runs took the scalar ones\n";
 #endif
+}
+
+// The enclosed volume now comes from the pressure force's pass over the triangles (with their
+// normals); it is still the divergence-theorem sum Σ p0 · (p1 × p2) / 6 of the plain expression
+// over deterministic_sum's split, to the bit: in the AVX-512 path and the scalar twin, on 1 and
+// 2 threads, on meshes of one block (162 points) to several hundred (40,962).
+TEST(Kernels, TheEnclosedVolumeIsThePlainDivergenceTheoremSum) {
+  std::mt19937 rng(17);
+  std::normal_distribution<double> noise(0.0, 0.02);
+  for (int sub : {2, 4, 6}) {
+    Mesh mesh = icosphere(sub, 0.5);
+    for (auto& p : mesh.points) p += Vec3d(noise(rng) - 3.0, noise(rng), noise(rng) + 1.0);  // off the origin
+    const std::span<const Vec3d> x = mesh.points;
+    const std::span<const Triangle> tris = mesh.triangles;
+    const double plain = deterministic_sum(tris.size(), 0.0, [&](std::size_t t) {
+      return x[tris[t][0]].dot(x[tris[t][1]].cross(x[tris[t][2]]));
+    }) / 6.0;
+    const double ball = 4.0 / 3.0 * 3.14159265358979 * 0.125;
+    EXPECT_NEAR(plain, ball, 0.05 * ball) << sub;  // an inscribed polyhedron: a little less
+    for (bool simd : {true, false})
+      for (int threads : {1, 2}) {
+        point_simd::set_enabled(simd);
+        const ThreadLimit limit(threads);
+        EXPECT_EQ(enclosed_volume<double>(x, tris), plain) << sub << (simd ? " simd " : " scalar ") << threads;
+        point_simd::set_enabled(true);
+      }
+  }
 }
 
 TEST(Kernels, IdenticalBodiesShareOneTopology) {
