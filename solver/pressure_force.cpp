@@ -14,6 +14,66 @@ namespace softlab {
 
 namespace {
 
+#if SOFTLAB_POINT_AVX512
+// triangle_pass' block in AVX-512, each lane the scalar loop's operations: eight triangles at a
+// time with a coordinate per 512-bit vector, the rest with a point per 256-bit one. The dot
+// product adds its products as Eigen's does, (x + y) + z.
+template <bool Normals, bool Volume>
+double triangle_block_simd(const double* px, std::span<const Triangle> tris, double* pn, std::size_t begin,
+                           std::size_t end) {
+  using namespace point_simd;
+  double six_v = 0;
+  std::size_t t = begin;
+  for (; t + 8 <= end; t += 8) {  // eight triangles, one per lane
+    __m256d r0[8], r1[8], r2[8];
+    for (int j = 0; j < 8; ++j) {
+      const Triangle& tri = tris[t + j];
+      r0[j] = load3(px + 3 * std::size_t{tri[0]});
+      r1[j] = load3(px + 3 * std::size_t{tri[1]});
+      r2[j] = load3(px + 3 * std::size_t{tri[2]});
+    }
+    __m512d p0x, p0y, p0z, p1x, p1y, p1z, p2x, p2y, p2z;
+    transpose8x3(r0, p0x, p0y, p0z);
+    transpose8x3(r1, p1x, p1y, p1z);
+    transpose8x3(r2, p2x, p2y, p2z);
+    // a × b as cross3 has it: (a_y b_z − a_z b_y, a_z b_x − a_x b_z, a_x b_y − a_y b_x).
+    const auto cross = [](__m512d ax, __m512d ay, __m512d az, __m512d bx, __m512d by, __m512d bz,
+                          __m512d& cx, __m512d& cy, __m512d& cz) {
+      cx = _mm512_sub_pd(_mm512_mul_pd(ay, bz), _mm512_mul_pd(az, by));
+      cy = _mm512_sub_pd(_mm512_mul_pd(az, bx), _mm512_mul_pd(ax, bz));
+      cz = _mm512_sub_pd(_mm512_mul_pd(ax, by), _mm512_mul_pd(ay, bx));
+    };
+    if constexpr (Normals) {
+      __m512d nx, ny, nz;
+      cross(_mm512_sub_pd(p1x, p0x), _mm512_sub_pd(p1y, p0y), _mm512_sub_pd(p1z, p0z),
+            _mm512_sub_pd(p2x, p0x), _mm512_sub_pd(p2y, p0y), _mm512_sub_pd(p2z, p0z), nx, ny, nz);
+      store8x3(pn + 3 * t, nx, ny, nz);
+    }
+    if constexpr (Volume) {
+      __m512d cx, cy, cz;
+      cross(p1x, p1y, p1z, p2x, p2y, p2z, cx, cy, cz);
+      alignas(64) double term[8];
+      _mm512_store_pd(term, _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(p0x, cx), _mm512_mul_pd(p0y, cy)),
+                                          _mm512_mul_pd(p0z, cz)));
+      for (int j = 0; j < 8; ++j) six_v += term[j];  // in triangle order
+    }
+  }
+  for (; t < end; ++t) {
+    const Triangle& tri = tris[t];
+    const __m256d p0 = load3(px + 3 * std::size_t{tri[0]});
+    const __m256d p1 = load3(px + 3 * std::size_t{tri[1]});
+    const __m256d p2 = load3(px + 3 * std::size_t{tri[2]});
+    if constexpr (Normals) store3(pn + 3 * t, cross3(_mm256_sub_pd(p1, p0), _mm256_sub_pd(p2, p0)));
+    if constexpr (Volume) {
+      const __m256d prod = _mm256_mul_pd(p0, cross3(p1, p2));
+      const __m128d xy = _mm256_castpd256_pd128(prod);
+      six_v += _mm_cvtsd_f64(_mm_add_sd(_mm_add_sd(xy, _mm_unpackhi_pd(xy, xy)), _mm256_extractf128_pd(prod, 1)));
+    }
+  }
+  return six_v;
+}
+#endif
+
 // One pass over the triangles: each one's doubled area normal n_t = (p1 − p0) × (p2 − p0) into
 // normal[t] when Normals, and 6V = Σ p0 · (p1 × p2) when Volume (the divergence theorem), summed
 // over deterministic_sum's fixed split of the triangles, each block from zero in triangle order
@@ -36,26 +96,8 @@ Real triangle_pass(std::span<const Vec3<Real>> x, std::span<const Triangle> tris
 #if SOFTLAB_POINT_AVX512
   if constexpr (std::is_same_v<Real, double>)
     if (point_simd::enabled()) {
-      // The same with a point per 256-bit vector, each lane the scalar loop's operations; the
-      // dot product adds its products as Eigen's does, (x + y) + z.
       const auto block_simd = [&](std::size_t begin, std::size_t end) {
-        using namespace point_simd;
-        const double* px = scalars(x);
-        double* pn = reinterpret_cast<double*>(normal);
-        double six_v = 0;
-        for (std::size_t t = begin; t < end; ++t) {
-          const Triangle& tri = tris[t];
-          const __m256d p0 = load3(px + 3 * std::size_t{tri[0]});
-          const __m256d p1 = load3(px + 3 * std::size_t{tri[1]});
-          const __m256d p2 = load3(px + 3 * std::size_t{tri[2]});
-          if constexpr (Normals) store3(pn + 3 * t, cross3(_mm256_sub_pd(p1, p0), _mm256_sub_pd(p2, p0)));
-          if constexpr (Volume) {
-            const __m256d prod = _mm256_mul_pd(p0, cross3(p1, p2));
-            const __m128d xy = _mm256_castpd256_pd128(prod);
-            six_v += _mm_cvtsd_f64(_mm_add_sd(_mm_add_sd(xy, _mm_unpackhi_pd(xy, xy)), _mm256_extractf128_pd(prod, 1)));
-          }
-        }
-        return six_v;
+        return triangle_block_simd<Normals, Volume>(scalars(x), tris, reinterpret_cast<double*>(normal), begin, end);
       };
       if constexpr (Volume) return deterministic_block_sum(tris.size(), 0.0, block_simd);
       parallel_for_blocks(tris.size(), block_simd);

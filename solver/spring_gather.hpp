@@ -41,32 +41,10 @@ template <class Real>
 }
 
 #if SOFTLAB_POINT_AVX512
-namespace spring_simd {
-
-// Eight rows (c0 c1 c2 _) of 4 doubles into three vectors of 8: component 0, 1 and 2 of each row.
-inline void transpose8x3(const __m256d (&r)[8], __m512d& c0, __m512d& c1, __m512d& c2) {
-  const __m512d r01 = _mm512_insertf64x4(_mm512_castpd256_pd512(r[0]), r[1], 1);  // 0 1 2 _ | 0 1 2 _
-  const __m512d r23 = _mm512_insertf64x4(_mm512_castpd256_pd512(r[2]), r[3], 1);
-  const __m512d r45 = _mm512_insertf64x4(_mm512_castpd256_pd512(r[4]), r[5], 1);
-  const __m512d r67 = _mm512_insertf64x4(_mm512_castpd256_pd512(r[6]), r[7], 1);
-  // Per 128-bit lane: lo takes element 0 of each source, hi element 1.
-  const __m512d lo0 = _mm512_unpacklo_pd(r01, r23);  // c0 of rows 0 2, c2 of 0 2, c0 of 1 3, c2 of 1 3
-  const __m512d hi0 = _mm512_unpackhi_pd(r01, r23);  // c1 of rows 0 2, _, c1 of 1 3, _
-  const __m512d lo1 = _mm512_unpacklo_pd(r45, r67);  // the same for rows 4 6 and 5 7
-  const __m512d hi1 = _mm512_unpackhi_pd(r45, r67);
-  const __m512i even = _mm512_setr_epi64(0, 4, 1, 5, 8, 12, 9, 13);  // rows 0..7 in order
-  const __m512i odd = _mm512_setr_epi64(2, 6, 3, 7, 10, 14, 11, 15);
-  c0 = _mm512_permutex2var_pd(lo0, even, lo1);
-  c1 = _mm512_permutex2var_pd(hi0, even, hi1);
-  c2 = _mm512_permutex2var_pd(lo0, odd, lo1);
-}
-
-}  // namespace spring_simd
-
 inline void gather_differences_simd(const Index* __restrict ab, const double* __restrict xs,
                                     const double* __restrict vs, std::size_t n, Differences<double> d) {
   using point_simd::load3;
-  using spring_simd::transpose8x3;
+  using point_simd::transpose8x3;
   std::size_t k = 0;
   for (; k + 8 <= n; k += 8) {
     __m256d dp[8], dv[8];

@@ -245,7 +245,8 @@ TEST(Kernels, TheSpringGatherTwinsGiveTheSameBits) {
 
 // The AVX-512 paths of the spring and pressure kernels (solver/point_simd.hpp), where built,
 // against their scalar twins: the same forces to the bit, on every mesh, damping form and
-// variant (overwrite or accumulate, a constant added or not), and the same trajectories.
+// variant (overwrite or accumulate, a constant added or not, enclosed or bounding-box volume),
+// and the same trajectories.
 struct ScalarKernels {
   ScalarKernels() { point_simd::set_enabled(false); }
   ~ScalarKernels() { point_simd::set_enabled(true); }
@@ -265,14 +266,16 @@ TEST(Kernels, TheSimdPathsGiveTheScalarTwinsBits) {
     return out;
   };
   for (const auto& [name, mesh] : meshes())
-    for (DampingForm damping : {DampingForm::axial, DampingForm::isotropic}) {
-      SCOPED_TRACE(name);
-      const SoftBody<double> b = moving_body<double>(mesh, damping, 9);
-      const auto simd = forces(b);
-      const ScalarKernels scalar;
-      const auto twin = forces(b);
-      for (std::size_t k = 0; k < simd.size(); ++k) EXPECT_TRUE(simd[k] == twin[k]) << "forces " << k;
-    }
+    for (DampingForm damping : {DampingForm::axial, DampingForm::isotropic})
+      for (VolumeMode volume : {VolumeMode::enclosed, VolumeMode::bounding_box}) {
+        SCOPED_TRACE(name + (volume == VolumeMode::enclosed ? " enclosed" : " bounding box"));
+        SoftBody<double> b = moving_body<double>(mesh, damping, 9);
+        b.spec.volume = volume;  // bounding box: the normals' pass without the volume sum
+        const auto simd = forces(b);
+        const ScalarKernels scalar;
+        const auto twin = forces(b);
+        for (std::size_t k = 0; k < simd.size(); ++k) EXPECT_TRUE(simd[k] == twin[k]) << "forces " << k;
+      }
   for (const Scene& scene : {load_scene("default"), default_scene_as_icosphere(4)}) {
     const auto hash = [&scene] {
       World<double> w(scene);
