@@ -8,7 +8,9 @@
 #include "solver/sph_force.hpp"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
+#include <string>
 
 namespace softlab {
 
@@ -31,10 +33,16 @@ std::shared_ptr<const BodyTopology> share_topology(std::vector<Triangle> triangl
   const Csr& pe = t->mesh.point_edges;
   t->spring_ends.offsets = pe.offsets;
   t->spring_ends.items.resize(pe.items.size());
+  t->spring_end_coordinates.resize(pe.items.size());
+  if (t->mesh.edges.size() > (std::numeric_limits<Index>::max() - 1) / 6)
+    throw InputError("a body of " + std::to_string(t->mesh.edges.size()) + " springs is more than " +
+                     std::to_string((std::numeric_limits<Index>::max() - 1) / 6) + " (32-bit spring indices)");
   for (std::size_t i = 0; i < pe.rows(); ++i)
     for (Index k = pe.offsets[i]; k < pe.offsets[i + 1]; ++k) {
       const Index e = pe.items[k];
-      t->spring_ends.items[k] = 2 * e + (t->mesh.edges[e][0] == i ? 0 : 1);
+      const Index side = t->mesh.edges[e][0] == i ? 0 : 1;
+      t->spring_ends.items[k] = 2 * e + side;
+      t->spring_end_coordinates[k] = 2 * (3 * e) + side;
     }
   return t;
 }

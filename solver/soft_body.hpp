@@ -29,6 +29,10 @@ struct BodyTopology {
   // Each point's springs as signed ends, in point_edges' order: 2e when the point is edge e's
   // first end, 2e + 1 when it is the second (the gather adds or subtracts the spring's force).
   Csr spring_ends;
+  // spring_ends' items with e replaced by 3e, where spring e's force starts in the spring kernel's
+  // buffer of coordinates: 2 · 3e + side, so the gather's address needs no multiplication
+  // (rows: spring_ends.offsets).
+  std::vector<Index> spring_end_coordinates;
   // The user's numbering (the mesh as loaded, unreferenced points dropped): stored point i is the
   // mesh's point user_point[i], stored triangle t its triangle user_triangle[t]. The body is
   // stored renumbered (solver/mesh/point_order.hpp); empty means stored as given.

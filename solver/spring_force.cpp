@@ -91,11 +91,9 @@ void spring_forces_per_edge(const SoftBody<Real>& body, std::span<const Vec3<Rea
 // gather_spring_forces' loop (below) with a point per 256-bit vector, each lane the scalar
 // loop's operations in its order. per_edge has a spare force after its last.
 template <bool Overwrite, bool Plus>
-void gather_spring_forces_simd(const Csr& ends, const double* pe, double weight, const Vec3d& plus, double* pf,
-                               std::size_t n) {
+void gather_spring_forces_simd(const Index* offsets, const Index* items, const double* pe, double weight,
+                               const Vec3d& plus, double* pf, std::size_t n) {
   using namespace point_simd;
-  const Index* offsets = ends.offsets.data();
-  const Index* items = ends.items.data();
   // s − p is s + (−p) in IEEE arithmetic: the sign is a flipped bit, without a branch.
   const __m256d signs[2] = {_mm256_setzero_pd(), _mm256_set1_pd(-0.0)};
   const __m256d w = _mm256_set1_pd(weight);
@@ -105,7 +103,7 @@ void gather_spring_forces_simd(const Csr& ends, const double* pe, double weight,
       __m256d sum = _mm256_setzero_pd();
       for (Index k = offsets[i]; k < offsets[i + 1]; ++k) {
         const Index item = items[k];
-        sum = _mm256_add_pd(sum, _mm256_xor_pd(load3_padded(pe + 3 * std::size_t{item >> 1}), signs[item & 1]));
+        sum = _mm256_add_pd(sum, _mm256_xor_pd(load3_padded(pe + std::size_t{item >> 1}), signs[item & 1]));
       }
       double* fi = pf + 3 * i;
       // 3.49, weighted by α (3.1)
@@ -117,35 +115,36 @@ void gather_spring_forces_simd(const Csr& ends, const double* pe, double weight,
 }
 #endif
 
-// f[i] (+)= weight · Σ ±out[e] over point i's springs, in its incidence order, then + plus when
-// Plus (the caller's last term, added here instead of in a pass of its own). per_edge has a
-// spare force after its last (the SIMD twin reads each as four lanes).
+// f[i] (+)= weight · Σ ±out[e] over point i's springs (BodyTopology::spring_end_coordinates),
+// in its incidence order, then + plus when Plus (the caller's last term, added here instead of in
+// a pass of its own). per_edge has a spare force after its last (the SIMD twin reads each as four
+// lanes).
 template <class Real, bool Overwrite, bool Plus>
 void gather_spring_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>> per_edge, Real weight,
                           const Vec3<Real>& plus, std::span<Vec3<Real>> f) {
-  const Csr& ends = body.shape->spring_ends;
-  const Index* offsets = ends.offsets.data();
-  const Index* items = ends.items.data();
+  const Index* offsets = body.shape->spring_ends.offsets.data();
+  const Index* items = body.shape->spring_end_coordinates.data();  // 2 · 3e + side
   const Real* pe = scalars(per_edge);
   Real* pf = scalars(f);
 #if SOFTLAB_POINT_AVX512
   if constexpr (std::is_same_v<Real, double>)
-    if (point_simd::enabled()) return gather_spring_forces_simd<Overwrite, Plus>(ends, pe, weight, plus, pf, f.size());
+    if (point_simd::enabled())
+      return gather_spring_forces_simd<Overwrite, Plus>(offsets, items, pe, weight, plus, pf, f.size());
 #endif
   parallel_for_blocks(f.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
       Real sx = 0, sy = 0, sz = 0;
       for (Index k = offsets[i]; k < offsets[i + 1]; ++k) {
         const Index item = items[k];
-        const std::size_t e = 3 * std::size_t{item >> 1};
+        const std::size_t c = item >> 1;  // the spring's force starts at coordinate c
         if (item & 1) {
-          sx -= pe[e];
-          sy -= pe[e + 1];
-          sz -= pe[e + 2];
+          sx -= pe[c];
+          sy -= pe[c + 1];
+          sz -= pe[c + 2];
         } else {
-          sx += pe[e];
-          sy += pe[e + 1];
-          sz += pe[e + 2];
+          sx += pe[c];
+          sy += pe[c + 1];
+          sz += pe[c + 2];
         }
       }
       // 3.49, weighted by α (3.1). Overwriting adds to +0, as accumulating into zeros would.
