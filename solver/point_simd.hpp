@@ -1,10 +1,10 @@
 // AVX-512 (F + VL) access to points stored as three doubles each (x0 y0 z0 x1 ..., the layout of
 // a span of Vec3d): one point in the low three lanes of a 256-bit vector, the fourth lane zero,
-// and eight points as one 512-bit vector per coordinate (transpose8x3, store8x3). Nothing past a point's three coordinates is read or written (but by load3_padded), so the last
-// point of an array is loaded and stored like any other. The kernels that use it keep a scalar
-// twin for other builds; each lane does the operations of the scalar code, in its order, so both
-// give the same bits (the portable build's reference hashes are those of the native one:
-// ctest --preset counts).
+// and eight points as one 512-bit vector per coordinate (transpose8x3, store8x3). Nothing past a
+// point's three coordinates is read or written (but by load3_padded), so the last point of an
+// array is loaded and stored like any other. The kernels that use it keep a scalar twin for other
+// builds; each lane does the operations of the scalar code, in its order, so both give the same
+// bits (the portable build's reference hashes are those of the native one: ctest --preset counts).
 #pragma once
 
 #if defined(__AVX512F__) && defined(__AVX512VL__)
