@@ -5,9 +5,16 @@
 //                                               bandwidth this machine reaches, counter GBps
 //   kernels/springs_pressure_gravity_floor/points:N/threads:T
 //                                               the no-SPH step of an icosphere body (default
-//                                               scene's material), as the Bullet/Jolt peers run it
+//                                               scene's material), as the Bullet/Jolt peers run it:
+//                                               in free fall towards the floor, the same 200 steps
+//                                               over and over (below)
 //   kernels_scalar/...                          the same with the kernels' scalar twins, in a
 //                                               build with AVX-512 paths: what those paths gain
+//
+// Every run times the same stretch of motion: after the warm-up the body is put back where it was
+// every kWindow steps (untimed). Without it a run's work would depend on its length: a
+// 40,962-point body ran 8 times as many steps on 2 threads as on 1, long enough to land, and met
+// the floor at 20 times as many points per step.
 //
 // Kernel counters: the mean ms of each phase; ms_untimed, the step less its phases (what no timer
 // holds); and spring_GBps / pressure_GBps: the bytes each phase must touch at the least (below),
@@ -74,20 +81,37 @@ double pressure_bytes(const SoftBody<Real>& b) {
   return n * 3.0 * sizeof(Vec3<Real>) + t * 3.0 * sizeof(Index) + incidence * sizeof(Index);
 }
 
+// Steps a kernel run times before it starts again from the same state: 0.1 s of free fall, which
+// ends above the floor.
+constexpr int kWindow = 200;
+
 void kernel_step(benchmark::State& state, const Scene& scene, int threads, bool simd = true) {
   const ThreadLimit limit(threads);
   point_simd::set_enabled(simd);
   World<double> world(scene);
   for (int k = 0; k < 20; ++k) world.step();  // past the first steps' allocations and page faults
+  SoftBody<double>& moving = world.bodies().front();
+  const std::vector<Vec3d> x0 = moving.x, v0 = moving.v;
   PhaseTimes sum;
+  double contacts = 0;
+  int steps = 0;
   for (auto _ : state) {
+    if (steps++ == kWindow) {
+      state.PauseTiming();
+      moving.x = x0;
+      moving.v = v0;
+      steps = 1;
+      state.ResumeTiming();
+    }
     world.step();
     sum += world.step_times();
+    contacts += static_cast<double>(world.contacts());
   }
   const double iters = static_cast<double>(state.iterations());
   const SoftBody<double>& body = world.bodies().front();
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(body.size()));
   state.counters["points"] = static_cast<double>(body.size());
+  state.counters["contacts"] = contacts / iters;  // per step: 0, the window ends before the floor
   for (std::size_t p = 0; p < kPhaseCount; ++p)
     if (static_cast<Phase>(p) != Phase::step)
       state.counters["ms_" + std::string(kPhaseNames[p])] = 1e3 * sum.seconds[p] / iters;
