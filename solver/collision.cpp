@@ -2,6 +2,7 @@
 
 #include "solver/mesh/mesh_io.hpp"
 #include "solver/parallel.hpp"
+#include "solver/sweep.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -35,10 +36,16 @@ Collider<Real>::Collider(const ColliderSpec& s)
 
 namespace {
 
-// A plane's signed distance, the one expression of both Collider::distance and respond().
+// A plane's signed distance n · (x − p), summed as (x + y) + z: the one expression of
+// Collider::distance, respond() and the sweep before it.
+template <class Real>
+[[gnu::always_inline]] inline Real plane_distance(const Vec3<Real>& n, const Vec3<Real>& p, const Real* x) {
+  return (n.x() * (x[0] - p.x()) + n.y() * (x[1] - p.y())) + n.z() * (x[2] - p.z());
+}
+
 template <class Real>
 Real plane_distance(const Collider<Real>& c, const Vec3<Real>& x) {
-  return c.normal.dot(x - c.point);
+  return plane_distance(c.normal, c.point, x.data());
 }
 
 }  // namespace
@@ -129,11 +136,45 @@ std::size_t resolve_collisions(SoftBody<Real>& body, std::span<const Collider<Re
 }
 
 template <class Real>
+bool responds_per_point(std::span<const Collider<Real>> colliders) {
+  return std::none_of(colliders.begin(), colliders.end(), needs_vertices<Real>);
+}
+
+namespace {
+
+// Whether one of the n points at x (three coordinates each) is behind plane c, by the distance
+// respond() computes; without a branch per point.
+template <class Real>
+bool any_behind(const Collider<Real>& c, const Real* x, std::size_t n) {
+  const Vec3<Real> normal = c.normal, point = c.point;  // copies the compiler need not reload per point
+  return count_where(n, [&](std::size_t i) { return plane_distance(normal, point, x + 3 * i) < Real(0); }) > 0;
+}
+
+}  // namespace
+
+template <class Real>
+std::size_t resolve_collisions(SoftBody<Real>& body, std::span<const Collider<Real>> colliders, std::size_t begin,
+                               std::size_t end) {
+  // In most steps most points touch nothing. Points that are all in front of every collider, each
+  // a plane, meet none of them (the sweeps move nothing, so a later plane sees what an earlier one
+  // left); other points go one by one.
+  if (std::all_of(colliders.begin(), colliders.end(), [&](const Collider<Real>& c) {
+        return c.kind == ColliderSpec::Kind::plane &&
+               !any_behind(c, scalars(std::span<const Vec3<Real>>(body.x)) + 3 * begin, end - begin);
+      }))
+    return 0;
+  std::size_t contacts = 0;
+  for (std::size_t i = begin; i < end; ++i)
+    for (const Collider<Real>& c : colliders) contacts += respond(body, i, c, {});
+  return contacts;
+}
+
+template <class Real>
 std::size_t resolve_collisions(std::vector<SoftBody<Real>>& bodies, std::span<const Collider<Real>> colliders) {
   if (colliders.empty()) return 0;
   std::vector<std::size_t> contacts(bodies.size(), 0);
   const auto one = [&](std::size_t b) { contacts[b] = resolve_collisions<Real>(bodies[b], colliders); };
-  if (bodies.size() == 1 || std::any_of(colliders.begin(), colliders.end(), needs_vertices<Real>))
+  if (bodies.size() == 1 || !responds_per_point(colliders))
     for (std::size_t b = 0; b < bodies.size(); ++b) one(b);
   else
     parallel_for_bodies(bodies.size(), one);
@@ -144,6 +185,12 @@ template struct Collider<float>;
 template struct Collider<double>;
 template std::size_t resolve_collisions<float>(SoftBody<float>&, std::span<const Collider<float>>);
 template std::size_t resolve_collisions<double>(SoftBody<double>&, std::span<const Collider<double>>);
+template bool responds_per_point<float>(std::span<const Collider<float>>);
+template bool responds_per_point<double>(std::span<const Collider<double>>);
+template std::size_t resolve_collisions<float>(SoftBody<float>&, std::span<const Collider<float>>, std::size_t,
+                                               std::size_t);
+template std::size_t resolve_collisions<double>(SoftBody<double>&, std::span<const Collider<double>>, std::size_t,
+                                                std::size_t);
 template std::size_t resolve_collisions<float>(std::vector<SoftBody<float>>&, std::span<const Collider<float>>);
 template std::size_t resolve_collisions<double>(std::vector<SoftBody<double>>&, std::span<const Collider<double>>);
 

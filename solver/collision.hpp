@@ -40,6 +40,18 @@ struct Collider {
 template <class Real>
 std::size_t resolve_collisions(SoftBody<Real>& body, std::span<const Collider<Real>> colliders);
 
+// Whether every collider responds to each point on its own, none being a points-mode mesh (whose
+// vertex query sees all the points at once): then the points may meet them block by block, in
+// the integration's pass over the points (World::step).
+template <class Real>
+[[nodiscard]] bool responds_per_point(std::span<const Collider<Real>> colliders);
+
+// The points [begin, end) against every collider, each meeting them in the scene's order, as
+// resolve_collisions does; requires responds_per_point. Returns the number of contacts.
+template <class Real>
+std::size_t resolve_collisions(SoftBody<Real>& body, std::span<const Collider<Real>> colliders, std::size_t begin,
+                               std::size_t end);
+
 // The same for every body, bodies side by side (2,048 space blobs have 162 points each, too few
 // to split). Body by body when a collider is a points-mode mesh, whose vertex query runs one at
 // a time. The points meet the same colliders in the same order either way.

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "neighbors/factory_table.hpp"
+#include "solver/parallel.hpp"
 #include "solver/scene/scene.hpp"
 #include "solver/soft_body.hpp"
 
@@ -15,6 +16,10 @@ namespace softlab {
 template <class Real>
 using ForceEval = std::function<void(std::span<const Vec3<Real>> x, std::span<const Vec3<Real>> v,
                                      std::span<Vec3<Real>> f)>;
+
+// Work on the points [begin, end) of a body once the step has moved them (the world's colliders
+// and state check): each point's own, so it may run in any split of the points.
+using PointBlock = std::function<void(std::size_t begin, std::size_t end)>;
 
 struct IntegratorSettings {
   double cg_tolerance = 1e-6;  // backward Euler: relative residual of the CG solve
@@ -36,6 +41,15 @@ class Integrator {
   [[nodiscard]] virtual std::string_view name() const = 0;
   // Advances body.x and body.v by dt; leaves the force at the start of the step in body.f.
   virtual void advance(SoftBody<Real>& body, Real dt, const ForceEval<Real>& eval) = 0;
+  // advance, then `then` over all the points. A scheme whose last pass updates each point on its
+  // own runs `then` inside that pass, a few hundred points behind the update, and says so in
+  // fuses_point_pass: one pass over the points and one fork and join instead of two, with the
+  // same operations on every point in the same order. Otherwise `then` is a pass of its own.
+  virtual void advance_then(SoftBody<Real>& body, Real dt, const ForceEval<Real>& eval, const PointBlock& then) {
+    advance(body, dt, eval);
+    parallel_for_blocks(body.size(), then);
+  }
+  [[nodiscard]] virtual bool fuses_point_pass() const { return false; }
   // Iterations of the latest step's solve (CG, constraint or local/global); 0 for explicit schemes.
   [[nodiscard]] virtual int last_iterations() const { return 0; }
   // Whether the spring term α·F_b (3.49, with its damping) is this scheme's own, as

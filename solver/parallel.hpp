@@ -8,6 +8,7 @@
 #include <tbb/parallel_reduce.h>
 #include <tbb/partitioner.h>
 
+#include <algorithm>
 #include <cstddef>
 
 namespace softlab {
@@ -27,6 +28,13 @@ void parallel_for_blocks(std::size_t n, Block&& block) {
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kPointGrain),
                     [&](const tbb::blocked_range<std::size_t>& r) { block(r.begin(), r.end()); },
                     tbb::static_partitioner());
+}
+
+// fn(begin, end) over [begin, end) in consecutive chunks of at most kPointGrain points: a pass
+// that does two things to each point does both to one chunk while it is in the core's cache.
+template <class Fn>
+void for_chunks(std::size_t begin, std::size_t end, Fn&& fn) {
+  for (std::size_t c = begin; c < end; c += kPointGrain) fn(c, std::min(end, c + kPointGrain));
 }
 
 template <class Body>

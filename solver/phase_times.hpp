@@ -12,8 +12,11 @@ namespace softlab {
 
 // gravity has a pass, and a time, of its own only when it cannot join the last force pass (see
 // World::forces_into); otherwise its cost is inside the spring or pressure phase.
-// check is the blow-up check of every point after the step (finite, below max_speed); step is
-// the whole step, so every pass of it is inside one of the phases before.
+// collide is the rigid colliders' response and the contacts between bodies; check is the blow-up
+// check of every point after the step (finite, below max_speed). When the colliders and the
+// check ride in the integration's pass over the points (World::step says when), their cost is
+// inside integrate, and collide and check hold only what is left of them. step is the whole
+// step, so every pass of it is inside one of the phases before.
 enum class Phase { neighbors, spring, sph, pressure, gravity, integrate, collide, check, step };
 inline constexpr std::size_t kPhaseCount = 9;
 inline constexpr std::array<std::string_view, kPhaseCount> kPhaseNames{

@@ -20,15 +20,20 @@ void update(Real* __restrict x, Real* __restrict v, const Real* __restrict f, Re
 }  // namespace
 
 template <class Real>
-void SymplecticEuler<Real>::advance(SoftBody<Real>& body, Real dt, const ForceEval<Real>& eval) {
+void SymplecticEuler<Real>::advance_then(SoftBody<Real>& body, Real dt, const ForceEval<Real>& eval,
+                                         const PointBlock& then) {
   eval(body.x, body.v, body.f);
   const Real inv_m = Real(1) / body.point_mass;
   const Real h_over_m = dt * inv_m;
   Real* x = scalars(std::span(body.x));
   Real* v = scalars(std::span(body.v));
   const Real* f = scalars(std::span<const Vec3<Real>>(body.f));
-  parallel_for_blocks(body.size(), [=](std::size_t begin, std::size_t end) {
-    update(x, v, f, h_over_m, dt, 3 * begin, 3 * end);
+  parallel_for_blocks(body.size(), [&](std::size_t begin, std::size_t end) {
+    if (!then) return update(x, v, f, h_over_m, dt, 3 * begin, 3 * end);
+    for_chunks(begin, end, [&](std::size_t b, std::size_t e) {
+      update(x, v, f, h_over_m, dt, 3 * b, 3 * e);
+      then(b, e);
+    });
   });
 }
 

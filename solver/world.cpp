@@ -7,14 +7,55 @@
 #include "solver/simulation_error.hpp"
 #include "solver/sph_force.hpp"
 #include "solver/spring_force.hpp"
+#include "solver/sweep.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <numeric>
 #include <optional>
 #include <sstream>
 
 namespace softlab {
+
+namespace {
+
+constexpr std::size_t kNoPoint = std::numeric_limits<std::size_t>::max();
+
+// The lowest point of [begin, end) that is not finite or moves faster than max_speed; kNoPoint
+// if there is none.
+template <class Real>
+std::size_t first_bad_point(const SoftBody<Real>& b, std::size_t begin, std::size_t end, double max_speed) {
+  const Real max_v2 = static_cast<Real>(max_speed * max_speed);
+  const Real loose_v2 = max_v2 * Real(0.999);  // below it, no rounding can make a speed exceed max_v2
+  // First two sweeps without a branch per point: a coordinate times 0 is 0 when it is finite (NaN
+  // otherwise), and a velocity that is not finite fails the speed test, which is looser than the
+  // exact one below; so a block both sweeps pass has no bad point. The exact test then finds the
+  // first, if any.
+  const Real* x = scalars(std::span<const Vec3<Real>>(b.x)) + 3 * begin;
+  const Real* v = scalars(std::span<const Vec3<Real>>(b.v)) + 3 * begin;
+  const bool suspect =
+      count_where(3 * (end - begin), [&](std::size_t k) { return !(x[k] * 0 == Real(0)); }) > 0 ||
+      count_where(end - begin, [&](std::size_t i) {
+        const Real* p = v + 3 * i;
+        return !(p[0] * p[0] + p[1] * p[1] + p[2] * p[2] <= loose_v2);
+      }) > 0;
+  if (!suspect) return kNoPoint;
+  for (std::size_t j = begin; j != end; ++j)
+    if (!b.x[j].allFinite() || !b.v[j].allFinite() || !(b.v[j].squaredNorm() <= max_v2)) return j;
+  return kNoPoint;
+}
+
+// a = min(a, value): the lowest index that blocks on any threads find.
+void lower_to(std::atomic<std::size_t>& a, std::size_t value) {
+  std::size_t seen = a.load(std::memory_order_relaxed);
+  while (value < seen && !a.compare_exchange_weak(seen, value, std::memory_order_relaxed)) {
+  }
+}
+
+}  // namespace
 
 template <class Real>
 World<Real>::World(const Scene& scene)
@@ -110,16 +151,36 @@ void World<Real>::step() {
   // the outcome does not depend on which thread ran which body.
   body_times_.assign(nb, PhaseTimes{});
   body_errors_.assign(nb, std::string());
+  // The rigid colliders and the state check look at each point alone, so they can ride in the
+  // integration's last pass over the points, each point meeting them right after its update, as
+  // it would in passes of their own: the colliders unless one needs all the points at once, the
+  // collision response is recorded or the scheme has no such pass; the check unless contacts
+  // between bodies come after the colliders. Every body has the scene's scheme: all or none fuse.
+  const std::span<const Collider<Real>> colliders(colliders_);
+  const bool fused = !record_collisions_ && responds_per_point(colliders) &&
+                     std::all_of(integrators_.begin(), integrators_.end(),
+                                 [](const auto& integrator) { return integrator->fuses_point_pass(); });
+  const bool fuse_check = fused && !contact_;
+  body_contacts_.assign(nb, 0);
+  bad_point_.assign(nb, kNoPoint);
   const auto advance_body = [&](std::size_t k) {
     SoftBody<Real>& body = bodies_[k];
     PhaseTimes& times = body_times_[k];
     body.spec.pressure_n = breathing_gas(body.spec.breathing, k, time_, body.spec.pressure_n);
-    const bool springs = !integrators_[k]->owns_springs();
+    Integrator<Real>& integrator = *integrators_[k];
+    const bool springs = !integrator.owns_springs();
     const ForceEval<Real> eval = [&](std::span<const Vec3<Real>> x, std::span<const Vec3<Real>> v,
                                      std::span<Vec3<Real>> f) { forces_into(body, x, v, f, times, springs); };
+    // A count and a lowest index: the same whichever thread adds which block.
+    std::atomic<std::size_t> contacts{0}, bad{kNoPoint};
+    const PointBlock then = [&](std::size_t begin, std::size_t end) {
+      contacts.fetch_add(resolve_collisions(body, colliders, begin, end), std::memory_order_relaxed);
+      if (fuse_check) lower_to(bad, first_bad_point(body, begin, end, scene_.max_speed));
+    };
     const auto t0 = std::chrono::steady_clock::now();
     try {
-      integrators_[k]->advance(body, dt, eval);
+      if (fused) integrator.advance_then(body, dt, eval, then);
+      else integrator.advance(body, dt, eval);
     } catch (const SimulationError& e) {  // an undefined quantity inside a force: say when
       std::ostringstream msg;
       msg << "stopped at frame " << frames_ + 1 << " (step " << steps_ + 1 << ", t = " << time_
@@ -128,6 +189,8 @@ void World<Real>::step() {
     }
     const double advance = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     times[Phase::integrate] += advance - times.forces();
+    body_contacts_[k] = contacts.load();
+    bad_point_[k] = bad.load();
   };
   if (nb == 1) advance_body(0);
   else
@@ -138,26 +201,34 @@ void World<Real>::step() {
     if (!body_errors_[k].empty()) throw SimulationError(body_errors_[k]);
     step_times_ += body_times_[k];
   }
-  {
-    ScopedTimer t(step_times_, Phase::collide);
-    if (record_collisions_) {
-      collision_dv_.resize(nb);
-      for (std::size_t k = 0; k < nb; ++k) collision_dv_[k] = bodies_[k].v;
-    }
-    contacts_ = resolve_collisions<Real>(bodies_, std::span<const Collider<Real>>(colliders_));
-    if (contact_) contacts_ += contact_->resolve(bodies_);
-    if (record_collisions_)
-      for (std::size_t k = 0; k < nb; ++k)
-        for (std::size_t i = 0; i < bodies_[k].size(); ++i) collision_dv_[k][i] = bodies_[k].v[i] - collision_dv_[k][i];
-  }
+  collide(fused);
   ++steps_;
   time_ = static_cast<double>(steps_) * scene_.dt;
   {
     ScopedTimer t(step_times_, Phase::check);
-    check_state();  // a blow-up throws: its frame is not written, so its times need not be kept
+    // A blow-up throws: its frame is not written, so its times need not be kept.
+    if (fuse_check) report_bad_point();
+    else check_state();
   }
   step_times_[Phase::step] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   frame_times_ += step_times_;
+}
+
+// The colliders (unless they rode in the integration's pass: `fused`), then contacts between bodies.
+template <class Real>
+void World<Real>::collide(bool fused) {
+  const std::size_t nb = bodies_.size();
+  ScopedTimer t(step_times_, Phase::collide);
+  if (record_collisions_) {
+    collision_dv_.resize(nb);
+    for (std::size_t k = 0; k < nb; ++k) collision_dv_[k] = bodies_[k].v;
+  }
+  if (fused) contacts_ = std::accumulate(body_contacts_.begin(), body_contacts_.end(), std::size_t(0));
+  else contacts_ = resolve_collisions<Real>(bodies_, std::span<const Collider<Real>>(colliders_));
+  if (contact_) contacts_ += contact_->resolve(bodies_);
+  if (record_collisions_)
+    for (std::size_t k = 0; k < nb; ++k)
+      for (std::size_t i = 0; i < bodies_[k].size(); ++i) collision_dv_[k][i] = bodies_[k].v[i] - collision_dv_[k][i];
 }
 
 template <class Real>
@@ -188,38 +259,25 @@ void World<Real>::check_collapse() const {
 
 template <class Real>
 void World<Real>::check_state() const {
-  const Real max_v2 = static_cast<Real>(scene_.max_speed * scene_.max_speed);
-  const Real loose_v2 = max_v2 * Real(0.999);  // below it, no rounding can make a speed exceed max_v2
-  const std::size_t none = std::numeric_limits<std::size_t>::max();
-  // Each body's lowest offending index, whatever the thread count; bodies side by side.
-  const auto first_bad = [&](const SoftBody<Real>& b) {
-    return tbb::parallel_reduce(
-        tbb::blocked_range<std::size_t>(0, b.size(), kPointGrain), none,
+  bad_point_.resize(bodies_.size());
+  parallel_for_bodies(bodies_.size(), [&](std::size_t k) {
+    const SoftBody<Real>& b = bodies_[k];
+    // Each body's lowest offending index, whatever the thread count; bodies side by side.
+    bad_point_[k] = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, b.size(), kPointGrain), kNoPoint,
         [&](const tbb::blocked_range<std::size_t>& r, std::size_t found) {
-          if (found <= r.begin()) return found;
-          // First without a branch per point: six times 0 sum to 0 when all six coordinates are
-          // finite (NaN otherwise), and the speed test is looser than the exact one below, so a
-          // block it passes has no bad point; the exact test then finds the first, if any.
-          bool suspect = false;
-          for (std::size_t i = r.begin(); i != r.end(); ++i) {
-            const Vec3<Real>& x = b.x[i];
-            const Vec3<Real>& v = b.v[i];
-            const Real zero = (x.x() * 0 + x.y() * 0) + (x.z() * 0 + v.x() * 0) + (v.y() * 0 + v.z() * 0);
-            suspect |= !(zero == Real(0)) | !(v.squaredNorm() <= loose_v2);
-          }
-          if (!suspect) return found;
-          for (std::size_t i = r.begin(); i != r.end() && i < found; ++i)
-            if (!b.x[i].allFinite() || !b.v[i].allFinite() || !(b.v[i].squaredNorm() <= max_v2))
-              return i;
-          return found;
+          return found <= r.begin() ? found : std::min(found, first_bad_point(b, r.begin(), r.end(), scene_.max_speed));
         },
         [](std::size_t a, std::size_t c) { return std::min(a, c); });
-  };
-  bad_point_.resize(bodies_.size());
-  parallel_for_bodies(bodies_.size(), [&](std::size_t k) { bad_point_[k] = first_bad(bodies_[k]); });
+  });
+  report_bad_point();
+}
+
+template <class Real>
+void World<Real>::report_bad_point() const {
   for (std::size_t k = 0; k < bodies_.size(); ++k) {  // the lowest body that has one
     const std::size_t bad = bad_point_[k];
-    if (bad == none) continue;
+    if (bad == kNoPoint) continue;
     const SoftBody<Real>& b = bodies_[k];
     std::ostringstream msg;
     // The point by the mesh's own number: the body is stored renumbered.

@@ -62,8 +62,12 @@ class World {
   [[nodiscard]] std::uint64_t state_hash() const;
 
  private:
+  // Finds each body's first point that is not finite or too fast; report_bad_point then throws
+  // SimulationError naming the lowest body's, if any.
   void check_state() const;
+  void report_bad_point() const;
   void check_collapse() const;
+  void collide(bool fused);
   void init_controls();
   // springs = false leaves the spring term (3.49) out, for schemes that own it.
   void forces_into(SoftBody<Real>& body, std::span<const Vec3<Real>> x, std::span<const Vec3<Real>> v,
@@ -76,6 +80,7 @@ class World {
   std::vector<PhaseTimes> body_times_;
   std::vector<std::string> body_errors_;
   mutable std::vector<std::size_t> bad_point_;  // check_state: each body's first bad point
+  std::vector<std::size_t> body_contacts_;       // step: each body's contacts with the colliders
   std::unique_ptr<BodyCollision<Real>> contact_;  // between bodies, when scene.contact_distance > 0
   std::vector<LungState> lungs_;                  // per body (used by lung bodies)
   std::vector<RestHarmonics> rest_harmonics_;     // per body: the undulation measure's rest fit

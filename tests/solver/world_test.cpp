@@ -36,6 +36,41 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalBits) {
   EXPECT_EQ(hash_after<double>(scene, 25, 2), hash_after<double>(scene, 25, 2));
 }
 
+// The colliders and the state check ride in the integration's last pass over the points when the
+// scheme has one (symplectic and forward Euler) and nothing needs all the points between them;
+// recording the collision response keeps them in passes of their own. Either way every point
+// meets the same operations in the same order: the same bits, the same contacts, on 1 and 2
+// threads, with contacts between bodies (space blobs) and without.
+TEST(Determinism, TheCollidersAndTheCheckGiveTheSameBitsInsideTheIntegrationPass) {
+  const auto run = [](const Scene& scene, int threads, bool separate) {
+    const ThreadLimit limit(threads);
+    World<double> w(scene);
+    w.record_collision_response(separate);
+    std::size_t contacts = 0;
+    for (int f = 0; f < 30; ++f) {
+      w.advance_frame();
+      contacts += w.contacts();
+    }
+    return std::pair(w.state_hash(), contacts);
+  };
+  Scene blobs = load_scene("space_blobs");
+  blobs.bodies.resize(std::min<std::size_t>(blobs.bodies.size(), 40));
+  for (const std::string integrator : {"symplectic_euler", "forward_euler", "rk4"})
+    for (Scene scene : {load_scene("default"), blobs}) {
+      SCOPED_TRACE(integrator + " " + scene.bodies.front().name);
+      scene.integrator = integrator;
+      if (integrator == "forward_euler") scene.dt /= 4;  // stable for 30 frames
+      ColliderSpec cut;  // a plane through the first body, which its lower half meets at once
+      cut.point = scene.bodies.front().translate;
+      scene.colliders.push_back(cut);
+      const auto fused = run(scene, 2, false);
+      EXPECT_GT(fused.second, 0u);  // the colliders were met
+      EXPECT_EQ(fused, run(scene, 2, true));
+      EXPECT_EQ(fused, run(scene, 1, false));
+      EXPECT_EQ(fused, run(scene, 1, true));
+    }
+}
+
 TEST(Determinism, DifferentRunsDiffer) {
   Scene scene = load_scene("default");
   const auto a = hash_after<double>(scene, 5, 2);
@@ -85,8 +120,9 @@ TEST(BlowUp, NaNIsReportedAsNotFinite) {
 // The check after each step sweeps blocks of points without a branch per point, then looks at a
 // suspect block point by point. Whatever the kind of bad value and its block, the point named is
 // the first bad one of the state the step left (found here point by point), and a speed just
-// under max_speed is not a blow-up.
-TEST(BlowUp, TheCheckNamesTheFirstBadPointOfAnyKindInAnyBlock) {
+// under max_speed is not a blow-up. The same when the check rides in the integration's pass and
+// when it is a pass of its own (recording the collision response keeps it apart).
+void check_names_the_first_bad_point(bool separate) {
   const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
   Scene scene = icosphere_scene(4, 0.5, springs_only(1.0, 0.0, 1.0));  // 2,562 points: three blocks
   scene.gravity = Vec3d::Zero();
@@ -103,6 +139,7 @@ TEST(BlowUp, TheCheckNamesTheFirstBadPointOfAnyKindInAnyBlock) {
                         Case{1300, {max_speed * (1 - 1e-6), 0, 0}, nullptr}}) {
     SCOPED_TRACE(c.at);
     World<double> w(scene);
+    w.record_collision_response(separate);
     SoftBody<double>& b = w.bodies()[0];
     b.v[c.at] = c.v;
     if (c.says) b.v[2500] = c.v;  // a second bad point further on
@@ -125,6 +162,13 @@ TEST(BlowUp, TheCheckNamesTheFirstBadPointOfAnyKindInAnyBlock) {
     }
     EXPECT_NE(msg.find("point " + std::to_string(b.user_point(first)) + ":"), std::string::npos) << msg;
     EXPECT_NE(msg.find(c.says), std::string::npos) << msg;
+  }
+}
+
+TEST(BlowUp, TheCheckNamesTheFirstBadPointOfAnyKindInAnyBlock) {
+  for (const bool separate : {false, true}) {
+    SCOPED_TRACE(separate ? "a pass of its own" : "in the integration's pass");
+    check_names_the_first_bad_point(separate);
   }
 }
 
