@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <vector>
 
 namespace softlab {
 
@@ -75,6 +76,37 @@ T deterministic_block_sum(std::size_t n, T zero, Block&& block) {
       tbb::blocked_range<std::size_t>(0, n, 1024), zero,
       [&](const tbb::blocked_range<std::size_t>& r, T acc) { return T(acc + block(r.begin(), r.end())); },
       [](T a, const T& b) { return T(a + b); });
+}
+
+// deterministic_block_sum's result, bit for bit, with its blocks run by the static partitioner:
+// the thread that sums a block is the one that owns those items in every per-point pass, so a
+// pass over items in point order (the triangles, sorted by their lowest corner) reads and writes
+// points in its own core's cache. The blocks are those of the fixed split (halves until a part
+// has at most 1024 items); their sums are added in its tree, left + right, after the pass.
+template <class T, class Block>
+T pinned_block_sum(std::size_t n, T zero, Block&& block) {
+  constexpr std::size_t kGrain = 1024;  // deterministic_block_sum's
+  std::vector<std::size_t> ends;        // each block's end, left to right
+  const auto split = [&](const auto& self, std::size_t begin, std::size_t end) -> void {
+    if (end - begin <= kGrain) return ends.push_back(end);
+    const std::size_t middle = begin + (end - begin) / 2;  // tbb::blocked_range's split
+    self(self, begin, middle);
+    self(self, middle, end);
+  };
+  if (n == 0) return zero;
+  split(split, 0, n);
+  std::vector<T> sums(ends.size(), zero);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ends.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t k = r.begin(); k != r.end(); ++k) sums[k] = T(zero + block(k == 0 ? 0 : ends[k - 1], ends[k]));
+  }, tbb::static_partitioner());
+  std::size_t next = 0;
+  const auto add = [&](const auto& self, std::size_t begin, std::size_t end) -> T {
+    if (end - begin <= kGrain) return sums[next++];
+    const std::size_t middle = begin + (end - begin) / 2;
+    const T left = self(self, begin, middle);
+    return T(left + self(self, middle, end));
+  };
+  return add(add, 0, n);
 }
 
 }  // namespace softlab

@@ -99,12 +99,12 @@ Real triangle_pass(std::span<const Vec3<Real>> x, std::span<const Triangle> tris
       const auto block_simd = [&](std::size_t begin, std::size_t end) {
         return triangle_block_simd<Normals, Volume>(scalars(x), tris, reinterpret_cast<double*>(normal), begin, end);
       };
-      if constexpr (Volume) return deterministic_block_sum(tris.size(), 0.0, block_simd);
+      if constexpr (Volume) return pinned_block_sum(tris.size(), 0.0, block_simd);
       parallel_for_blocks(tris.size(), block_simd);
       return 0;
     }
 #endif
-  if constexpr (Volume) return deterministic_block_sum(tris.size(), Real(0), block);
+  if constexpr (Volume) return pinned_block_sum(tris.size(), Real(0), block);
   parallel_for_blocks(tris.size(), block);
   return 0;
 }
