@@ -17,6 +17,10 @@ namespace softlab {
 // About 4 blocks per worker for the body sizes we run (1,986 points: 4 blocks of 512).
 inline constexpr std::size_t kPointGrain = 512;
 
+// The fixed split of the reproducible sums below: halves until a part has at most this many
+// items. All three use it, so pinned_block_sum keeps deterministic_block_sum's bits.
+inline constexpr std::size_t kSumGrain = 1024;
+
 // body(begin, end) over consecutive blocks of [0, n). The static partitioner gives each thread
 // the same share of the range in every pass, so the points a thread wrote in one pass (forces)
 // are in its own cache for the next (integration) instead of in the other core's.
@@ -59,7 +63,7 @@ void parallel_for_bodies(std::size_t n, Fn&& fn) {
 template <class T, class Term>
 T deterministic_sum(std::size_t n, T zero, Term&& term) {
   return tbb::parallel_deterministic_reduce(
-      tbb::blocked_range<std::size_t>(0, n, 1024), zero,
+      tbb::blocked_range<std::size_t>(0, n, kSumGrain), zero,
       [&](const tbb::blocked_range<std::size_t>& r, T acc) {
         for (std::size_t i = r.begin(); i != r.end(); ++i) acc += term(i);
         return acc;
@@ -73,7 +77,7 @@ T deterministic_sum(std::size_t n, T zero, Term&& term) {
 template <class T, class Block>
 T deterministic_block_sum(std::size_t n, T zero, Block&& block) {
   return tbb::parallel_deterministic_reduce(
-      tbb::blocked_range<std::size_t>(0, n, 1024), zero,
+      tbb::blocked_range<std::size_t>(0, n, kSumGrain), zero,
       [&](const tbb::blocked_range<std::size_t>& r, T acc) { return T(acc + block(r.begin(), r.end())); },
       [](T a, const T& b) { return T(a + b); });
 }
@@ -81,14 +85,13 @@ T deterministic_block_sum(std::size_t n, T zero, Block&& block) {
 // deterministic_block_sum's result, bit for bit, with its blocks run by the static partitioner:
 // the thread that sums a block is the one that owns those items in every per-point pass, so a
 // pass over items in point order (the triangles, sorted by their lowest corner) reads and writes
-// points in its own core's cache. The blocks are those of the fixed split (halves until a part
-// has at most 1024 items); their sums are added in its tree, left + right, after the pass.
+// points in its own core's cache. The blocks are those of the fixed split (kSumGrain); their
+// sums are added in its tree, left + right, after the pass.
 template <class T, class Block>
 T pinned_block_sum(std::size_t n, T zero, Block&& block) {
-  constexpr std::size_t kGrain = 1024;  // deterministic_block_sum's
-  std::vector<std::size_t> ends;        // each block's end, left to right
+  std::vector<std::size_t> ends;  // each block's end, left to right
   const auto split = [&](const auto& self, std::size_t begin, std::size_t end) -> void {
-    if (end - begin <= kGrain) return ends.push_back(end);
+    if (end - begin <= kSumGrain) return ends.push_back(end);
     const std::size_t middle = begin + (end - begin) / 2;  // tbb::blocked_range's split
     self(self, begin, middle);
     self(self, middle, end);
@@ -101,7 +104,7 @@ T pinned_block_sum(std::size_t n, T zero, Block&& block) {
   }, tbb::static_partitioner());
   std::size_t next = 0;
   const auto add = [&](const auto& self, std::size_t begin, std::size_t end) -> T {
-    if (end - begin <= kGrain) return sums[next++];
+    if (end - begin <= kSumGrain) return sums[next++];
     const std::size_t middle = begin + (end - begin) / 2;
     const T left = self(self, begin, middle);
     return T(left + self(self, middle, end));
