@@ -1,10 +1,11 @@
 // AVX-512 (F + VL) access to points stored as three doubles each (x0 y0 z0 x1 ..., the layout of
 // a span of Vec3d): one point in the low three lanes of a 256-bit vector, the fourth lane zero,
 // and eight points as one 512-bit vector per coordinate (transpose8x3, store8x3). Nothing past a
-// point's three coordinates is read or written (but by load3_padded), so the last point of an
-// array is loaded and stored like any other. The kernels that use it keep a scalar twin for other
-// builds; each lane does the operations of the scalar code, in its order, so both give the same
-// bits (the portable build's reference hashes are those of the native one: ctest --preset counts).
+// point's three coordinates is written, and nothing past an array's end is read (load3_next reads
+// the next point's first coordinate, so it is for any point but the last; load3_padded is for
+// arrays with a spare point). The kernels that use it keep a scalar twin for other builds; each
+// lane does the operations of the scalar code, in its order, so both give the same bits (the
+// portable build's reference hashes are those of the native one: ctest --preset counts).
 #pragma once
 
 #if defined(__AVX512F__) && defined(__AVX512VL__)
@@ -37,6 +38,23 @@ inline void store3(double* p, __m256d v) {
   _mm_storel_pd(p, lo);
   _mm_storeh_pd(p + 1, lo);
   _mm_storel_pd(p + 2, _mm256_extractf128_pd(v, 1));
+}
+
+// The same for any point but an array's last, in one 256-bit load: its fourth lane holds the next
+// point's first coordinate, which a caller must leave unused (transpose8x3 drops it).
+inline __m256d load3_next(const double* p) { return _mm256_loadu_pd(p); }
+
+// Whether any of the N (16 or 24) 32-bit point indices from p is `last`: a block of kernel
+// loads with none of them may load every point by load3_next.
+template <int N>
+inline bool any_is(const unsigned* p, unsigned last) {
+  static_assert(N == 16 || N == 24);
+  const __m512i l = _mm512_set1_epi32(static_cast<int>(last));
+  __mmask16 hit = _mm512_cmpeq_epi32_mask(_mm512_loadu_si512(p), l);
+  if constexpr (N == 24)
+    hit |= _mm256_cmpeq_epi32_mask(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(p + 16)),
+                                   _mm512_castsi512_si256(l));
+  return hit != 0;
 }
 
 // The same from an array with a spare point after its last: one 256-bit load.

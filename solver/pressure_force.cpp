@@ -15,23 +15,35 @@ namespace softlab {
 namespace {
 
 #if SOFTLAB_POINT_AVX512
+// The corners of eight triangles, each loaded by Load (point_simd::load3 or load3_next).
+template <__m256d (*Load)(const double*)>
+void eight_triangles(const double* px, const Triangle* tris, __m256d (&r0)[8], __m256d (&r1)[8], __m256d (&r2)[8]) {
+  for (int j = 0; j < 8; ++j) {
+    r0[j] = Load(px + 3 * std::size_t{tris[j][0]});
+    r1[j] = Load(px + 3 * std::size_t{tris[j][1]});
+    r2[j] = Load(px + 3 * std::size_t{tris[j][2]});
+  }
+}
+
 // triangle_pass' block in AVX-512, each lane the scalar loop's operations: eight triangles at a
 // time with a coordinate per 512-bit vector, the rest with a point per 256-bit one. The dot
 // product adds its products as Eigen's does, (x + y) + z.
+// px holds `points` points: a block of eight triangles none of which has the last one loads each
+// corner in one instruction (point_simd::load3_next).
 template <bool Normals, bool Volume>
-double triangle_block_simd(const double* px, std::span<const Triangle> tris, double* pn, std::size_t begin,
-                           std::size_t end) {
+double triangle_block_simd(const double* px, std::size_t points, std::span<const Triangle> tris, double* pn,
+                           std::size_t begin, std::size_t end) {
   using namespace point_simd;
+  static_assert(sizeof(Triangle) == 3 * sizeof(unsigned));
+  const auto last = static_cast<Index>(points - 1);
   double six_v = 0;
   std::size_t t = begin;
   for (; t + 8 <= end; t += 8) {  // eight triangles, one per lane
     __m256d r0[8], r1[8], r2[8];
-    for (int j = 0; j < 8; ++j) {
-      const Triangle& tri = tris[t + j];
-      r0[j] = load3(px + 3 * std::size_t{tri[0]});
-      r1[j] = load3(px + 3 * std::size_t{tri[1]});
-      r2[j] = load3(px + 3 * std::size_t{tri[2]});
-    }
+    if (!any_is<24>(tris[t].data(), last))
+      eight_triangles<load3_next>(px, &tris[t], r0, r1, r2);
+    else
+      eight_triangles<load3>(px, &tris[t], r0, r1, r2);
     __m512d p0x, p0y, p0z, p1x, p1y, p1z, p2x, p2y, p2z;
     transpose8x3(r0, p0x, p0y, p0z);
     transpose8x3(r1, p1x, p1y, p1z);
@@ -97,7 +109,8 @@ Real triangle_pass(std::span<const Vec3<Real>> x, std::span<const Triangle> tris
   if constexpr (std::is_same_v<Real, double>)
     if (point_simd::enabled()) {
       const auto block_simd = [&](std::size_t begin, std::size_t end) {
-        return triangle_block_simd<Normals, Volume>(scalars(x), tris, reinterpret_cast<double*>(normal), begin, end);
+        return triangle_block_simd<Normals, Volume>(scalars(x), x.size(), tris, reinterpret_cast<double*>(normal), begin,
+                                                     end);
       };
       if constexpr (Volume) return pinned_block_sum(tris.size(), 0.0, block_simd);
       parallel_for_blocks(tris.size(), block_simd);
@@ -201,7 +214,9 @@ void gather_simd(const Csr& incident, const std::vector<Vec3d>& normal, double s
       for (Index k = offsets[i]; k < offsets[i + 1]; ++k)
         sum = _mm256_add_pd(sum, load3_padded(pn + 3 * std::size_t{items[k]}));
       double* fi = pf + 3 * i;
-      __m256d r = _mm256_add_pd(load3(fi), _mm256_mul_pd(s, sum));  // 3.57, weighted by γ (3.1)
+      // Loaded whole but at the block's last point, which may be another thread's block's first.
+      const __m256d old = i + 1 < end ? load3_next(fi) : load3(fi);
+      __m256d r = _mm256_add_pd(old, _mm256_mul_pd(s, sum));  // 3.57, weighted by γ (3.1)
       if (plus) r = _mm256_add_pd(r, a);
       store3(fi, r);
     }

@@ -20,6 +20,7 @@ struct SpringArgs {
   const Real* rest;   // l0 per spring
   const Real* x;
   const Real* v;
+  std::size_t points;  // in x and v
   Real* out;          // each spring's force on its first end
 };
 
@@ -37,7 +38,7 @@ void springs_in_blocks(const SpringArgs<Real>& p, std::size_t begin, std::size_t
   const Real* vs = p.v;
   for (std::size_t e0 = begin; e0 < end; e0 += kBlock) {
     const std::size_t n = std::min(kBlock, end - e0);
-    gather_differences(ab + 2 * e0, xs, vs, n, Differences<Real>{dx, dy, dz, dvx, dvy, dvz});
+    gather_differences(ab + 2 * e0, xs, vs, n, p.points, Differences<Real>{dx, dy, dz, dvx, dvy, dvz});
     const Real* __restrict rest = p.rest + e0;
     Real* __restrict fo = p.out + 3 * e0;
     for (std::size_t k = 0; k < n; ++k) {
@@ -81,6 +82,7 @@ void spring_forces_per_edge(const SoftBody<Real>& body, std::span<const Vec3<Rea
   p.rest = body.rest_length.data();
   p.x = scalars(x);
   p.v = scalars(v);
+  p.points = x.size();
   p.out = scalars(out);
   parallel_for_blocks(out.size(), [&p](std::size_t begin, std::size_t end) {
     springs_in_blocks<Real, Damping>(p, begin, end);
@@ -106,8 +108,10 @@ void gather_spring_forces_simd(const Index* offsets, const Index* items, const d
         sum = _mm256_add_pd(sum, _mm256_xor_pd(load3_padded(pe + std::size_t{item >> 1}), signs[item & 1]));
       }
       double* fi = pf + 3 * i;
+      // Loaded whole but at the block's last point, which may be another thread's block's first.
+      const __m256d old = Overwrite ? _mm256_setzero_pd() : i + 1 < end ? load3_next(fi) : load3(fi);
       // 3.49, weighted by α (3.1)
-      __m256d r = _mm256_add_pd(Overwrite ? _mm256_setzero_pd() : load3(fi), _mm256_mul_pd(w, sum));
+      __m256d r = _mm256_add_pd(old, _mm256_mul_pd(w, sum));
       if constexpr (Plus) r = _mm256_add_pd(r, add);
       store3(fi, r);
     }

@@ -4,8 +4,9 @@
 //
 // Two implementations of one contract, tested against each other (tests/solver/kernels_test):
 // scalar loads, and AVX-512 (F + VL) in double when the build targets it, which loads each
-// endpoint whole (point_simd::load3: its three coordinates, a zero) and transposes eight
-// springs' differences in registers, for half the loads and instructions of the scalar loop.
+// endpoint whole (point_simd::load3_next, or load3 in a block with the last point) and
+// transposes eight springs' differences in registers, for fewer loads and instructions than the
+// scalar loop.
 // Each difference is the one subtraction either way, so the two agree bit for bit.
 #pragma once
 
@@ -41,21 +42,35 @@ template <class Real>
 }
 
 #if SOFTLAB_POINT_AVX512
+// Eight springs' differences, each endpoint loaded by Load (point_simd::load3 or load3_next).
+template <__m256d (*Load)(const double*)>
+inline void eight_differences(const Index* __restrict ab, const double* __restrict xs,
+                              const double* __restrict vs, __m256d (&dp)[8], __m256d (&dv)[8]) {
+  for (int j = 0; j < 8; ++j) {
+    const double* xa = xs + 3 * std::size_t{ab[2 * j]};
+    const double* xb = xs + 3 * std::size_t{ab[2 * j + 1]};
+    const double* va = vs + (xa - xs);
+    const double* vb = vs + (xb - xs);
+    dp[j] = _mm256_sub_pd(Load(xb), Load(xa));
+    dv[j] = _mm256_sub_pd(Load(vb), Load(va));
+  }
+}
+
+// points: how many points xs and vs hold. A block of eight springs none of which ends at the
+// last point loads each endpoint in one instruction (load3_next); a block that has it loads
+// every endpoint in two, so no load reads past the arrays.
 inline void gather_differences_simd(const Index* __restrict ab, const double* __restrict xs,
-                                    const double* __restrict vs, std::size_t n, Differences<double> d) {
-  using point_simd::load3;
+                                    const double* __restrict vs, std::size_t n, std::size_t points,
+                                    Differences<double> d) {
   using point_simd::transpose8x3;
+  const auto last = static_cast<Index>(points - 1);
   std::size_t k = 0;
   for (; k + 8 <= n; k += 8) {
     __m256d dp[8], dv[8];
-    for (int j = 0; j < 8; ++j) {
-      const double* xa = xs + 3 * std::size_t{ab[2 * (k + j)]};
-      const double* xb = xs + 3 * std::size_t{ab[2 * (k + j) + 1]};
-      const double* va = vs + (xa - xs);
-      const double* vb = vs + (xb - xs);
-      dp[j] = _mm256_sub_pd(load3(xb), load3(xa));
-      dv[j] = _mm256_sub_pd(load3(vb), load3(va));
-    }
+    if (!point_simd::any_is<16>(ab + 2 * k, last))
+      eight_differences<point_simd::load3_next>(ab + 2 * k, xs, vs, dp, dv);
+    else
+      eight_differences<point_simd::load3>(ab + 2 * k, xs, vs, dp, dv);
     __m512d c0, c1, c2;
     transpose8x3(dp, c0, c1, c2);
     _mm512_storeu_pd(d.dx + k, c0);
@@ -73,13 +88,14 @@ inline void gather_differences_simd(const Index* __restrict ab, const double* __
 #endif
 
 // The kernel the spring force uses: AVX-512 in double where built for it and enabled, scalar
-// otherwise.
+// otherwise. xs and vs hold `points` points.
 template <class Real>
-inline void gather_differences(const Index* ab, const Real* xs, const Real* vs, std::size_t n, Differences<Real> d) {
+inline void gather_differences(const Index* ab, const Real* xs, const Real* vs, std::size_t n,
+                               [[maybe_unused]] std::size_t points, Differences<Real> d) {
 #if SOFTLAB_POINT_AVX512
   if constexpr (std::is_same_v<Real, double>) {
     if (point_simd::enabled()) {
-      gather_differences_simd(ab, xs, vs, n, d);
+      gather_differences_simd(ab, xs, vs, n, points, d);
       return;
     }
   }

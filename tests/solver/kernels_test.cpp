@@ -230,7 +230,7 @@ TEST(Kernels, TheSpringGatherTwinsGiveTheSameBits) {
       return Differences<double>{a[0].data(), a[1].data(), a[2].data(), a[3].data(), a[4].data(), a[5].data()};
     };
     gather_differences_scalar<double>(ab.data(), x.data(), v.data(), n, view(scalar));
-    gather_differences<double>(ab.data(), x.data(), v.data(), n, view(chosen));
+    gather_differences<double>(ab.data(), x.data(), v.data(), n, points, view(chosen));
     for (std::size_t k = 0; k < n; ++k) {
       const std::size_t a = ab[2 * k], b = ab[2 * k + 1];
       ASSERT_EQ(scalar[0][k], x[3 * b] - x[3 * a]) << k;
