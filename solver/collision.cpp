@@ -150,17 +150,30 @@ bool any_behind(const Collider<Real>& c, const Real* x, std::size_t n) {
   return count_where(n, [&](std::size_t i) { return plane_distance(normal, point, x + 3 * i) < Real(0); }) > 0;
 }
 
+
+// Whether no point in the box is behind plane c: the box's corner farthest along −normal, whose
+// distance bounds each point's from below (PointBox), is not behind it.
+template <class Real>
+bool box_in_front(const Collider<Real>& c, const PointBox<Real>& box) {
+  Real corner[3];
+  for (int k = 0; k < 3; ++k) corner[k] = c.normal[k] >= Real(0) ? box.lo[k] : box.hi[k];
+  return !(plane_distance(c.normal, c.point, corner) < Real(0));
+}
+
 }  // namespace
 
 template <class Real>
 std::size_t resolve_collisions(SoftBody<Real>& body, std::span<const Collider<Real>> colliders, std::size_t begin,
-                               std::size_t end) {
+                               std::size_t end, const PointBox<Real>* box) {
   // In most steps most points touch nothing. Points that are all in front of every collider, each
-  // a plane, meet none of them (the sweeps move nothing, so a later plane sees what an earlier one
-  // left); other points go one by one.
+  // a plane, meet none of them (the tests move nothing, so a later plane sees what an earlier one
+  // left); other points go one by one. For each plane the box decides at once; without one, or
+  // where it reaches behind the plane, a sweep over the points does.
+  const bool bounded = box && box->finite;
   if (std::all_of(colliders.begin(), colliders.end(), [&](const Collider<Real>& c) {
         return c.kind == ColliderSpec::Kind::plane &&
-               !any_behind(c, scalars(std::span<const Vec3<Real>>(body.x)) + 3 * begin, end - begin);
+               ((bounded && box_in_front(c, *box)) ||
+                !any_behind(c, scalars(std::span<const Vec3<Real>>(body.x)) + 3 * begin, end - begin));
       }))
     return 0;
   std::size_t contacts = 0;
@@ -188,9 +201,9 @@ template std::size_t resolve_collisions<double>(SoftBody<double>&, std::span<con
 template bool responds_per_point<float>(std::span<const Collider<float>>);
 template bool responds_per_point<double>(std::span<const Collider<double>>);
 template std::size_t resolve_collisions<float>(SoftBody<float>&, std::span<const Collider<float>>, std::size_t,
-                                               std::size_t);
+                                               std::size_t, const PointBox<float>*);
 template std::size_t resolve_collisions<double>(SoftBody<double>&, std::span<const Collider<double>>, std::size_t,
-                                                std::size_t);
+                                                std::size_t, const PointBox<double>*);
 template std::size_t resolve_collisions<float>(std::vector<SoftBody<float>>&, std::span<const Collider<float>>);
 template std::size_t resolve_collisions<double>(std::vector<SoftBody<double>>&, std::span<const Collider<double>>);
 

@@ -10,6 +10,7 @@
 #include "solver/mesh_collider.hpp"
 #include "solver/scene/scene.hpp"
 #include "solver/soft_body.hpp"
+#include "solver/sweep.hpp"
 
 #include <memory>
 
@@ -47,10 +48,12 @@ template <class Real>
 [[nodiscard]] bool responds_per_point(std::span<const Collider<Real>> colliders);
 
 // The points [begin, end) against every collider, each meeting them in the scene's order, as
-// resolve_collisions does; requires responds_per_point. Returns the number of contacts.
+// resolve_collisions does; requires responds_per_point. box, when given, bounds those points
+// (solver/sweep.hpp): a box in front of every collider, each a plane, meets none. Returns the
+// number of contacts.
 template <class Real>
 std::size_t resolve_collisions(SoftBody<Real>& body, std::span<const Collider<Real>> colliders, std::size_t begin,
-                               std::size_t end);
+                               std::size_t end, const PointBox<Real>* box = nullptr);
 
 // The same for every body, bodies side by side (2,048 space blobs have 162 points each, too few
 // to split). Body by body when a collider is a points-mode mesh, whose vertex query runs one at

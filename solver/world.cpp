@@ -25,15 +25,22 @@ namespace {
 constexpr std::size_t kNoPoint = std::numeric_limits<std::size_t>::max();
 
 // The lowest point of [begin, end) that is not finite or moves faster than max_speed; kNoPoint
-// if there is none.
+// if there is none. box, when given, bounds those points (solver/sweep.hpp).
 template <class Real>
-std::size_t first_bad_point(const SoftBody<Real>& b, std::size_t begin, std::size_t end, double max_speed) {
+std::size_t first_bad_point(const SoftBody<Real>& b, std::size_t begin, std::size_t end, double max_speed,
+                            const PointBox<Real>* box = nullptr) {
   const Real max_v2 = static_cast<Real>(max_speed * max_speed);
   const Real loose_v2 = max_v2 * Real(0.999);  // below it, no rounding can make a speed exceed max_v2
-  // First two sweeps without a branch per point: a coordinate times 0 is 0 when it is finite (NaN
-  // otherwise), and a velocity that is not finite fails the speed test, which is looser than the
-  // exact one below; so a block both sweeps pass has no bad point. The exact test then finds the
-  // first, if any.
+  // A finite box whose largest velocity components pass the loose speed test bounds points that
+  // all pass it (PointBox): no bad point.
+  if (box && box->finite) {
+    const Real* m = box->v_max;
+    if (m[0] * m[0] + m[1] * m[1] + m[2] * m[2] <= loose_v2) return kNoPoint;
+  }
+  // Else first two sweeps without a branch per point: a coordinate times 0 is 0 when it is finite
+  // (NaN otherwise), and a velocity that is not finite fails the speed test, which is looser than
+  // the exact one below; so a block both sweeps pass has no bad point. The exact test then finds
+  // the first, if any.
   const Real* x = scalars(std::span<const Vec3<Real>>(b.x)) + 3 * begin;
   const Real* v = scalars(std::span<const Vec3<Real>>(b.v)) + 3 * begin;
   const bool suspect =
@@ -53,6 +60,26 @@ void lower_to(std::atomic<std::size_t>& a, std::size_t value) {
   std::size_t seen = a.load(std::memory_order_relaxed);
   while (value < seen && !a.compare_exchange_weak(seen, value, std::memory_order_relaxed)) {
   }
+}
+
+// What a block of points [begin, end) meets right after its update, in the integration's pass:
+// the colliders (adding to contacts), then the state check when max_speed is given (lowering bad
+// to its first bad point). The block's bounds serve both tests, the check's only if no collider
+// moved a point. A block without contacts leaves the shared count alone, so that its cache line
+// stays on one core.
+template <class Real>
+PointBlock point_tests(SoftBody<Real>& body, std::span<const Collider<Real>> colliders, const double* max_speed,
+                       std::atomic<std::size_t>& contacts, std::atomic<std::size_t>& bad) {
+  if (colliders.empty() && !max_speed) return [](std::size_t, std::size_t) {};
+  return [&body, colliders, max_speed, &contacts, &bad](std::size_t begin, std::size_t end) {
+    const std::optional<PointBox<Real>> box = point_box(scalars(std::span<const Vec3<Real>>(body.x)) + 3 * begin,
+                                                        scalars(std::span<const Vec3<Real>>(body.v)) + 3 * begin,
+                                                        end - begin);
+    const PointBox<Real>* bounds = box ? &*box : nullptr;
+    const std::size_t hits = resolve_collisions(body, colliders, begin, end, bounds);
+    if (hits > 0) contacts.fetch_add(hits, std::memory_order_relaxed);
+    if (max_speed) lower_to(bad, first_bad_point(body, begin, end, *max_speed, hits == 0 ? bounds : nullptr));
+  };
 }
 
 }  // namespace
@@ -173,10 +200,7 @@ void World<Real>::step() {
                                      std::span<Vec3<Real>> f) { forces_into(body, x, v, f, times, springs); };
     // A count and a lowest index: the same whichever thread adds which block.
     std::atomic<std::size_t> contacts{0}, bad{kNoPoint};
-    const PointBlock then = [&](std::size_t begin, std::size_t end) {
-      contacts.fetch_add(resolve_collisions(body, colliders, begin, end), std::memory_order_relaxed);
-      if (fuse_check) lower_to(bad, first_bad_point(body, begin, end, scene_.max_speed));
-    };
+    const PointBlock then = point_tests(body, colliders, fuse_check ? &scene_.max_speed : nullptr, contacts, bad);
     const auto t0 = std::chrono::steady_clock::now();
     try {
       if (fused) integrator.advance_then(body, dt, eval, then);

@@ -12,6 +12,7 @@
 #include "solver/sph_force.hpp"
 #include "solver/spring_force.hpp"
 #include "solver/spring_gather.hpp"
+#include "solver/sweep.hpp"
 #include "solver/world.hpp"
 #include "test_util.hpp"
 
@@ -240,6 +241,49 @@ TEST(Kernels, TheSpringGatherTwinsGiveTheSameBits) {
   }
 #if SOFTLAB_POINT_AVX512
   std::cout << "[ checked  ] the AVX-512 gather against the scalar one\n";
+#endif
+}
+
+// The bounds of a block of points (solver/sweep.hpp), where built: exactly each component's
+// least and greatest position and largest speed magnitude, for every block length around the
+// pass's 8-point vectors and with negative coordinates; not finite when one coordinate is NaN or
+// infinite, wherever it sits.
+TEST(Kernels, ThePointBoxIsTheExactBoundsOfItsBlock) {
+#if SOFTLAB_POINT_AVX512
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> coordinate(-4.0, 2.0);
+  for (std::size_t n : {1, 2, 7, 8, 9, 16, 23, 100, 512}) {
+    std::vector<double> x(3 * n), v(3 * n);
+    for (double& c : x) c = coordinate(rng);
+    for (double& c : v) c = coordinate(rng);
+    const std::optional<PointBox<double>> box = point_box(x.data(), v.data(), n);
+    ASSERT_TRUE(box.has_value());
+    EXPECT_TRUE(box->finite) << n;
+    for (int c = 0; c < 3; ++c) {
+      double lo = x[c], hi = x[c], vm = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        lo = std::min(lo, x[3 * i + c]);
+        hi = std::max(hi, x[3 * i + c]);
+        vm = std::max(vm, std::abs(v[3 * i + c]));
+      }
+      EXPECT_EQ(box->lo[c], lo) << n << " points, component " << c;
+      EXPECT_EQ(box->hi[c], hi) << n << " points, component " << c;
+      EXPECT_EQ(box->v_max[c], vm) << n << " points, component " << c;
+    }
+    for (double bad : {std::nan(""), std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()})
+      for (std::size_t k : {std::size_t{0}, 3 * n / 2, 3 * n - 1})
+        for (std::vector<double>* a : {&x, &v}) {
+          const double keep = (*a)[k];
+          (*a)[k] = bad;
+          EXPECT_FALSE(point_box(x.data(), v.data(), n)->finite) << n << " points, coordinate " << k;
+          (*a)[k] = keep;
+        }
+  }
+  point_simd::set_enabled(false);
+  EXPECT_FALSE(point_box<double>(nullptr, nullptr, 0).has_value());  // the scalar build's answer
+  point_simd::set_enabled(true);
+#else
+  EXPECT_FALSE(point_box<double>(nullptr, nullptr, 0).has_value());
 #endif
 }
 
