@@ -150,7 +150,6 @@ bool any_behind(const Collider<Real>& c, const Real* x, std::size_t n) {
   return count_where(n, [&](std::size_t i) { return plane_distance(normal, point, x + 3 * i) < Real(0); }) > 0;
 }
 
-
 // Whether no point in the box is behind plane c: the box's corner farthest along −normal, whose
 // distance bounds each point's from below (PointBox), is not behind it.
 template <class Real>

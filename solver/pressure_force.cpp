@@ -27,9 +27,9 @@ void eight_triangles(const double* px, const Triangle* tris, __m256d (&r0)[8], _
 
 // triangle_pass' block in AVX-512, each lane the scalar loop's operations: eight triangles at a
 // time with a coordinate per 512-bit vector, the rest with a point per 256-bit one. The dot
-// product adds its products as Eigen's does, (x + y) + z.
-// px holds `points` points: a block of eight triangles none of which has the last one loads each
-// corner in one instruction (point_simd::load3_next).
+// product adds its products as Eigen's does, (x + y) + z. px holds `points` points; a block of
+// eight triangles none of which has the last one loads each corner in one instruction
+// (point_simd::load3_next).
 template <bool Normals, bool Volume>
 double triangle_block_simd(const double* px, std::size_t points, std::span<const Triangle> tris, double* pn,
                            std::size_t begin, std::size_t end) {

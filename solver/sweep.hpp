@@ -71,7 +71,7 @@ inline PointBox<double> point_box_simd(const double* x, const double* v, std::si
     box.hi[i % 3] = std::max(box.hi[i % 3], h[i]);
     box.v_max[i % 3] = std::max(box.v_max[i % 3], s[i]);
   }
-  for (; k < m; ++k) {  // k - 0 is a multiple of 3 at each point's first coordinate
+  for (; k < m; ++k) {  // the rest, coordinate k being component k mod 3 (the block starts at a point)
     box.lo[k % 3] = std::min(box.lo[k % 3], x[k]);
     box.hi[k % 3] = std::max(box.hi[k % 3], x[k]);
     box.v_max[k % 3] = std::max(box.v_max[k % 3], std::abs(v[k]));
