@@ -29,10 +29,13 @@ struct BodyTopology {
   // Each point's springs as signed ends, in point_edges' order: 2e when the point is edge e's
   // first end, 2e + 1 when it is the second (the gather adds or subtracts the spring's force).
   Csr spring_ends;
-  // spring_ends' items with e replaced by 3e, where spring e's force starts in the spring kernel's
-  // buffer of coordinates: 2 · 3e + side, so the gather's address needs no multiplication
-  // (rows: spring_ends.offsets).
-  std::vector<Index> spring_end_coordinates;
+  // The same ends for the spring kernel's gather, split by side: row 2i holds the springs whose
+  // second end is i (their force is subtracted), row 2i + 1 those whose first end it is (added),
+  // each as 3e, where spring e's force starts in the kernel's buffer of coordinates, so the
+  // gather needs neither a sign nor a multiplication. Edges run from their lower point to their
+  // higher and are sorted, so point_edges lists a point's second ends first: the rows keep its
+  // order, and with it the order of the sums.
+  Csr spring_gather;
   // The user's numbering (the mesh as loaded, unreferenced points dropped): stored point i is the
   // mesh's point user_point[i], stored triangle t its triangle user_triangle[t]. The body is
   // stored renumbered (solver/mesh/point_order.hpp); empty means stored as given.

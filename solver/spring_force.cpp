@@ -93,20 +93,19 @@ void spring_forces_per_edge(const SoftBody<Real>& body, std::span<const Vec3<Rea
 // gather_spring_forces' loop (below) with a point per 256-bit vector, each lane the scalar
 // loop's operations in its order. per_edge has a spare force after its last.
 template <bool Overwrite, bool Plus>
-void gather_spring_forces_simd(const Index* offsets, const Index* items, const double* pe, double weight,
+void gather_spring_forces_simd(const Index* rows, const Index* items, const double* pe, double weight,
                                const Vec3d& plus, double* pf, std::size_t n) {
   using namespace point_simd;
-  // s − p is s + (−p) in IEEE arithmetic: the sign is a flipped bit, without a branch.
-  const __m256d signs[2] = {_mm256_setzero_pd(), _mm256_set1_pd(-0.0)};
   const __m256d w = _mm256_set1_pd(weight);
   const __m256d add = _mm256_setr_pd(plus.x(), plus.y(), plus.z(), 0.0);
-  parallel_for_blocks(n, [&](std::size_t begin, std::size_t end) {
+  parallel_for_blocks(n, [=](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
       __m256d sum = _mm256_setzero_pd();
-      for (Index k = offsets[i]; k < offsets[i + 1]; ++k) {
-        const Index item = items[k];
-        sum = _mm256_add_pd(sum, _mm256_xor_pd(load3_padded(pe + std::size_t{item >> 1}), signs[item & 1]));
-      }
+      const Index* second = items + rows[2 * i];
+      const Index* first = items + rows[2 * i + 1];
+      const Index* last = items + rows[2 * i + 2];
+      for (const Index* k = second; k != first; ++k) sum = _mm256_sub_pd(sum, load3_padded(pe + *k));
+      for (const Index* k = first; k != last; ++k) sum = _mm256_add_pd(sum, load3_padded(pe + *k));
       double* fi = pf + 3 * i;
       // Loaded whole but at the block's last point, which may be another thread's block's first.
       const __m256d old = Overwrite ? _mm256_setzero_pd() : i + 1 < end ? load3_next(fi) : load3(fi);
@@ -119,37 +118,36 @@ void gather_spring_forces_simd(const Index* offsets, const Index* items, const d
 }
 #endif
 
-// f[i] (+)= weight · Σ ±out[e] over point i's springs (BodyTopology::spring_end_coordinates),
-// in its incidence order, then + plus when Plus (the caller's last term, added here instead of in
-// a pass of its own). per_edge has a spare force after its last (the SIMD twin reads each as four
-// lanes).
+// f[i] (+)= weight · Σ ±out[e] over point i's springs (BodyTopology::spring_gather: − where i is
+// the spring's second end, + where it is its first), in the rows' order, then + plus when Plus
+// (the caller's last term, added here instead of in a pass of its own). per_edge has a spare
+// force after its last (the SIMD twin reads each as four lanes).
 template <class Real, bool Overwrite, bool Plus>
 void gather_spring_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>> per_edge, Real weight,
                           const Vec3<Real>& plus, std::span<Vec3<Real>> f) {
-  const Index* offsets = body.shape->spring_ends.offsets.data();
-  const Index* items = body.shape->spring_end_coordinates.data();  // 2 · 3e + side
+  const Index* rows = body.shape->spring_gather.offsets.data();  // 2i: second ends, 2i + 1: first
+  const Index* items = body.shape->spring_gather.items.data();   // 3e
   const Real* pe = scalars(per_edge);
   Real* pf = scalars(f);
 #if SOFTLAB_POINT_AVX512
   if constexpr (std::is_same_v<Real, double>)
     if (point_simd::enabled())
-      return gather_spring_forces_simd<Overwrite, Plus>(offsets, items, pe, weight, plus, pf, f.size());
+      return gather_spring_forces_simd<Overwrite, Plus>(rows, items, pe, weight, plus, pf, f.size());
 #endif
   parallel_for_blocks(f.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
       Real sx = 0, sy = 0, sz = 0;
-      for (Index k = offsets[i]; k < offsets[i + 1]; ++k) {
-        const Index item = items[k];
-        const std::size_t c = item >> 1;  // the spring's force starts at coordinate c
-        if (item & 1) {
-          sx -= pe[c];
-          sy -= pe[c + 1];
-          sz -= pe[c + 2];
-        } else {
-          sx += pe[c];
-          sy += pe[c + 1];
-          sz += pe[c + 2];
-        }
+      for (Index k = rows[2 * i]; k < rows[2 * i + 1]; ++k) {
+        const Real* c = pe + items[k];  // the spring's force
+        sx -= c[0];
+        sy -= c[1];
+        sz -= c[2];
+      }
+      for (Index k = rows[2 * i + 1]; k < rows[2 * i + 2]; ++k) {
+        const Real* c = pe + items[k];
+        sx += c[0];
+        sy += c[1];
+        sz += c[2];
       }
       // 3.49, weighted by α (3.1). Overwriting adds to +0, as accumulating into zeros would.
       Real* fi = pf + 3 * i;

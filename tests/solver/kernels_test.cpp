@@ -244,6 +244,39 @@ TEST(Kernels, TheSpringGatherTwinsGiveTheSameBits) {
 #endif
 }
 
+// The gather's rows of spring ends (BodyTopology::spring_gather) hold each point's springs in
+// point_edges' order, the second ends first: the gather subtracts and then adds, with no sign
+// per item, and sums in the incidence order. On the three meshes and on springs given in any
+// order and either direction.
+TEST(Kernels, TheSpringGatherRowsAreEachPointsSpringsInIncidenceOrder) {
+  const auto check = [](const BodyTopology& t, const std::string& name) {
+    const Csr& pe = t.mesh.point_edges;
+    const Csr& rows = t.spring_gather;
+    ASSERT_EQ(rows.rows(), 2 * pe.rows()) << name;
+    ASSERT_EQ(rows.items.size(), pe.items.size()) << name;
+    for (std::size_t i = 0; i < pe.rows(); ++i) {
+      std::vector<Index> joined;
+      for (int side : {1, 0})
+        for (Index c : rows.row(2 * i + 1 - side)) {
+          ASSERT_EQ(c % 3, 0u) << name;
+          ASSERT_EQ(t.mesh.edges[c / 3][side], i) << name << " point " << i;
+          joined.push_back(c / 3);
+        }
+      const std::span<const Index> incident = pe.row(i);
+      ASSERT_EQ(joined, std::vector<Index>(incident.begin(), incident.end())) << name << " point " << i;
+    }
+  };
+  for (const auto& [name, mesh] : meshes()) check(*moving_body<double>(mesh, DampingForm::axial, 1).shape, name);
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<Index> anywhere(0, 39);
+  std::vector<Edge> springs;
+  while (springs.size() < 150) {
+    const Edge e{anywhere(rng), anywhere(rng)};
+    if (e[0] != e[1]) springs.push_back(e);
+  }
+  check(*share_topology({}, spring_topology(40, springs), {}), "springs in any order");
+}
+
 // The bounds of a block of points (solver/sweep.hpp), where built: exactly each component's
 // least and greatest position and largest speed magnitude, for every block length around the
 // pass's 8-point vectors and with negative coordinates; not finite when one coordinate is NaN or
