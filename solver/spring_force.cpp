@@ -24,11 +24,11 @@ struct SpringArgs {
   Real* out;          // each spring's force on its first end
 };
 
-// Springs [begin, end) in blocks: first the endpoint differences of a block are gathered into
-// small arrays (solver/spring_gather.hpp), then the arithmetic runs over those arrays, which
-// the compiler vectorises (sqrt and division are correctly rounded in every lane, so each result
-// is the one scalar code gives). The operations and their order are those of the vector
-// expressions in the comments.
+// Springs [begin, end) in blocks, the scalar twin: first the endpoint differences of a block are
+// gathered into small arrays (solver/spring_gather.hpp), then the arithmetic runs over those
+// arrays, which the compiler vectorises (sqrt and division are correctly rounded in every lane,
+// so each result is the one scalar code gives). The operations and their order are those of the
+// vector expressions in the comments.
 template <class Real, DampingForm Damping>
 void springs_in_blocks(const SpringArgs<Real>& p, std::size_t begin, std::size_t end) {
   constexpr std::size_t kBlock = 256;  // 6 arrays of it: 12 KiB in double, inside L1
@@ -38,7 +38,7 @@ void springs_in_blocks(const SpringArgs<Real>& p, std::size_t begin, std::size_t
   const Real* vs = p.v;
   for (std::size_t e0 = begin; e0 < end; e0 += kBlock) {
     const std::size_t n = std::min(kBlock, end - e0);
-    gather_differences(ab + 2 * e0, xs, vs, n, p.points, Differences<Real>{dx, dy, dz, dvx, dvy, dvz});
+    gather_differences_scalar(ab + 2 * e0, xs, vs, n, Differences<Real>{dx, dy, dz, dvx, dvy, dvz});
     const Real* __restrict rest = p.rest + e0;
     Real* __restrict fo = p.out + 3 * e0;
     for (std::size_t k = 0; k < n; ++k) {
@@ -70,6 +70,58 @@ void springs_in_blocks(const SpringArgs<Real>& p, std::size_t begin, std::size_t
   }
 }
 
+#if SOFTLAB_POINT_AVX512
+// springs_in_blocks for eight springs at a time, in registers: the endpoint differences of
+// eight springs (eight_differences, solver/spring_gather.hpp) transposed to one vector per
+// component, then the same operations in the same order, each lane a spring, stored as eight
+// forces of three coordinates (point_simd::store8x3). A block of eight with an end at the last
+// point loads every endpoint in two parts, so no load reads past the arrays. The springs left
+// over after the last eight take springs_in_blocks.
+template <DampingForm Damping>
+void springs_simd(const SpringArgs<double>& p, std::size_t begin, std::size_t end) {
+  using namespace point_simd;
+  const __m512d ks = _mm512_set1_pd(p.ks), kd = _mm512_set1_pd(p.kd), kd_dt = _mm512_set1_pd(p.kd_dt);
+  const __m512d zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0);
+  const auto last = static_cast<Index>(p.points - 1);
+  std::size_t e = begin;
+  for (; e + 8 <= end; e += 8) {
+    const Index* ab = p.ends + 2 * e;
+    __m256d dp[8], dv[8];
+    if (!any_is<16>(ab, last))
+      eight_differences<load3_next>(ab, p.x, p.v, dp, dv);
+    else
+      eight_differences<load3>(ab, p.x, p.v, dp, dv);
+    __m512d dx, dy, dz, dvx, dvy, dvz;
+    transpose8x3(dp, dx, dy, dz);
+    transpose8x3(dv, dvx, dvy, dvz);
+    const __m512d len = _mm512_sqrt_pd(
+        _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz)));
+    const __mmask8 has_dir = _mm512_cmp_pd_mask(len, zero, _CMP_GT_OQ);
+    const __m512d safe = _mm512_mask_blend_pd(has_dir, one, len);
+    const __m512d ux = _mm512_div_pd(dx, safe), uy = _mm512_div_pd(dy, safe), uz = _mm512_div_pd(dz, safe);
+    const __m512d s = _mm512_mul_pd(ks, _mm512_sub_pd(len, _mm512_loadu_pd(p.rest + e)));  // 3.50
+    __m512d fx = _mm512_mul_pd(s, ux), fy = _mm512_mul_pd(s, uy), fz = _mm512_mul_pd(s, uz);
+    if constexpr (Damping == DampingForm::axial) {  // 2.4
+      const __m512d c = _mm512_mul_pd(
+          kd, _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dvx, ux), _mm512_mul_pd(dvy, uy)), _mm512_mul_pd(dvz, uz)));
+      fx = _mm512_add_pd(fx, _mm512_mul_pd(c, ux));
+      fy = _mm512_add_pd(fy, _mm512_mul_pd(c, uy));
+      fz = _mm512_add_pd(fz, _mm512_mul_pd(c, uz));
+    }
+    fx = _mm512_maskz_mov_pd(has_dir, fx);
+    fy = _mm512_maskz_mov_pd(has_dir, fy);
+    fz = _mm512_maskz_mov_pd(has_dir, fz);
+    if constexpr (Damping == DampingForm::isotropic) {  // 3.51
+      fx = _mm512_add_pd(fx, _mm512_mul_pd(kd_dt, dvx));
+      fy = _mm512_add_pd(fy, _mm512_mul_pd(kd_dt, dvy));
+      fz = _mm512_add_pd(fz, _mm512_mul_pd(kd_dt, dvz));
+    }
+    store8x3(p.out + 3 * e, fx, fy, fz);
+  }
+  if (e < end) springs_in_blocks<double, Damping>(p, e, end);
+}
+#endif
+
 // Each spring's force on its first end a, e = (a, b), into out[e].
 template <class Real, DampingForm Damping>
 void spring_forces_per_edge(const SoftBody<Real>& body, std::span<const Vec3<Real>> x,
@@ -84,6 +136,13 @@ void spring_forces_per_edge(const SoftBody<Real>& body, std::span<const Vec3<Rea
   p.v = scalars(v);
   p.points = x.size();
   p.out = scalars(out);
+#if SOFTLAB_POINT_AVX512
+  if constexpr (std::is_same_v<Real, double>)
+    if (point_simd::enabled())
+      return parallel_for_blocks(out.size(), [&p](std::size_t begin, std::size_t end) {
+        springs_simd<Damping>(p, begin, end);
+      });
+#endif
   parallel_for_blocks(out.size(), [&p](std::size_t begin, std::size_t end) {
     springs_in_blocks<Real, Damping>(p, begin, end);
   });

@@ -1,20 +1,18 @@
 // The first half of the spring kernel (solver/spring_force.cpp): each spring's endpoint
 // differences d = p_b − p_a and Δv = v_b − v_a, gathered from the points' coordinates
-// (x0 y0 z0 x1 ...) into six arrays, one per component, for the vectorised arithmetic.
+// (x0 y0 z0 x1 ...).
 //
-// Two implementations of one contract, tested against each other (tests/solver/kernels_test):
-// scalar loads, and AVX-512 (F + VL) in double when the build targets it, which loads each
-// endpoint whole (point_simd::load3_next, or load3 in a block with the last point) and
-// transposes eight springs' differences in registers, for fewer loads and instructions than the
-// scalar loop.
-// Each difference is the one subtraction either way, so the two agree bit for bit.
+// Two forms, tested against each other through the kernel (tests/solver/kernels_test): scalar
+// loads into six arrays, one per component, for the scalar twin's arithmetic; and, in AVX-512
+// (F + VL) double builds, eight springs' differences in registers, each endpoint loaded whole
+// (point_simd::load3_next, or load3 in a block with the last point), which the AVX-512 kernel
+// transposes. Each difference is the one subtraction either way, so the two agree bit for bit.
 #pragma once
 
 #include "solver/point_simd.hpp"
 #include "solver/types.hpp"
 
 #include <cstddef>
-#include <type_traits>
 
 namespace softlab {
 
@@ -55,52 +53,6 @@ inline void eight_differences(const Index* __restrict ab, const double* __restri
     dv[j] = _mm256_sub_pd(Load(vb), Load(va));
   }
 }
-
-// points: how many points xs and vs hold. A block of eight springs none of which ends at the
-// last point loads each endpoint in one instruction (load3_next); a block that has it loads
-// every endpoint in two, so no load reads past the arrays.
-inline void gather_differences_simd(const Index* __restrict ab, const double* __restrict xs,
-                                    const double* __restrict vs, std::size_t n, std::size_t points,
-                                    Differences<double> d) {
-  using point_simd::transpose8x3;
-  const auto last = static_cast<Index>(points - 1);
-  std::size_t k = 0;
-  for (; k + 8 <= n; k += 8) {
-    __m256d dp[8], dv[8];
-    if (!point_simd::any_is<16>(ab + 2 * k, last))
-      eight_differences<point_simd::load3_next>(ab + 2 * k, xs, vs, dp, dv);
-    else
-      eight_differences<point_simd::load3>(ab + 2 * k, xs, vs, dp, dv);
-    __m512d c0, c1, c2;
-    transpose8x3(dp, c0, c1, c2);
-    _mm512_storeu_pd(d.dx + k, c0);
-    _mm512_storeu_pd(d.dy + k, c1);
-    _mm512_storeu_pd(d.dz + k, c2);
-    transpose8x3(dv, c0, c1, c2);
-    _mm512_storeu_pd(d.dvx + k, c0);
-    _mm512_storeu_pd(d.dvy + k, c1);
-    _mm512_storeu_pd(d.dvz + k, c2);
-  }
-  if (k < n)
-    gather_differences_scalar<double>(ab + 2 * k, xs, vs, n - k,
-                                      {d.dx + k, d.dy + k, d.dz + k, d.dvx + k, d.dvy + k, d.dvz + k});
-}
 #endif
-
-// The kernel the spring force uses: AVX-512 in double where built for it and enabled, scalar
-// otherwise. xs and vs hold `points` points.
-template <class Real>
-inline void gather_differences(const Index* ab, const Real* xs, const Real* vs, std::size_t n,
-                               [[maybe_unused]] std::size_t points, Differences<Real> d) {
-#if SOFTLAB_POINT_AVX512
-  if constexpr (std::is_same_v<Real, double>) {
-    if (point_simd::enabled()) {
-      gather_differences_simd(ab, xs, vs, n, points, d);
-      return;
-    }
-  }
-#endif
-  gather_differences_scalar<Real>(ab, xs, vs, n, d);
-}
 
 }  // namespace softlab

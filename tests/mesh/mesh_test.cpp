@@ -1,10 +1,14 @@
 #include "solver/mesh/generators.hpp"
 #include "solver/mesh/mesh.hpp"
 #include "solver/mesh/mesh_io.hpp"
+#include "solver/mesh/point_order.hpp"
+#include "solver/soft_body.hpp"
 #include "test_util.hpp"
 
 #include <cmath>
 #include <numbers>
+#include <random>
+#include <string>
 
 namespace softlab {
 namespace {
@@ -90,6 +94,45 @@ TEST(Topology, CsrIncidenceListsEveryEdgeAndTriangleOfAPoint) {
   EXPECT_EQ(edge_refs, 2 * t.edges.size());
   EXPECT_EQ(tri_refs, 3 * m.triangles.size());
   for (std::size_t e = 1; e < t.edges.size(); ++e) EXPECT_LT(t.edges[e - 1], t.edges[e]);
+}
+
+// The spring gather's rows (BodyTopology::spring_gather) hold each point's springs in
+// point_edges' order, the second ends first: the gather subtracts and then adds, with no sign
+// per item, and sums in the incidence order. On three meshes as given and as a body stores them
+// (renumbered), and on springs given in any order and either direction.
+TEST(Topology, TheSpringGatherRowsAreEachPointsSpringsInIncidenceOrder) {
+  const auto check = [](const BodyTopology& t, const std::string& name) {
+    const Csr& pe = t.mesh.point_edges;
+    const Csr& rows = t.spring_gather;
+    ASSERT_EQ(rows.rows(), 2 * pe.rows()) << name;
+    ASSERT_EQ(rows.items.size(), pe.items.size()) << name;
+    for (std::size_t i = 0; i < pe.rows(); ++i) {
+      std::vector<Index> joined;
+      for (int side : {1, 0})
+        for (Index c : rows.row(2 * i + 1 - side)) {
+          ASSERT_EQ(c % 3, 0u) << name;
+          ASSERT_EQ(t.mesh.edges[c / 3][side], i) << name << " point " << i;
+          joined.push_back(c / 3);
+        }
+      const std::span<const Index> incident = pe.row(i);
+      ASSERT_EQ(joined, std::vector<Index>(incident.begin(), incident.end())) << name << " point " << i;
+    }
+  };
+  const Mesh head = read_mesh(std::string(SOFTLAB_SOURCE_DIR) + "/solver/meshes/mannequin_head_4700.obj");
+  for (const auto& [name, mesh] : {std::pair{"uv sphere", uv_sphere(32, 63, 0.5)}, {"icosphere", icosphere(4, 0.5)},
+                                   {"open head", head}}) {
+    check(*share_topology(mesh.triangles, build_topology(mesh), {}), name);
+    const Mesh stored = renumber(mesh, reverse_cuthill_mckee(build_topology(mesh), mesh.points.size())).mesh;
+    check(*share_topology(stored.triangles, build_topology(stored), {}), std::string(name) + " renumbered");
+  }
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<Index> anywhere(0, 39);
+  std::vector<Edge> springs;
+  while (springs.size() < 150) {
+    const Edge e{anywhere(rng), anywhere(rng)};
+    if (e[0] != e[1]) springs.push_back(e);
+  }
+  check(*share_topology({}, spring_topology(40, springs), {}), "springs in any order");
 }
 
 TEST(Topology, DetectsInconsistentWindingAndOpenMeshes) {

@@ -11,7 +11,6 @@
 #include "solver/scene/library.hpp"
 #include "solver/sph_force.hpp"
 #include "solver/spring_force.hpp"
-#include "solver/spring_gather.hpp"
 #include "solver/sweep.hpp"
 #include "solver/world.hpp"
 #include "test_util.hpp"
@@ -211,70 +210,50 @@ TEST(Kernels, SpringForcesDoNotDependOnHowFarApartInMemoryTheEndsAre) {
   }
 }
 
-// The spring kernel's endpoint gather: the AVX-512 twin (where built) gives the scalar loop's
-// bits, for every count of springs around its 8-spring vectors and for ends at both ends of the
-// arrays (the last point's load must not read past the array).
-TEST(Kernels, TheSpringGatherTwinsGiveTheSameBits) {
+// The kernels' scalar twins for the scope of one of these (point_simd::set_enabled).
+struct ScalarKernels {
+  ScalarKernels() { point_simd::set_enabled(false); }
+  ~ScalarKernels() { point_simd::set_enabled(true); }
+  ScalarKernels(const ScalarKernels&) = delete;
+  ScalarKernels& operator=(const ScalarKernels&) = delete;
+};
+
+// The spring kernel: the AVX-512 path (where built) gives the scalar twin's bits for every count
+// of springs around its 8-spring vectors (the springs after the last eight take the scalar loop),
+// for springs at the arrays' last point (its load must not read past the array) and for a
+// zero-length spring, in both damping forms.
+TEST(Kernels, TheSpringKernelTwinsGiveTheSameBits) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> coordinate(-3.0, 3.0);
   const std::size_t points = 37;
-  std::vector<double> x(3 * points), v(3 * points);
-  for (double& c : x) c = coordinate(rng);
-  for (double& c : v) c = coordinate(rng);
+  std::vector<Vec3d> x(points);
+  for (Vec3d& p : x) p = {coordinate(rng), coordinate(rng), coordinate(rng)};
   std::uniform_int_distribution<Index> anywhere(0, Index(points - 1));
-  for (std::size_t n : {0, 1, 7, 8, 9, 16, 23, 100}) {
-    std::vector<Index> ab(2 * n);
-    for (Index& e : ab) e = anywhere(rng);
-    if (n > 0) ab[0] = Index(points - 1), ab[2 * n - 1] = Index(points - 1), ab[1] = 0;
-    std::vector<std::vector<double>> scalar(6, std::vector<double>(n, 7.0)), chosen = scalar;
-    const auto view = [](std::vector<std::vector<double>>& a) {
-      return Differences<double>{a[0].data(), a[1].data(), a[2].data(), a[3].data(), a[4].data(), a[5].data()};
-    };
-    gather_differences_scalar<double>(ab.data(), x.data(), v.data(), n, view(scalar));
-    gather_differences<double>(ab.data(), x.data(), v.data(), n, points, view(chosen));
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::size_t a = ab[2 * k], b = ab[2 * k + 1];
-      ASSERT_EQ(scalar[0][k], x[3 * b] - x[3 * a]) << k;
-      ASSERT_EQ(scalar[5][k], v[3 * b + 2] - v[3 * a + 2]) << k;
+  for (std::size_t n : {1, 7, 8, 9, 16, 23, 100})
+    for (DampingForm damping : {DampingForm::axial, DampingForm::isotropic}) {
+      std::vector<Edge> springs{{0, Index(points - 1)}};
+      while (springs.size() < n) {
+        const Edge e{anywhere(rng), anywhere(rng)};
+        if (e[0] != e[1]) springs.push_back(e);
+      }
+      BodySpec spec = springs_only(80.0, 0.3, 1.0);
+      spec.damping = damping;
+      SoftBody<double> b = make_spring_body<double>(spec, x, springs, "grid");
+      for (Vec3d& v : b.v) v = {coordinate(rng), coordinate(rng), coordinate(rng)};
+      const Edge& mid = b.topology().edges[b.topology().edges.size() / 2];
+      b.x[mid[1]] = b.x[mid[0]];  // no direction
+      std::vector<Vec3d> simd(points, Vec3d::Constant(7.0)), twin = simd;
+      set_spring_forces<double>(b, b.x, b.v, 1.5, 1e-3, simd);
+      {
+        const ScalarKernels scalar;
+        set_spring_forces<double>(b, b.x, b.v, 1.5, 1e-3, twin);
+      }
+      EXPECT_TRUE(simd == twin) << b.topology().edges.size() << " springs";
+      EXPECT_NE(simd, std::vector<Vec3d>(points, Vec3d::Constant(7.0)));
     }
-    EXPECT_EQ(chosen, scalar) << n << " springs";
-  }
 #if SOFTLAB_POINT_AVX512
-  std::cout << "[ checked  ] the AVX-512 gather against the scalar one\n";
+  std::cout << "[ checked  ] the AVX-512 spring kernel against the scalar one\n";
 #endif
-}
-
-// The gather's rows of spring ends (BodyTopology::spring_gather) hold each point's springs in
-// point_edges' order, the second ends first: the gather subtracts and then adds, with no sign
-// per item, and sums in the incidence order. On the three meshes and on springs given in any
-// order and either direction.
-TEST(Kernels, TheSpringGatherRowsAreEachPointsSpringsInIncidenceOrder) {
-  const auto check = [](const BodyTopology& t, const std::string& name) {
-    const Csr& pe = t.mesh.point_edges;
-    const Csr& rows = t.spring_gather;
-    ASSERT_EQ(rows.rows(), 2 * pe.rows()) << name;
-    ASSERT_EQ(rows.items.size(), pe.items.size()) << name;
-    for (std::size_t i = 0; i < pe.rows(); ++i) {
-      std::vector<Index> joined;
-      for (int side : {1, 0})
-        for (Index c : rows.row(2 * i + 1 - side)) {
-          ASSERT_EQ(c % 3, 0u) << name;
-          ASSERT_EQ(t.mesh.edges[c / 3][side], i) << name << " point " << i;
-          joined.push_back(c / 3);
-        }
-      const std::span<const Index> incident = pe.row(i);
-      ASSERT_EQ(joined, std::vector<Index>(incident.begin(), incident.end())) << name << " point " << i;
-    }
-  };
-  for (const auto& [name, mesh] : meshes()) check(*moving_body<double>(mesh, DampingForm::axial, 1).shape, name);
-  std::mt19937 rng(5);
-  std::uniform_int_distribution<Index> anywhere(0, 39);
-  std::vector<Edge> springs;
-  while (springs.size() < 150) {
-    const Edge e{anywhere(rng), anywhere(rng)};
-    if (e[0] != e[1]) springs.push_back(e);
-  }
-  check(*share_topology({}, spring_topology(40, springs), {}), "springs in any order");
 }
 
 // The bounds of a block of points (solver/sweep.hpp), where built: exactly each component's
@@ -324,13 +303,6 @@ TEST(Kernels, ThePointBoxIsTheExactBoundsOfItsBlock) {
 // against their scalar twins: the same forces to the bit, on every mesh, damping form and
 // variant (overwrite or accumulate, a constant added or not, enclosed or bounding-box volume),
 // and the same trajectories.
-struct ScalarKernels {
-  ScalarKernels() { point_simd::set_enabled(false); }
-  ~ScalarKernels() { point_simd::set_enabled(true); }
-  ScalarKernels(const ScalarKernels&) = delete;
-  ScalarKernels& operator=(const ScalarKernels&) = delete;
-};
-
 TEST(Kernels, TheSimdPathsGiveTheScalarTwinsBits) {
   const Vec3d g(0.25, -9.81, 1e-3);
   const auto forces = [&g](const SoftBody<double>& b) {
@@ -348,6 +320,8 @@ TEST(Kernels, TheSimdPathsGiveTheScalarTwinsBits) {
         SCOPED_TRACE(name + (volume == VolumeMode::enclosed ? " enclosed" : " bounding box"));
         SoftBody<double> b = moving_body<double>(mesh, damping, 9);
         b.spec.volume = volume;  // bounding box: the normals' pass without the volume sum
+        const auto& edges = b.topology().edges;
+        for (std::size_t e : {std::size_t{0}, edges.size() / 2}) b.x[edges[e][1]] = b.x[edges[e][0]];  // no direction
         const auto simd = forces(b);
         const ScalarKernels scalar;
         const auto twin = forces(b);
