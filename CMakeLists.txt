@@ -53,7 +53,7 @@ if(SOFTLAB_SANITIZE)
     -fsanitize=${SOFTLAB_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(softlab_options INTERFACE -fsanitize=${SOFTLAB_SANITIZE})
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-    # The same header, instrumented: on an AMD EPYC (Zen 4) host, -march=native with ASan makes
+    # The same header, instrumented: on an AMD EPYC (Zen 5) host, -march=native with ASan makes
     # GCC 12 report _mm512_undefined_pd's deliberate self-initialisation (`__m512d __Y = __Y`,
     # inlined from Eigen's AVX-512 transposes in solver/measures.cpp) as "used uninitialized".
     # The builds without a sanitizer keep the warning.

@@ -28,7 +28,7 @@ inline bool& enabled_flag() {
 inline void set_enabled(bool on) { enabled_flag() = on; }
 
 #if SOFTLAB_POINT_AVX512
-// A 128-bit and a 64-bit load, and three stores: on this AMD Zen 4 host, masked 256-bit loads
+// A 128-bit and a 64-bit load, and three stores: on this AMD Zen 5 host, masked 256-bit loads
 // and stores made the kernels 1.3–1.6× slower than their scalar twins.
 inline __m256d load3(const double* p) {
   return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p)), _mm_load_sd(p + 2), 1);
