@@ -36,20 +36,21 @@ std::shared_ptr<const BodyTopology> share_topology(std::vector<Triangle> triangl
   if (t->mesh.edges.size() > (std::numeric_limits<Index>::max() - 2) / 3)
     throw InputError("a body of " + std::to_string(t->mesh.edges.size()) + " springs is more than " +
                      std::to_string((std::numeric_limits<Index>::max() - 2) / 3) + " (32-bit spring indices)");
+  for (std::size_t i = 0; i < pe.rows(); ++i)
+    for (Index k = pe.offsets[i]; k < pe.offsets[i + 1]; ++k) {
+      const Index e = pe.items[k];
+      t->spring_ends.items[k] = 2 * e + (t->mesh.edges[e][0] == i ? 0 : 1);
+    }
+  // Each point's second ends, then its first ends, in spring_ends' order (BodyTopology::spring_gather).
   Csr& gather = t->spring_gather;
   gather.offsets.assign(2 * pe.rows() + 1, 0);
   gather.items.reserve(pe.items.size());
-  for (std::size_t i = 0; i < pe.rows(); ++i) {
-    for (const Index side : {1, 0}) {  // second ends, then first ends
-      for (Index k = pe.offsets[i]; k < pe.offsets[i + 1]; ++k) {
-        const Index e = pe.items[k];
-        const Index at = t->mesh.edges[e][0] == i ? 0 : 1;
-        t->spring_ends.items[k] = 2 * e + at;
-        if (at == side) gather.items.push_back(3 * e);
-      }
+  for (std::size_t i = 0; i < pe.rows(); ++i)
+    for (const Index side : {1, 0}) {
+      for (const Index end : t->spring_ends.row(i))
+        if ((end & 1) == side) gather.items.push_back(3 * (end >> 1));
       gather.offsets[2 * i + 2 - side] = static_cast<Index>(gather.items.size());
     }
-  }
   return t;
 }
 
