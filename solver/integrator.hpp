@@ -10,6 +10,8 @@
 
 #include <functional>
 #include <memory>
+#include <stdexcept>
+#include <string>
 
 namespace softlab {
 
@@ -42,10 +44,16 @@ class Integrator {
   // Advances body.x and body.v by dt; leaves the force at the start of the step in body.f.
   virtual void advance(SoftBody<Real>& body, Real dt, const ForceEval<Real>& eval) = 0;
   // advance, then `then` over all the points. A scheme whose last pass updates each point on its
-  // own runs `then` inside that pass, a few hundred points behind the update, and says so in
+  // own runs `then` inside that pass, a chunk of points (kPassChunk) behind the update, and says so in
   // fuses_point_pass: one pass over the points and one fork and join instead of two, with the
   // same operations on every point in the same order. Otherwise `then` is a pass of its own.
-  virtual void advance_then(SoftBody<Real>& body, Real dt, const ForceEval<Real>& eval, const PointBlock& then) {
+  // Such a scheme evaluates the force once, and `finish`, when given, completes body.f on a
+  // block of points after that evaluation and before the block's update (the caller's last
+  // force term, left out of eval: see World::step). A scheme that does not fuse takes none.
+  virtual void advance_then(SoftBody<Real>& body, Real dt, const ForceEval<Real>& eval, const PointBlock& then,
+                            const PointBlock& finish) {
+    if (finish)
+      throw std::logic_error(std::string(name()) + ": only a scheme that fuses its point pass takes a finishing block");
     advance(body, dt, eval);
     parallel_for_blocks(body.size(), then);
   }

@@ -197,43 +197,45 @@ void add_cap_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>> x, R
 }
 
 #if SOFTLAB_POINT_AVX512
-// accumulate_pressure_forces' gather with a point per 256-bit vector, each lane the scalar loop's
-// operations in its order; `normal` has a spare after its last.
-void gather_simd(const Csr& incident, const std::vector<Vec3d>& normal, double scale, const Vec3d* plus,
-                 std::span<Vec3d> f) {
+// PressureGather's block with a point per 256-bit vector, each lane the scalar loop's operations
+// in its order; `normal` has a spare after its last.
+void gather_block_simd(const Csr& incident, const Vec3d* normal, double scale, const Vec3d* plus, double* pf,
+                       std::size_t begin, std::size_t end) {
   using namespace point_simd;
-  const double* pn = scalars(std::span<const Vec3d>(normal));
-  double* pf = scalars(f);
+  const double* pn = normal->data();
   const __m256d s = _mm256_set1_pd(scale);
   const __m256d a = plus ? _mm256_setr_pd(plus->x(), plus->y(), plus->z(), 0.0) : _mm256_setzero_pd();
   const Index* offsets = incident.offsets.data();
   const Index* items = incident.items.data();
-  parallel_for_blocks(f.size(), [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) {
-      __m256d sum = _mm256_setzero_pd();
-      for (Index k = offsets[i]; k < offsets[i + 1]; ++k)
-        sum = _mm256_add_pd(sum, load3_padded(pn + 3 * std::size_t{items[k]}));
-      double* fi = pf + 3 * i;
-      // Loaded whole but at the block's last point, which may be another thread's block's first.
-      const __m256d old = i + 1 < end ? load3_next(fi) : load3(fi);
-      __m256d r = _mm256_add_pd(old, _mm256_mul_pd(s, sum));  // 3.57, weighted by γ (3.1)
-      if (plus) r = _mm256_add_pd(r, a);
-      store3(fi, r);
-    }
-  });
+  for (std::size_t i = begin; i < end; ++i) {
+    __m256d sum = _mm256_setzero_pd();
+    for (Index k = offsets[i]; k < offsets[i + 1]; ++k)
+      sum = _mm256_add_pd(sum, load3_padded(pn + 3 * std::size_t{items[k]}));
+    double* fi = pf + 3 * i;
+    // Loaded whole but at the block's last point, which may be another thread's block's first.
+    const __m256d old = i + 1 < end ? load3_next(fi) : load3(fi);
+    __m256d r = _mm256_add_pd(old, _mm256_mul_pd(s, sum));  // 3.57, weighted by γ (3.1)
+    if (plus) r = _mm256_add_pd(r, a);
+    store3(fi, r);
+  }
 }
 #endif
 
-}  // namespace
+template <class Real, bool Plus>
+void gather_block(const Csr& incident, const Vec3<Real>* normal, Real scale, const Vec3<Real>& add,
+                  std::span<Vec3<Real>> f, std::size_t begin, std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) {
+    Vec3<Real> sum = Vec3<Real>::Zero();
+    for (Index t : incident.row(i)) sum += normal[t];
+    f[i] += scale * sum;  // 3.57, weighted by γ (3.1)
+    if constexpr (Plus) f[i] += add;
+  }
+}
 
+// Each triangle's doubled area normal into body.triangle_normal and the volume from the same
+// pass, checked; returns the gather's scale γ P c / 2.
 template <class Real>
-void accumulate_pressure_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>> x,
-                                Real weight, std::span<Vec3<Real>> f, const std::optional<Vec3<Real>>& plus) {
-  if (plus && !body.caps().empty())
-    throw std::logic_error("accumulate_pressure_forces: a body with caps cannot add a constant in the gather");
-  // Each triangle's doubled area normal once, then each point gathers its triangles' in its
-  // incidence order (the sum of the per-corner evaluation this replaces, term for term). The
-  // enclosed volume comes from the normals' pass.
+Real triangle_normals_and_scale(const SoftBody<Real>& body, std::span<const Vec3<Real>> x, Real weight) {
   const std::vector<Triangle>& tris = body.triangles();
   std::vector<Vec3<Real>>& normal = body.triangle_normal;
   normal.resize(tris.size() + 1);  // one spare after the last: the gather reads four lanes
@@ -254,29 +256,43 @@ void accumulate_pressure_forces(const SoftBody<Real>& body, std::span<const Vec3
   const Real p = static_cast<Real>(body.spec.pressure_n) / volume;            // P = N / V
   const Real corner = body.spec.area == AreaMode::third ? Real(1) / Real(3) : Real(1);
   // a_t n̂_t = ½ (p1 − p0) × (p2 − p0); the same expression for all three corners.
-  const Real scale = weight * p * corner * Real(0.5);
-  const Csr& incident = body.topology().point_triangles;
-  const Vec3<Real> add = plus.value_or(Vec3<Real>::Zero());  // read once, not through the optional
+  return weight * p * corner * Real(0.5);
+}
+
+}  // namespace
+
+template <class Real>
+void PressureGather<Real>::operator()(std::span<Vec3<Real>> f, std::size_t begin, std::size_t end) const {
+  if (!incident) return;
 #if SOFTLAB_POINT_AVX512
   if constexpr (std::is_same_v<Real, double>)
-    if (point_simd::enabled()) {
-      gather_simd(incident, normal, scale, plus ? &add : nullptr, f);
-      add_cap_forces(body, x, scale, f);
-      return;
-    }
+    if (point_simd::enabled())
+      return gather_block_simd(*incident, normal, scale, plus ? &*plus : nullptr, scalars(f), begin, end);
 #endif
-  const auto gather = [&]<bool Plus>(std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) {
-      Vec3<Real> sum = Vec3<Real>::Zero();
-      for (Index t : incident.row(i)) sum += normal[t];
-      f[i] += scale * sum;  // 3.57, weighted by γ (3.1)
-      if constexpr (Plus) f[i] += add;
-    }
-  };
-  parallel_for_blocks(x.size(), [&](std::size_t begin, std::size_t end) {
-    if (plus) gather.template operator()<true>(begin, end);
-    else gather.template operator()<false>(begin, end);
-  });
+  if (plus) gather_block<Real, true>(*incident, normal, scale, *plus, f, begin, end);
+  else gather_block<Real, false>(*incident, normal, scale, Vec3<Real>::Zero(), f, begin, end);
+}
+
+template <class Real>
+PressureGather<Real> prepare_pressure_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>> x, Real weight,
+                                             const std::optional<Vec3<Real>>& plus) {
+  if (!body.caps().empty())
+    throw std::logic_error("prepare_pressure_forces: a body with caps adds its cap forces after the gather");
+  const Real scale = triangle_normals_and_scale(body, x, weight);
+  return {&body.topology().point_triangles, body.triangle_normal.data(), scale, plus};
+}
+
+template <class Real>
+void accumulate_pressure_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>> x,
+                                Real weight, std::span<Vec3<Real>> f, const std::optional<Vec3<Real>>& plus) {
+  if (plus && !body.caps().empty())
+    throw std::logic_error("accumulate_pressure_forces: a body with caps cannot add a constant in the gather");
+  // Each triangle's doubled area normal once, then each point gathers its triangles' in its
+  // incidence order (the sum of the per-corner evaluation this replaces, term for term). The
+  // enclosed volume comes from the normals' pass.
+  const Real scale = triangle_normals_and_scale(body, x, weight);
+  const PressureGather<Real> gather{&body.topology().point_triangles, body.triangle_normal.data(), scale, plus};
+  parallel_for_blocks(x.size(), [&](std::size_t begin, std::size_t end) { gather(f, begin, end); });
   add_cap_forces(body, x, scale, f);
 }
 
@@ -287,7 +303,10 @@ void accumulate_pressure_forces(const SoftBody<Real>& body, std::span<const Vec3
   template Real body_volume<Real>(const SoftBody<Real>&, std::span<const Vec3<Real>>);         \
   template void accumulate_pressure_forces<Real>(const SoftBody<Real>&,                        \
                                                  std::span<const Vec3<Real>>, Real,            \
-                                                 std::span<Vec3<Real>>, const std::optional<Vec3<Real>>&);
+                                                 std::span<Vec3<Real>>, const std::optional<Vec3<Real>>&); \
+  template struct PressureGather<Real>;                                                         \
+  template PressureGather<Real> prepare_pressure_forces<Real>(const SoftBody<Real>&, std::span<const Vec3<Real>>, \
+                                                              Real, const std::optional<Vec3<Real>>&);
 SOFTLAB_INSTANTIATE(float)
 SOFTLAB_INSTANTIATE(double)
 #undef SOFTLAB_INSTANTIATE

@@ -42,4 +42,28 @@ void accumulate_pressure_forces(const SoftBody<Real>& body, std::span<const Vec3
                                 Real weight, std::span<Vec3<Real>> f,
                                 const std::optional<Vec3<Real>>& plus = std::nullopt);
 
+// The per-point half of accumulate_pressure_forces, f[i] += scale · Σ_{t at i} n_t, then
+// f[i] += plus if given: what it runs over all the points after its pass over the triangles,
+// held for a caller that runs it block by block inside a pass of its own (the integration's,
+// right before each block's update: the forces it completes are read from the core's cache).
+template <class Real>
+struct PressureGather {
+  const Csr* incident = nullptr;       // each point's triangles; null: nothing to add
+  const Vec3<Real>* normal = nullptr;  // each triangle's doubled area normal, a spare after the last
+  Real scale = 0;                      // γ P c / 2
+  std::optional<Vec3<Real>> plus;
+
+  explicit operator bool() const { return incident != nullptr; }
+  // Adds to f[i] for i in [begin, end); any split of the points gives the same bits.
+  void operator()(std::span<Vec3<Real>> f, std::size_t begin, std::size_t end) const;
+};
+
+// accumulate_pressure_forces' pass over the triangles and its volume check, the same error
+// included; returns the gather that completes it (valid until the body's triangle normals are
+// next written). Throws std::logic_error for a body with caps, whose cap forces follow the gather.
+template <class Real>
+[[nodiscard]] PressureGather<Real> prepare_pressure_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>> x,
+                                                           Real weight,
+                                                           const std::optional<Vec3<Real>>& plus = std::nullopt);
+
 }  // namespace softlab

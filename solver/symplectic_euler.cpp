@@ -21,7 +21,7 @@ void update(Real* __restrict x, Real* __restrict v, const Real* __restrict f, Re
 
 template <class Real>
 void SymplecticEuler<Real>::advance_then(SoftBody<Real>& body, Real dt, const ForceEval<Real>& eval,
-                                         const PointBlock& then) {
+                                         const PointBlock& then, const PointBlock& finish) {
   eval(body.x, body.v, body.f);
   const Real inv_m = Real(1) / body.point_mass;
   const Real h_over_m = dt * inv_m;
@@ -29,10 +29,11 @@ void SymplecticEuler<Real>::advance_then(SoftBody<Real>& body, Real dt, const Fo
   Real* v = scalars(std::span(body.v));
   const Real* f = scalars(std::span<const Vec3<Real>>(body.f));
   parallel_for_blocks(body.size(), [&](std::size_t begin, std::size_t end) {
-    if (!then) return update(x, v, f, h_over_m, dt, 3 * begin, 3 * end);
+    if (!then && !finish) return update(x, v, f, h_over_m, dt, 3 * begin, 3 * end);
     for_chunks(begin, end, [&](std::size_t b, std::size_t e) {
+      if (finish) finish(b, e);
       update(x, v, f, h_over_m, dt, 3 * b, 3 * e);
-      then(b, e);
+      if (then) then(b, e);
     });
   });
 }

@@ -128,7 +128,7 @@ void World<Real>::compute_forces(SoftBody<Real>& body, std::span<const Vec3<Real
 template <class Real>
 void World<Real>::forces_into(SoftBody<Real>& body, std::span<const Vec3<Real>> x,
                               std::span<const Vec3<Real>> v, std::span<Vec3<Real>> f, PhaseTimes& times,
-                              bool springs) {
+                              bool springs, PressureGather<Real>* deferred) {
   const Weights& w = body.spec.weights;
   const bool sph = w.beta > 0, pressure = w.gamma > 0 && body.spec.pressure_n > 0;
   // δ F_gravity is the same at every point, so the pass that writes the forces last adds it too
@@ -157,8 +157,9 @@ void World<Real>::forces_into(SoftBody<Real>& body, std::span<const Vec3<Real>> 
   }
   if (pressure) {
     ScopedTimer t(times, Phase::pressure);
-    accumulate_pressure_forces<Real>(body, x, static_cast<Real>(w.gamma), f,
-                                     gravity_in_pressure ? gravity : std::nullopt);
+    const std::optional<Vec3<Real>> plus = gravity_in_pressure ? gravity : std::nullopt;
+    if (deferred) *deferred = prepare_pressure_forces<Real>(body, x, static_cast<Real>(w.gamma), plus);
+    else accumulate_pressure_forces<Real>(body, x, static_cast<Real>(w.gamma), f, plus);
   }
   if (gravity && !gravity_in_springs && !gravity_in_pressure) {
     ScopedTimer t(times, Phase::gravity);
@@ -196,14 +197,18 @@ void World<Real>::step() {
     body.spec.pressure_n = breathing_gas(body.spec.breathing, k, time_, body.spec.pressure_n);
     Integrator<Real>& integrator = *integrators_[k];
     const bool springs = !integrator.owns_springs();
+    // A scheme with one point pass takes the pressure's gather into it (see forces_into).
+    PressureGather<Real> pressure_gather;
+    PressureGather<Real>* deferred = integrator.fuses_point_pass() && body.caps().empty() ? &pressure_gather : nullptr;
     const ForceEval<Real> eval = [&](std::span<const Vec3<Real>> x, std::span<const Vec3<Real>> v,
-                                     std::span<Vec3<Real>> f) { forces_into(body, x, v, f, times, springs); };
+                                     std::span<Vec3<Real>> f) { forces_into(body, x, v, f, times, springs, deferred); };
+    const PointBlock finish = [&](std::size_t begin, std::size_t end) { pressure_gather(body.f, begin, end); };
     // A count and a lowest index: the same whichever thread adds which block.
     std::atomic<std::size_t> contacts{0}, bad{kNoPoint};
     const PointBlock then = point_tests(body, colliders, fuse_check ? &scene_.max_speed : nullptr, contacts, bad);
     const auto t0 = std::chrono::steady_clock::now();
     try {
-      if (fused) integrator.advance_then(body, dt, eval, then);
+      if (integrator.fuses_point_pass()) integrator.advance_then(body, dt, eval, fused ? then : PointBlock{}, finish);
       else integrator.advance(body, dt, eval);
     } catch (const SimulationError& e) {  // an undefined quantity inside a force: say when
       std::ostringstream msg;

@@ -8,6 +8,7 @@
 #include "solver/integrator.hpp"
 #include "solver/measures.hpp"
 #include "solver/phase_times.hpp"
+#include "solver/pressure_force.hpp"
 #include "solver/scene/scene.hpp"
 #include "solver/soft_body.hpp"
 
@@ -69,9 +70,12 @@ class World {
   void check_collapse() const;
   void collide(bool fused);
   void init_controls();
-  // springs = false leaves the spring term (3.49) out, for schemes that own it.
+  // springs = false leaves the spring term (3.49) out, for schemes that own it. With `deferred`,
+  // the pressure's per-point gather (the last term, gravity in it) is left out of f and held
+  // there, for the integration's pass to add point by point (not for a body with caps).
   void forces_into(SoftBody<Real>& body, std::span<const Vec3<Real>> x, std::span<const Vec3<Real>> v,
-                   std::span<Vec3<Real>> f, PhaseTimes& times, bool springs = true);
+                   std::span<Vec3<Real>> f, PhaseTimes& times, bool springs = true,
+                   PressureGather<Real>* deferred = nullptr);
 
   Scene scene_;
   std::vector<SoftBody<Real>> bodies_;

@@ -288,6 +288,46 @@ TEST(Integrators, Rk4) {
   expect_near(run("rk4", 2), s, 1e-13);
 }
 
+// A scheme with one point pass completes the force with the caller's finishing block right
+// before each point's update: the same step, to the bit, as the whole force from eval. The
+// others cannot run such a block at the right time, and say so.
+TEST(Integrators, AFinishingBlockCompletesTheForceBeforeTheUpdate) {
+  const Vec3d extra(0.3, -2.0, 0.7);
+  for (const IntegratorInfo& info : integrators()) {
+    SCOPED_TRACE(info.name);
+    SoftBody<double> whole = pair_body(initial()), split = pair_body(initial());
+    auto a = make_integrator<double>(info.name, {1e-14, 1000});
+    auto b = make_integrator<double>(info.name, {1e-14, 1000});
+    const auto springs = [](SoftBody<double>& body, std::span<const Vec3d> x, std::span<const Vec3d> v,
+                            std::span<Vec3d> f) {
+      std::fill(f.begin(), f.end(), Vec3d::Zero());
+      accumulate_spring_forces<double>(body, x, v, 1.0, kDt, f);
+    };
+    const ForceEval<double> full = [&](auto x, auto v, auto f) {
+      springs(whole, x, v, f);
+      for (Vec3d& fi : f) fi += extra;
+    };
+    const ForceEval<double> part = [&](auto x, auto v, auto f) { springs(split, x, v, f); };
+    int finished = 0;
+    const PointBlock finish = [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) split.f[i] += extra;
+      finished += static_cast<int>(end - begin);
+    };
+    if (!a->fuses_point_pass()) {
+      EXPECT_THROW(b->advance_then(split, kDt, part, {}, finish), std::logic_error);
+      continue;
+    }
+    for (int n = 0; n < 2; ++n) {
+      a->advance(whole, kDt, full);
+      b->advance_then(split, kDt, part, {}, finish);
+    }
+    EXPECT_EQ(finished, 4);  // each point once per step
+    EXPECT_EQ(split.x, whole.x);
+    EXPECT_EQ(split.v, whole.v);
+    EXPECT_NE(whole.x, pair_body(initial()).x);
+  }
+}
+
 TEST(Integrators, AllAreListedAndConstructible) {
   for (const IntegratorInfo& i : integrators()) {
     EXPECT_EQ(make_integrator<float>(i.name)->name(), i.name);

@@ -136,8 +136,15 @@ void check_kernels(double tolerance) {
         accumulate_pressure_forces<Real>(b, b.x, Real(1), pressure_g, g);
         for (Vec3<Real>& fi : pressure) fi += g;
         EXPECT_EQ(pressure_g, pressure);
+        // Its gather held and run block by block (the integration's pass) == the whole, to the bit.
+        std::vector<Vec3<Real>> blocks(b.size(), Vec3<Real>::Zero());
+        const PressureGather<Real> gather = prepare_pressure_forces<Real>(b, b.x, Real(1), g);
+        for (std::size_t begin = 0, n = 1; begin < b.size(); begin += n, n = 2 * n + 1)
+          gather(blocks, begin, std::min(b.size(), begin + n));
+        EXPECT_EQ(blocks, pressure_g);
       } else {  // the caps' forces follow the gather, so the constant cannot join it
         EXPECT_THROW(accumulate_pressure_forces<Real>(b, b.x, Real(1), pressure_g, g), std::logic_error);
+        EXPECT_THROW((void)prepare_pressure_forces<Real>(b, b.x, Real(1)), std::logic_error);
       }
     }
 }
