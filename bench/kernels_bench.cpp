@@ -17,14 +17,18 @@
 // the floor at 20 times as many points per step.
 //
 // Kernel counters: the mean ms of each phase; ms_untimed, the step less its phases (what no timer
-// holds); and spring_GBps / pressure_GBps: the bytes each phase must touch at the least (below),
-// divided by its time. Divide by the triad's GBps at the same thread count for the fraction of
-// the roofline the phase reaches.
+// holds); and spring_GBps / pressure_GBps / integrate_GBps: the bytes each phase must touch at
+// the least (below), divided by its time. Divide by the triad's GBps at the same thread count for
+// the fraction of the roofline the phase reaches.
 //
-//   spring:   x, v (read), f (read + write), per edge its two endpoints and rest length, per
-//             point its incident-spring list (CSR offsets + items)
-//   pressure: x (read), f (read + write), per triangle its three corners, per point its
-//             incident-triangle list (the enclosed-volume sum reads x and the corners again)
+//   spring:    x, v (read), f (read + write), per edge its two endpoints and rest length, per
+//              point its incident-spring list (CSR offsets + items)
+//   pressure:  x (read), per triangle its three corners (the enclosed-volume sum comes from the
+//              same pass)
+//   integrate: x, v (read + write), f (read + write) and, for the pressure's per-point gather
+//              that rides in this pass, per point its incident-triangle list
+// The symplectic Euler step of these scenes has one pass over the points, and an icosphere has
+// no caps, so the pressure's gather is inside integrate (World::step; solver/phase_times.hpp).
 #include "bench/bench_registry.hpp"
 #include "run/thread_limit.hpp"
 #include "solver/point_simd.hpp"
@@ -77,8 +81,14 @@ double spring_bytes(const SoftBody<Real>& b) {
 template <class Real>
 double pressure_bytes(const SoftBody<Real>& b) {
   const double n = static_cast<double>(b.size()), t = static_cast<double>(b.triangles().size());
+  return n * sizeof(Vec3<Real>) + t * 3.0 * sizeof(Index);
+}
+
+template <class Real>
+double integrate_bytes(const SoftBody<Real>& b) {
+  const double n = static_cast<double>(b.size());
   const double incidence = static_cast<double>(b.topology().point_triangles.items.size() + b.topology().point_triangles.offsets.size());
-  return n * 3.0 * sizeof(Vec3<Real>) + t * 3.0 * sizeof(Index) + incidence * sizeof(Index);
+  return n * 6.0 * sizeof(Vec3<Real>) + incidence * sizeof(Index);
 }
 
 // Steps a kernel run times before it starts again from the same state: 0.1 s of free fall, which
@@ -125,6 +135,7 @@ void kernel_step(benchmark::State& state, const Scene& scene, int threads, bool 
   state.counters["ms_untimed"] = 1e3 * outside / iters;
   state.counters["spring_GBps"] = rate(Phase::spring, spring_bytes(body));
   state.counters["pressure_GBps"] = rate(Phase::pressure, pressure_bytes(body));
+  state.counters["integrate_GBps"] = rate(Phase::integrate, integrate_bytes(body));
   point_simd::set_enabled(true);
 }
 

@@ -183,12 +183,12 @@ def convert(data, suite, out):
                         ["%.6g" % b.get(k, 0) for k in ("ms_neighbors", "ms_spring", "ms_sph",
                                                        "ms_pressure", "ms_gravity", "ms_integrate",
                                                        "ms_collide", "ms_check", "GBps", "spring_GBps",
-                                                       "pressure_GBps")])
+                                                       "pressure_GBps", "integrate_GBps")])
         write_csv(os.path.join(out, "solver.csv"),
                   ["series", "what", "threads", "precision", "points", "ms_per_step", "ms_min", "ms_max",
                    "ms_neighbors",
                    "ms_spring", "ms_sph", "ms_pressure", "ms_gravity", "ms_integrate", "ms_collide",
-                   "ms_check", "GBps", "spring_GBps", "pressure_GBps"],
+                   "ms_check", "GBps", "spring_GBps", "pressure_GBps", "integrate_GBps"],
                   rows, data, suite)
 
 
