@@ -37,8 +37,8 @@ void parallel_for_blocks(std::size_t n, Block&& block) {
 
 // Points per chunk of a pass that does several things to each point (for_chunks): 2,048 points'
 // positions, velocities and forces (144 KB in double) stay in the core's L2 cache between them.
-// The pressure gather, the update and the colliders in one pass ran 7 % faster at 163,842 points
-// than in passes of their own with this chunk, and 5-9 % slower with chunks of 512.
+// The pressure gather, the update and the colliders in one pass ran 0-7 % faster at 163,842
+// points than in passes of their own with this chunk, and 5-9 % slower with chunks of 512.
 inline constexpr std::size_t kPassChunk = 2048;
 
 // fn(begin, end) over [begin, end) in consecutive chunks of at most kPassChunk points: a pass

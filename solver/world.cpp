@@ -197,18 +197,18 @@ void World<Real>::step() {
     body.spec.pressure_n = breathing_gas(body.spec.breathing, k, time_, body.spec.pressure_n);
     Integrator<Real>& integrator = *integrators_[k];
     const bool springs = !integrator.owns_springs();
-    // A scheme with one point pass takes the pressure's gather into it (see forces_into).
-    PressureGather<Real> pressure_gather;
+    PressureGather<Real> pressure_gather;  // a scheme with one point pass runs it there (forces_into)
     PressureGather<Real>* deferred = integrator.fuses_point_pass() && body.caps().empty() ? &pressure_gather : nullptr;
     const ForceEval<Real> eval = [&](std::span<const Vec3<Real>> x, std::span<const Vec3<Real>> v,
                                      std::span<Vec3<Real>> f) { forces_into(body, x, v, f, times, springs, deferred); };
-    const PointBlock finish = [&](std::size_t begin, std::size_t end) { pressure_gather(body.f, begin, end); };
+    const PointBlock finish = [&](std::size_t b, std::size_t e) { pressure_gather(body.f, b, e); };
     // A count and a lowest index: the same whichever thread adds which block.
     std::atomic<std::size_t> contacts{0}, bad{kNoPoint};
     const PointBlock then = point_tests(body, colliders, fuse_check ? &scene_.max_speed : nullptr, contacts, bad);
     const auto t0 = std::chrono::steady_clock::now();
     try {
-      if (integrator.fuses_point_pass()) integrator.advance_then(body, dt, eval, fused ? then : PointBlock{}, finish);
+      if (integrator.fuses_point_pass())
+        integrator.advance_then(body, dt, eval, fused ? then : PointBlock{}, deferred ? finish : PointBlock{});
       else integrator.advance(body, dt, eval);
     } catch (const SimulationError& e) {  // an undefined quantity inside a force: say when
       std::ostringstream msg;
