@@ -233,9 +233,10 @@ void gather_block(const Csr& incident, const Vec3<Real>* normal, Real scale, con
 }
 
 // Each triangle's doubled area normal into body.triangle_normal and the volume from the same
-// pass, checked; returns the gather's scale γ P c / 2.
+// pass, checked; returns the gather that completes the force, its scale γ P c / 2.
 template <class Real>
-Real triangle_normals_and_scale(const SoftBody<Real>& body, std::span<const Vec3<Real>> x, Real weight) {
+PressureGather<Real> triangles_then_gather(const SoftBody<Real>& body, std::span<const Vec3<Real>> x, Real weight,
+                                           const std::optional<Vec3<Real>>& plus) {
   const std::vector<Triangle>& tris = body.triangles();
   std::vector<Vec3<Real>>& normal = body.triangle_normal;
   normal.resize(tris.size() + 1);  // one spare after the last: the gather reads four lanes
@@ -256,7 +257,7 @@ Real triangle_normals_and_scale(const SoftBody<Real>& body, std::span<const Vec3
   const Real p = static_cast<Real>(body.spec.pressure_n) / volume;            // P = N / V
   const Real corner = body.spec.area == AreaMode::third ? Real(1) / Real(3) : Real(1);
   // a_t n̂_t = ½ (p1 − p0) × (p2 − p0); the same expression for all three corners.
-  return weight * p * corner * Real(0.5);
+  return {&body.topology().point_triangles, normal.data(), weight * p * corner * Real(0.5), plus};
 }
 
 }  // namespace
@@ -278,8 +279,7 @@ PressureGather<Real> prepare_pressure_forces(const SoftBody<Real>& body, std::sp
                                              const std::optional<Vec3<Real>>& plus) {
   if (!body.caps().empty())
     throw std::logic_error("prepare_pressure_forces: a body with caps adds its cap forces after the gather");
-  const Real scale = triangle_normals_and_scale(body, x, weight);
-  return {&body.topology().point_triangles, body.triangle_normal.data(), scale, plus};
+  return triangles_then_gather(body, x, weight, plus);
 }
 
 template <class Real>
@@ -290,10 +290,9 @@ void accumulate_pressure_forces(const SoftBody<Real>& body, std::span<const Vec3
   // Each triangle's doubled area normal once, then each point gathers its triangles' in its
   // incidence order (the sum of the per-corner evaluation this replaces, term for term). The
   // enclosed volume comes from the normals' pass.
-  const Real scale = triangle_normals_and_scale(body, x, weight);
-  const PressureGather<Real> gather{&body.topology().point_triangles, body.triangle_normal.data(), scale, plus};
+  const PressureGather<Real> gather = triangles_then_gather(body, x, weight, plus);
   parallel_for_blocks(x.size(), [&](std::size_t begin, std::size_t end) { gather(f, begin, end); });
-  add_cap_forces(body, x, scale, f);
+  add_cap_forces(body, x, gather.scale, f);
 }
 
 #define SOFTLAB_INSTANTIATE(Real)                                                               \

@@ -53,7 +53,6 @@ struct PressureGather {
   Real scale = 0;                      // γ P c / 2
   std::optional<Vec3<Real>> plus;
 
-  explicit operator bool() const { return incident != nullptr; }
   // Adds to f[i] for i in [begin, end); any split of the points gives the same bits.
   void operator()(std::span<Vec3<Real>> f, std::size_t begin, std::size_t end) const;
 };
