@@ -4,10 +4,15 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
 
 #include <cmath>
 
 namespace softlab::neighbors {
+
+namespace {
+constexpr std::size_t kBuildGrain = 2048;  // points per task at least
+}  // namespace
 
 template <class Real>
 void CellList<Real>::build(std::span<const Vec3<Real>> pts, const Vec3d& origin, const Vec3d& cell,
@@ -31,16 +36,18 @@ void CellList<Real>::build(std::span<const Vec3<Real>> pts, const Vec3d& origin,
   origin_ = origin;
   inv_cell_ = inv;
 
+  // The per-point loops use the static partitioner: contiguous shares of the points, one per
+  // thread, like the solver's passes (see kSlowestCellAxis and check_finite, neighbor_search.cpp).
   std::vector<Index>& cell_of_point = cell_of_point_;
   cell_of_point.resize(n);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8192), [&](const auto& r) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kBuildGrain), [&](const auto& r) {
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
       std::int64_t c[3];
       for (int a = 0; a < 3; ++a)
         c[a] = std::clamp<std::int64_t>(cell_coord(pts[i][a], origin[a], inv[a]), 0, dims_[a] - 1);
-      cell_of_point[i] = static_cast<Index>((c[2] * dims_[1] + c[1]) * dims_[0] + c[0]);
+      cell_of_point[i] = static_cast<Index>(row(c[1], c[2]) + c[0]);
     }
-  });
+  }, tbb::static_partitioner());
   // Stable counting sort by cell.
   cell_start_.assign(cells + 1, 0);
   for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell_of_point[i] + 1];
@@ -56,7 +63,7 @@ void CellList<Real>::build(std::span<const Vec3<Real>> pts, const Vec3d& origin,
   ys_.resize(n);
   zs_.resize(n);
   cell_of_.resize(n);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8192), [&](const auto& r) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kBuildGrain), [&](const auto& r) {
     for (std::size_t s = r.begin(); s != r.end(); ++s) {
       const Vec3<Real>& p = pts[ids_[s]];
       xs_[s] = p.x();
@@ -64,7 +71,7 @@ void CellList<Real>::build(std::span<const Vec3<Real>> pts, const Vec3d& origin,
       zs_[s] = p.z();
       cell_of_[s] = cell_of_point[ids_[s]];
     }
-  });
+  }, tbb::static_partitioner());
 }
 
 // Calls emit(sorted position, first, last) with the neighbours (unsorted) of every sorted
@@ -82,19 +89,19 @@ void CellList<Real>::scan_block(std::size_t lo, std::size_t hi, Real radius, con
     if (cell_of_[s] != current) {  // the stencil's runs, once per cell
       current = cell_of_[s];
       const std::int64_t cx = current % dims_[0];
-      const std::int64_t cy = (current / dims_[0]) % dims_[1];
-      const std::int64_t cz = current / (dims_[0] * dims_[1]);
+      const std::int64_t cz = (current / dims_[0]) % dims_[2];
+      const std::int64_t cy = current / (dims_[0] * dims_[2]);
       const std::int64_t x0 = std::max<std::int64_t>(cx - reach[0], 0);
       const std::int64_t x1 = std::min<std::int64_t>(cx + reach[0], dims_[0] - 1);
       runs.clear();
       std::size_t candidates = 0;
-      for (std::int64_t z = std::max<std::int64_t>(cz - reach[2], 0);
-           z <= std::min<std::int64_t>(cz + reach[2], dims_[2] - 1); ++z)
-        for (std::int64_t y = std::max<std::int64_t>(cy - reach[1], 0);
-             y <= std::min<std::int64_t>(cy + reach[1], dims_[1] - 1); ++y) {
-          const std::int64_t row = (z * dims_[1] + y) * dims_[0];
-          const std::size_t begin = cell_start_[static_cast<std::size_t>(row + x0)];
-          const std::size_t end = cell_start_[static_cast<std::size_t>(row + x1 + 1)];
+      for (std::int64_t y = std::max<std::int64_t>(cy - reach[1], 0);
+           y <= std::min<std::int64_t>(cy + reach[1], dims_[1] - 1); ++y)
+        for (std::int64_t z = std::max<std::int64_t>(cz - reach[2], 0);
+             z <= std::min<std::int64_t>(cz + reach[2], dims_[2] - 1); ++z) {
+          const std::int64_t first_cell = row(y, z);
+          const std::size_t begin = cell_start_[static_cast<std::size_t>(first_cell + x0)];
+          const std::size_t end = cell_start_[static_cast<std::size_t>(first_cell + x1 + 1)];
           if (end > begin) runs.emplace_back(begin, end);
           candidates += end - begin;
         }
@@ -160,21 +167,21 @@ void CellList<Real>::query_points(std::span<const Vec3<Real>> queries, Real radi
       hi[a] = std::min<std::int64_t>(ci + reach[a], dims_[a] - 1);
     }
     std::size_t candidates = 0;
-    for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
-      for (std::int64_t y = lo[1]; y <= hi[1]; ++y) {
-        const std::int64_t row = (z * dims_[1] + y) * dims_[0];
-        candidates += cell_start_[static_cast<std::size_t>(row + hi[0] + 1)] -
-                      cell_start_[static_cast<std::size_t>(row + lo[0])];
+    for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
+      for (std::int64_t z = lo[2]; z <= hi[2]; ++z) {
+        const std::int64_t first_cell = row(y, z);
+        candidates += cell_start_[static_cast<std::size_t>(first_cell + hi[0] + 1)] -
+                      cell_start_[static_cast<std::size_t>(first_cell + lo[0])];
       }
     const std::size_t start = list.size();
     list.resize(start + candidates + 16);  // the SIMD kernel stores whole vectors
     Index* first = list.data() + start;
     Index* last = first;
-    for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
-      for (std::int64_t y = lo[1]; y <= hi[1]; ++y) {
-        const std::int64_t row = (z * dims_[1] + y) * dims_[0];
-        last = gather_candidates(soa, cell_start_[static_cast<std::size_t>(row + lo[0])],
-                                 cell_start_[static_cast<std::size_t>(row + hi[0] + 1)], q, r2, none, last);
+    for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
+      for (std::int64_t z = lo[2]; z <= hi[2]; ++z) {
+        const std::int64_t first_cell = row(y, z);
+        last = gather_candidates(soa, cell_start_[static_cast<std::size_t>(first_cell + lo[0])],
+                                 cell_start_[static_cast<std::size_t>(first_cell + hi[0] + 1)], q, r2, none, last);
       }
     sort_list(first, last);
     list.resize(static_cast<std::size_t>(last - list.data()));

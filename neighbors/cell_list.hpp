@@ -1,6 +1,6 @@
 // The cell-list machinery shared by `grid` and `dynamic_grid`: points counting-sorted by cell
-// (cells numbered x-fastest) into structure-of-arrays copies, and an all-points query that scans
-// a (2k+1)³ stencil as (2k+1)² contiguous runs with the branch-free SIMD distance kernel.
+// (cells numbered x fastest, y slowest) into structure-of-arrays copies, and an all-points query
+// that scans a (2k+1)³ stencil as (2k+1)² contiguous runs with the branch-free SIMD distance kernel.
 //
 // Exactness: the caller chooses cell sizes and a reach k per axis such that any two points
 // passing the radius test are at most k cells apart (see safe_cell_size()).
@@ -14,6 +14,11 @@
 #include <vector>
 
 namespace softlab::neighbors {
+
+// The axis the cell numbering runs slowest along: cells are numbered x fastest, then z, then y
+// (CellList::row), so a pass over the cell-sorted points walks them from low y to high y. y is
+// the scenes' up axis, the one bodies are most often built around (a generated sphere's poles).
+inline constexpr int kSlowestCellAxis = 1;
 
 template <class Real>
 class CellList {
@@ -42,6 +47,9 @@ class CellList {
   template <class Emit>
   void scan_block(std::size_t lo, std::size_t hi, Real radius, const std::array<int, 3>& reach,
                   Emit&& emit) const;
+
+  // The first cell of the row of cells along x at (y, z): cells are numbered x fastest, y slowest.
+  [[nodiscard]] std::int64_t row(std::int64_t y, std::int64_t z) const { return (y * dims_[2] + z) * dims_[0]; }
 
   std::array<std::int64_t, 3> dims_{1, 1, 1};
   Vec3d origin_ = Vec3d::Zero(), inv_cell_ = Vec3d::Ones();

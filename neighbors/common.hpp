@@ -6,6 +6,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
+#include <tbb/partitioner.h>
 
 #include <algorithm>
 #include <cmath>
@@ -29,11 +30,12 @@ struct Box {
   [[nodiscard]] bool empty() const { return !(lo.x() <= hi.x()); }
 };
 
-// Axis-aligned bounds of the points (parallel; min/max are exact in any order).
+// Axis-aligned bounds of the points (parallel; min/max are exact in any order), read in the
+// contiguous per-thread shares the solver writes them in (see check_finite, neighbor_search.cpp).
 template <class Real>
 Box<Real> bounds_of(std::span<const Vec3<Real>> pts) {
   return tbb::parallel_reduce(
-      tbb::blocked_range<std::size_t>(0, pts.size(), 16384), Box<Real>{},
+      tbb::blocked_range<std::size_t>(0, pts.size(), 4096), Box<Real>{},
       [&](const tbb::blocked_range<std::size_t>& r, Box<Real> b) {
         for (std::size_t i = r.begin(); i != r.end(); ++i) b.add(pts[i]);
         return b;
@@ -41,7 +43,7 @@ Box<Real> bounds_of(std::span<const Vec3<Real>> pts) {
       [](Box<Real> a, const Box<Real>& b) {
         a.add(b);
         return a;
-      });
+      }, tbb::static_partitioner());
 }
 
 // ⌊(x − origin) / cell⌋ computed in double, so that a cell never splits points that are

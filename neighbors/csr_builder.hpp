@@ -7,7 +7,11 @@
 //     that consecutive queries touch the same memory; each list is sorted into its block's
 //     buffer, a slot per point records where, and a last pass copies the lists into the
 //     caller's order. Its buffers are kept between calls: at a million points they are 100+ MB,
-//     and allocating them anew would page-fault them in every frame.
+//     and allocating them anew would page-fault them in every frame. The fill and the copy each
+//     give every thread one contiguous share (the static partitioner): when the caller's order
+//     runs the way the other order does (a body's points, solver/mesh/point_order.hpp), the
+//     thread that fills a share of lists is the one that copies them into place and reads them
+//     next, and the lists stay in its core's cache.
 #pragma once
 
 #include "neighbors/sort_kernels.hpp"
@@ -16,6 +20,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_scan.h>
+#include <tbb/partitioner.h>
 
 #include <functional>
 #include <limits>
@@ -115,7 +120,7 @@ class OrderedCsrBuilder {
         Writer w(buffers_[b], slots_.data(), static_cast<Index>(b));
         fill(b * kBlock, std::min(n, (b + 1) * kBlock), w);
       }
-    });
+    }, tbb::static_partitioner());
     // Offsets in the caller's order (a parallel prefix sum), then each list copied to its place.
     out.offsets.resize(n + 1);
     out.offsets[0] = 0;
@@ -142,7 +147,7 @@ class OrderedCsrBuilder {
         const Index* src = buffers_[slot.block].data.get() + slot.offset;
         std::copy(src, src + slot.count, out.items.data() + out.offsets[i]);
       }
-    });
+    }, tbb::static_partitioner());
   }
 
   [[nodiscard]] std::size_t memory_bytes() const {

@@ -2,6 +2,10 @@
 
 #include "neighbors/csr_builder.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+#include <tbb/partitioner.h>
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -49,12 +53,28 @@ double sampled_entries(std::span<const Vec3<Real>> queries, std::span<const Vec3
          static_cast<double>(nq);
 }
 
+// Throws naming the lowest point with a non-finite coordinate. The points are read in the
+// contiguous shares the solver's per-point passes write them in (the static partitioner), so
+// each core reads its own: a line another core has read costs its writer a round trip to that
+// core the next time it is written (the integration writes every point every step).
 template <class Real>
 void check_finite(std::string_view who, std::string_view what, std::span<const Vec3<Real>> points) {
-  for (std::size_t i = 0; i < points.size(); ++i)
-    if (!points[i].allFinite())
-      throw InputError(std::string(who) + ": " + std::string(what) + " " + std::to_string(i) +
-                       " has a non-finite coordinate");
+  const std::size_t n = points.size();
+  const std::size_t bad = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, n, 2048), n,
+      [&](const tbb::blocked_range<std::size_t>& r, std::size_t found) {
+        const Real* p = points.empty() ? nullptr : points[0].data();
+        bool finite = true;  // a coordinate times 0 is 0 unless it is NaN or infinite; no branch per point
+        for (std::size_t k = 3 * r.begin(); k != 3 * r.end(); ++k) finite &= p[k] * 0 == Real(0);
+        if (finite) return found;
+        std::size_t i = r.begin();
+        while (points[i].allFinite()) ++i;
+        return std::min(found, i);
+      },
+      [](std::size_t a, std::size_t b) { return std::min(a, b); }, tbb::static_partitioner());
+  if (bad != n)
+    throw InputError(std::string(who) + ": " + std::string(what) + " " + std::to_string(bad) +
+                     " has a non-finite coordinate");
 }
 
 }  // namespace

@@ -138,7 +138,7 @@ SoftBody<Real> make_soft_body(const BodySpec& spec, const Mesh& mesh_in, std::st
   if (spec.weights.gamma > 0 && spec.pressure_n > 0 && user_topology.closed() && signed_volume(mesh) <= 0)
     throw InputError(who + ": the closed mesh is wound inward (negative volume); flip its faces");
   // Stored so that a point's springs and triangles lie near it in memory (solver/mesh/point_order.hpp).
-  Renumbered stored = renumber(mesh, reverse_cuthill_mckee(user_topology, mesh.points.size()));
+  Renumbered stored = renumber(mesh, reverse_cuthill_mckee(user_topology, mesh.points));
   MeshTopology topology = build_topology(stored.mesh);
   std::vector<std::vector<Index>> caps;
   if (!topology.closed()) caps = boundary_loops(stored.mesh);

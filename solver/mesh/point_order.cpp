@@ -1,13 +1,17 @@
 #include "solver/mesh/point_order.hpp"
 
+#include "neighbors/cell_list.hpp"
+
 #include <algorithm>
 #include <stdexcept>
 
 namespace softlab {
 
-std::vector<Index> reverse_cuthill_mckee(const MeshTopology& topology, std::size_t points) {
+std::vector<Index> reverse_cuthill_mckee(const MeshTopology& topology, std::span<const Vec3d> positions) {
   const Csr& pe = topology.point_edges;
+  const std::size_t points = positions.size();
   if (pe.rows() != points) throw std::logic_error("reverse_cuthill_mckee: topology and point count differ");
+  constexpr int sweep = neighbors::kSlowestCellAxis;
   const auto valence = [&](Index i) { return pe.row_size(i); };
   const auto other_end = [&](Index i, Index e) {
     const Edge& ab = topology.edges[e];
@@ -31,7 +35,8 @@ std::vector<Index> reverse_cuthill_mckee(const MeshTopology& topology, std::size
         }
     Index start = first;
     for (std::size_t k = part; k < order.size(); ++k)
-      if (const Index i = order[k]; valence(i) < valence(start) || (valence(i) == valence(start) && i < start))
+      if (const Index i = order[k]; positions[i][sweep] > positions[start][sweep] ||
+                                    (positions[i][sweep] == positions[start][sweep] && i < start))
         start = i;
     // Cuthill–McKee from the start: neighbours in order of valence, then of index.
     for (std::size_t k = part; k < order.size(); ++k) numbered[order[k]] = 0;

@@ -4,10 +4,19 @@
 // level, and half its springs join points more than 30,000 indices apart at 163,842 points.
 //
 // Reverse Cuthill–McKee (Cuthill & McKee 1969; George's reversal, 1971) numbers the points
-// breadth first from a low-valence start, each point's unnumbered neighbours in order of
-// valence, then reverses the list. On a closed surface the breadth-first fronts are rings, so
-// every spring joins points at most about two rings apart: 768 indices on that icosphere. The
-// triangles are then sorted by their lowest corner, so a point's triangles lie together too.
+// breadth first from a start, each point's unnumbered neighbours in order of valence, then
+// reverses the list. On a closed surface the breadth-first fronts are rings, so every spring
+// joins points at most about two rings apart: 768 indices on that icosphere. The triangles are
+// then sorted by their lowest corner, so a point's triangles lie together too.
+//
+// The start is the point highest along the neighbour search's slowest cell axis (y: the cell
+// list numbers its cells y slowest, neighbors/cell_list.hpp), an extreme point and so a good
+// start. The fronts then sweep the body along y, and after the reversal the numbering runs from
+// low y to high y, as the cell order does: each thread's share of the points (the per-point
+// passes split the points into contiguous shares) is about the share of the cell-ordered points
+// it handles in the search. Were the orders to run different ways, most points would pass to the
+// other core and back every step: at 40,962 points on 2 threads that cost 10 % of the step with
+// SPH on.
 //
 // Bodies are stored renumbered (make_soft_body); everything a user sees — frames, the state
 // hash — is mapped back to the mesh's own numbering (SoftBody::user_point).
@@ -15,14 +24,15 @@
 
 #include "solver/mesh/mesh.hpp"
 
+#include <span>
 #include <vector>
 
 namespace softlab {
 
-// order[k] = the point numbered k: a permutation of [0, n) given the points' springs (the
-// topology's point_edges and edges). Each connected part is numbered from its point of lowest
-// valence (lowest index on a tie) and parts follow each other in order of their lowest point.
-[[nodiscard]] std::vector<Index> reverse_cuthill_mckee(const MeshTopology& topology, std::size_t points);
+// order[k] = the point numbered k: a permutation of the points given their springs (the
+// topology's point_edges and edges). Each connected part is numbered from its point of highest y
+// (lowest index on a tie) and parts follow each other in order of their lowest point.
+[[nodiscard]] std::vector<Index> reverse_cuthill_mckee(const MeshTopology& topology, std::span<const Vec3d> positions);
 
 // A mesh renumbered: point k of the result is point point_from[k] of the input, and triangle t of
 // the result is triangle triangle_from[t] of the input with its corners renumbered (in the same

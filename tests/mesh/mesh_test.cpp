@@ -122,7 +122,7 @@ TEST(Topology, TheSpringGatherRowsAreEachPointsSpringsInIncidenceOrder) {
   for (const auto& [name, mesh] : {std::pair{"uv sphere", uv_sphere(32, 63, 0.5)}, {"icosphere", icosphere(4, 0.5)},
                                    {"open head", head}}) {
     check(*share_topology(mesh.triangles, build_topology(mesh), {}), name);
-    const Mesh stored = renumber(mesh, reverse_cuthill_mckee(build_topology(mesh), mesh.points.size())).mesh;
+    const Mesh stored = renumber(mesh, reverse_cuthill_mckee(build_topology(mesh), mesh.points)).mesh;
     check(*share_topology(stored.triangles, build_topology(stored), {}), std::string(name) + " renumbered");
   }
   std::mt19937 rng(5);

@@ -1,6 +1,7 @@
 // The stored point order (solver/mesh/point_order.hpp): reverse Cuthill–McKee is a permutation
 // that brings every spring's ends near each other, the renumbered mesh is the same surface, and
 // a body built from a mesh keeps the mesh's own numbering for what the user sees.
+#include "neighbors/cell_list.hpp"
 #include "solver/mesh/generators.hpp"
 #include "solver/mesh/point_order.hpp"
 #include "solver/scene/library.hpp"
@@ -28,7 +29,7 @@ TEST(PointOrder, ReverseCuthillMcKeeBringsEverySpringsEndsTogether) {
   // the whole body apart. A breadth-first front on a sphere is a ring of at most a few hundred.
   const Mesh m = icosphere(6, 1.0);
   const MeshTopology before = build_topology(m);
-  const std::vector<Index> order = reverse_cuthill_mckee(before, m.points.size());
+  const std::vector<Index> order = reverse_cuthill_mckee(before, m.points);
   ASSERT_EQ(order.size(), m.points.size());
   EXPECT_TRUE(is_permutation_of_n(order));
   const Renumbered r = renumber(m, order);
@@ -41,9 +42,31 @@ TEST(PointOrder, ReverseCuthillMcKeeBringsEverySpringsEndsTogether) {
   EXPECT_NEAR(signed_volume(r.mesh), signed_volume(m), 1e-12 * signed_volume(m));  // same surface, same winding
 }
 
+// The numbering starts at the highest point along the search's slowest cell axis and, reversed,
+// runs up that axis as the cell order does: the first half of the points is the lower half.
+TEST(PointOrder, TheNumberingRunsUpTheSlowestCellAxis) {
+  constexpr int axis = neighbors::kSlowestCellAxis;
+  for (const Mesh& m : {icosphere(5, 1.0), uv_sphere(32, 63, 0.5)}) {
+    const std::vector<Index> order = reverse_cuthill_mckee(build_topology(m), m.points);
+    const std::size_t n = order.size();
+    Index top = 0;
+    for (Index i = 0; i < n; ++i)
+      if (m.points[i][axis] > m.points[top][axis]) top = i;
+    EXPECT_EQ(order.back(), top);  // the start, numbered last
+    std::vector<double> height(n);
+    for (std::size_t k = 0; k < n; ++k) height[k] = m.points[order[k]][axis];
+    std::vector<double> sorted = height;
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(n / 2), sorted.end());
+    const double median = sorted[n / 2];
+    std::size_t lower = 0;
+    for (std::size_t k = 0; k < n / 2; ++k) lower += height[k] <= median;
+    EXPECT_GE(static_cast<double>(lower), 0.95 * static_cast<double>(n / 2)) << n << " points";
+  }
+}
+
 TEST(PointOrder, RenumberedMeshIsTheSameSurfaceWithTrianglesByLowestCorner) {
   const Mesh m = uv_sphere(12, 9, 0.5);
-  const Renumbered r = renumber(m, reverse_cuthill_mckee(build_topology(m), m.points.size()));
+  const Renumbered r = renumber(m, reverse_cuthill_mckee(build_topology(m), m.points));
   ASSERT_EQ(r.mesh.points.size(), m.points.size());
   for (std::size_t k = 0; k < m.points.size(); ++k) EXPECT_EQ(r.mesh.points[k], m.points[r.point_from[k]]);
   ASSERT_EQ(r.mesh.triangles.size(), m.triangles.size());
@@ -68,7 +91,7 @@ TEST(PointOrder, SeparatePartsAndLonePointsAreEachNumberedOnce) {
   for (const Triangle& t : other.triangles) m.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
   m.points.push_back(Vec3d(9, 9, 9));
   const MeshTopology topo = build_topology(m);
-  const std::vector<Index> order = reverse_cuthill_mckee(topo, m.points.size());
+  const std::vector<Index> order = reverse_cuthill_mckee(topo, m.points);
   EXPECT_TRUE(is_permutation_of_n(order));
   // Each part is contiguous in the new order.
   std::vector<int> part_of(order.size());

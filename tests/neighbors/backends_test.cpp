@@ -213,6 +213,23 @@ TEST_P(Backend, BadArgumentsAreRefused) {
   EXPECT_GE(s->memory_bytes(), 0u);
 }
 
+TEST_P(Backend, TheLowestNonFinitePointIsNamedOnOneAndTwoThreads) {
+  // Enough points for the check to split them between threads, the bad ones in either share.
+  std::vector<Vec3d> pts = uniform(20000, 1.0, 11);
+  pts[15000].x() = std::numeric_limits<double>::infinity();
+  pts[9001].z() = -std::numeric_limits<double>::infinity();
+  pts[19999].y() = std::numeric_limits<double>::quiet_NaN();
+  for (int threads : {1, 2}) {
+    const ThreadLimit limit(threads);
+    auto s = make_neighbor_search<double>(GetParam());
+    test::expect_input_error([&] { s->build(pts, 0.06); }, {std::string(GetParam()), "point 9001 ", "non-finite"});
+  }
+  pts[9001].z() = 0.5;
+  pts[15000].x() = 0.5;
+  auto s = make_neighbor_search<double>(GetParam());
+  test::expect_input_error([&] { s->build(pts, 0.06); }, {"point 19999 ", "non-finite"});  // the last point too
+}
+
 TEST_P(Backend, NonFiniteOutsidePointsAreRefused) {
   auto s = make_neighbor_search<double>(GetParam());
   const std::vector<Vec3d> pts = uniform(50, 1.0, 16);
