@@ -122,7 +122,7 @@ void CellList<Real>::query_all(Real radius, const std::array<int, 3>& reach, Csr
     scan_block(lo, hi, radius, reach, [&](std::size_t s, const Index* first, const Index* last) {
       w.add(ids_[s], first, last);
     });
-  });
+  }, /*pinned=*/true);
 }
 
 template <class Real>

@@ -7,11 +7,11 @@
 //     that consecutive queries touch the same memory; each list is sorted into its block's
 //     buffer, a slot per point records where, and a last pass copies the lists into the
 //     caller's order. Its buffers are kept between calls: at a million points they are 100+ MB,
-//     and allocating them anew would page-fault them in every frame. The fill and the copy each
-//     give every thread one contiguous share (the static partitioner): when the caller's order
-//     runs the way the other order does (a body's points, solver/mesh/point_order.hpp), the
-//     thread that fills a share of lists is the one that copies them into place and reads them
-//     next, and the lists stay in its core's cache.
+//     and allocating them anew would page-fault them in every frame. When the caller's order
+//     runs the way the other order does (a body's points in cell order, solver/mesh/
+//     point_order.hpp), the fill and the copy can each give every thread one contiguous share
+//     (`pinned`, the static partitioner): the thread that fills a share of lists is then the one
+//     that copies them into place and reads them next, and the lists stay in its core's cache.
 #pragma once
 
 #include "neighbors/sort_kernels.hpp"
@@ -109,18 +109,23 @@ class OrderedCsrBuilder {
 
   // `fill(lo, hi, writer)` adds the list of every point whose position is in [lo, hi) (of
   // 0 … n − 1; a block of at most kBlock positions), each point exactly once over all blocks.
+  // `pinned`: the positions run the way the caller's order does, so the fill and the copy give
+  // each thread one contiguous share (the static partitioner, see above); otherwise the fill is
+  // balanced by work stealing (a tree's leaves cost unevenly).
   template <class Fill>
-  void build(std::size_t n, Csr& out, Fill&& fill) {
+  void build(std::size_t n, Csr& out, Fill&& fill, bool pinned = false) {
     const std::size_t blocks = (n + kBlock - 1) / kBlock;
     buffers_.resize(blocks);
     for (auto& b : buffers_) b.size = 0;
     slots_.resize(n);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks), [&](const auto& r) {
+    const auto fill_blocks = [&](const tbb::blocked_range<std::size_t>& r) {
       for (std::size_t b = r.begin(); b != r.end(); ++b) {
         Writer w(buffers_[b], slots_.data(), static_cast<Index>(b));
         fill(b * kBlock, std::min(n, (b + 1) * kBlock), w);
       }
-    }, tbb::static_partitioner());
+    };
+    if (pinned) tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks), fill_blocks, tbb::static_partitioner());
+    else tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks), fill_blocks);
     // Offsets in the caller's order (a parallel prefix sum), then each list copied to its place.
     out.offsets.resize(n + 1);
     out.offsets[0] = 0;
@@ -141,13 +146,15 @@ class OrderedCsrBuilder {
       out.items.reserve(total + total / 8);
     }
     out.items.resize(total);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& r) {
+    const auto copy_lists = [&](const tbb::blocked_range<std::size_t>& r) {
       for (std::size_t i = r.begin(); i != r.end(); ++i) {
         const Slot& slot = slots_[i];
         const Index* src = buffers_[slot.block].data.get() + slot.offset;
         std::copy(src, src + slot.count, out.items.data() + out.offsets[i]);
       }
-    }, tbb::static_partitioner());
+    };
+    if (pinned) tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), copy_lists, tbb::static_partitioner());
+    else tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), copy_lists);
   }
 
   [[nodiscard]] std::size_t memory_bytes() const {
