@@ -11,6 +11,7 @@
 
 #include "run/thread_limit.hpp"
 
+#include <algorithm>
 #include <random>
 #include <set>
 
@@ -179,22 +180,29 @@ TEST_P(Backend, ZeroAndOnePoints) {
 TEST_P(Backend, RadiusLargerThanTheDomain) { expect_all(GetParam(), uniform(300, 1.0, 8), 5.0); }
 
 TEST_P(Backend, OneAndTwoThreadsGiveIdenticalLists) {
-  const auto pts = uniform(20000, 1.0, 9);
-  Csr one, two;
-  {
-    const ThreadLimit limit(1);
-    auto s = make_neighbor_search<double>(GetParam());
-    s->build(pts, 0.06);
-    s->query_all(one);
+  // Uniform points, and three far-apart clusters in shuffled order.
+  std::vector<Vec3d> clusters;
+  for (const Vec3d& at : {Vec3d(0, 0, 0), Vec3d(5, 5, 5), Vec3d(-3, 2, 8)})
+    for (const Vec3d& p : uniform(4000, 0.5, 12, at)) clusters.push_back(p);
+  std::shuffle(clusters.begin(), clusters.end(), std::mt19937(13));
+  for (const std::vector<Vec3d>& pts : {uniform(20000, 1.0, 9), clusters}) {
+    Csr one, two;
+    {
+      const ThreadLimit limit(1);
+      auto s = make_neighbor_search<double>(GetParam());
+      s->build(pts, 0.06);
+      s->query_all(one);
+    }
+    {
+      const ThreadLimit limit(2);
+      auto s = make_neighbor_search<double>(GetParam());
+      s->build(pts, 0.06);
+      s->query_all(two);
+    }
+    EXPECT_EQ(one.offsets, two.offsets);
+    EXPECT_EQ(one.items, two.items);
+    EXPECT_GT(one.items.size(), 10 * pts.size());  // about 30 neighbours a point: lists to compare
   }
-  {
-    const ThreadLimit limit(2);
-    auto s = make_neighbor_search<double>(GetParam());
-    s->build(pts, 0.06);
-    s->query_all(two);
-  }
-  EXPECT_EQ(one.offsets, two.offsets);
-  EXPECT_EQ(one.items, two.items);
 }
 
 TEST_P(Backend, BadArgumentsAreRefused) {
