@@ -64,9 +64,11 @@ void check_finite(std::string_view who, std::string_view what, std::span<const V
       tbb::blocked_range<std::size_t>(0, n, 2048), n,
       [&](const tbb::blocked_range<std::size_t>& r, std::size_t found) {
         const Real* p = points.empty() ? nullptr : points[0].data();
-        bool finite = true;  // a coordinate times 0 is 0 unless it is NaN or infinite; no branch per point
-        for (std::size_t k = 3 * r.begin(); k != 3 * r.end(); ++k) finite &= p[k] * 0 == Real(0);
-        if (finite) return found;
+        // A coordinate times 0 is 0 unless it is NaN or infinite: an integer OR over the block,
+        // which vectorises (a bool AND did not: 0.07 ms at 40,962 points against 0.016).
+        unsigned any = 0;
+        for (std::size_t k = 3 * r.begin(); k != 3 * r.end(); ++k) any |= static_cast<unsigned>(!(p[k] * 0 == Real(0)));
+        if (any == 0) return found;
         std::size_t i = r.begin();
         while (points[i].allFinite()) ++i;
         return std::min(found, i);
