@@ -116,13 +116,13 @@ void CellList<Real>::scan_block(std::size_t lo, std::size_t hi, Real radius, con
 }
 
 template <class Real>
-void CellList<Real>::query_all(Real radius, const std::array<int, 3>& reach, Csr& out) const {
+void CellList<Real>::query_all(Real radius, const std::array<int, 3>& reach, Csr& out, bool pinned) const {
   // Lists in cell order, into the caller's order by the builder.
   builder_.build(ids_.size(), out, [&](std::size_t lo, std::size_t hi, OrderedCsrBuilder::Writer& w) {
     scan_block(lo, hi, radius, reach, [&](std::size_t s, const Index* first, const Index* last) {
       w.add(ids_[s], first, last);
     });
-  }, /*pinned=*/true);
+  }, pinned);
 }
 
 template <class Real>

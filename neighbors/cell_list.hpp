@@ -29,7 +29,10 @@ class CellList {
              std::size_t max_cells);
 
   // Every point's neighbours within `radius`, stencil reach k per axis; CSR in caller's order.
-  void query_all(Real radius, const std::array<int, 3>& reach, Csr& out) const;
+  // `pinned`: each thread fills and copies one contiguous share of the lists (OrderedCsrBuilder),
+  // which pays when the caller's order runs the way the cell order does (a body's stored points,
+  // solver/mesh/point_order.hpp) and the work is even; otherwise the fill is balanced.
+  void query_all(Real radius, const std::array<int, 3>& reach, Csr& out, bool pinned = false) const;
 
   // Pairs i < j within `threshold`, sorted; same stencil.
   void query_pairs(Real threshold, const std::array<int, 3>& reach, std::vector<PointPair>& out) const;

@@ -5,8 +5,10 @@
 // branch-free SIMD distance kernel, then sorts its hits by index (cell_list.hpp).
 //
 // Lists are produced in cell order (spatially coherent reads) and copied into the caller's
-// point order at the end. A domain too sparse for a dense grid (more than 8 cells per point)
-// gets larger cells: slower, still exact.
+// point order at the end, each thread one contiguous share of both (pinned): this is the SPH
+// search, whose points are a body's in its stored order, which runs as the cell order does. A
+// domain too sparse for a dense grid (more than 8 cells per point) gets larger cells: slower,
+// still exact.
 #pragma once
 
 #include "neighbors/cell_list.hpp"
@@ -23,7 +25,7 @@ class CompactGrid final : public NeighborSearch<Real> {
 
  protected:
   void do_build() override;
-  void do_query_all(Csr& out) const override { cells_.query_all(this->radius_, {1, 1, 1}, out); }
+  void do_query_all(Csr& out) const override { cells_.query_all(this->radius_, {1, 1, 1}, out, /*pinned=*/true); }
   void do_query_pairs(Real threshold, std::vector<PointPair>& out) const override {
     cells_.query_pairs(threshold, {1, 1, 1}, out);
   }

@@ -3,7 +3,9 @@
 // holds about one point, cell edge = extent / NP per axis. Pairs closer than a threshold are
 // found by scanning the cells within reach k = ⌈threshold / cell⌉ on each axis (the seed's 27
 // when the cells are at least the threshold). A fixed cell edge can be set instead of ∛Nn, for
-// the seed's Table 4-1 sweep.
+// the seed's Table 4-1 sweep. Its lists are filled by work stealing, not in pinned shares: its
+// points come body after body and its work gathers where bodies touch (pinned, the 2,048 space
+// blobs' contacts took 6 % longer on 2 threads).
 #pragma once
 
 #include "neighbors/cell_list.hpp"
