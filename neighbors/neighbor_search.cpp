@@ -60,10 +60,10 @@ double sampled_entries(std::span<const Vec3<Real>> queries, std::span<const Vec3
 template <class Real>
 void check_finite(std::string_view who, std::string_view what, std::span<const Vec3<Real>> points) {
   const std::size_t n = points.size();
+  const Real* p = n ? points[0].data() : nullptr;
   const std::size_t bad = tbb::parallel_reduce(
       tbb::blocked_range<std::size_t>(0, n, 2048), n,
       [&](const tbb::blocked_range<std::size_t>& r, std::size_t found) {
-        const Real* p = points.empty() ? nullptr : points[0].data();
         // A coordinate times 0 is 0 unless it is NaN or infinite: an integer OR over the block,
         // which vectorises (a bool AND did not: 0.07 ms at 40,962 points against 0.016).
         unsigned any = 0;

@@ -23,7 +23,7 @@ std::vector<Index> reverse_cuthill_mckee(const MeshTopology& topology, std::span
   std::vector<Index> next;  // one point's unnumbered neighbours
   for (Index first = 0; first < points; ++first) {
     if (numbered[first]) continue;
-    // This part's points, breadth first from `first`, to find its start of lowest valence.
+    // This part's points, breadth first from `first`, to find its start: its highest point along y.
     const std::size_t part = order.size();
     numbered[first] = 1;
     order.push_back(first);

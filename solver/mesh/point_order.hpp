@@ -6,7 +6,7 @@
 // Reverse Cuthill–McKee (Cuthill & McKee 1969; George's reversal, 1971) numbers the points
 // breadth first from a start, each point's unnumbered neighbours in order of valence, then
 // reverses the list. On a closed surface the breadth-first fronts are rings, so every spring
-// joins points at most about two rings apart: 768 indices on that icosphere. The triangles are
+// joins points at most about two rings apart: 769 indices on that icosphere. The triangles are
 // then sorted by their lowest corner, so a point's triangles lie together too.
 //
 // The start is the point highest along the neighbour search's slowest cell axis (y: the cell
