@@ -9,9 +9,10 @@
 //     caller's order. Its buffers are kept between calls: at a million points they are 100+ MB,
 //     and allocating them anew would page-fault them in every frame. When the caller's order
 //     runs the way the other order does (a body's points in cell order, solver/mesh/
-//     point_order.hpp), the fill and the copy can each give every thread one contiguous share
-//     (`pinned`, the static partitioner): the thread that fills a share of lists is then the one
-//     that copies them into place and reads them next, and the lists stay in its core's cache.
+//     point_order.hpp), the fill, the offsets and the copy can each give every thread one
+//     contiguous share (`pinned`, the static partitioner): the thread that fills a share of lists
+//     is then the one that copies them into place and reads them next, and the lists and their
+//     slots stay in its core's cache.
 #pragma once
 
 #include "neighbors/sort_kernels.hpp"
@@ -19,10 +20,9 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_scan.h>
 #include <tbb/partitioner.h>
 
-#include <functional>
+#include <algorithm>
 #include <limits>
 #include <memory>
 #include <span>
@@ -86,6 +86,7 @@ class OrderedCsrBuilder {
 
  public:
   static constexpr std::size_t kBlock = 512;  // positions per task
+  static constexpr std::size_t kPrefixBlock = 4096;  // points per task of the offsets and the copy
 
   // Receives the lists of one block of positions, in any order of points.
   class Writer {
@@ -109,8 +110,8 @@ class OrderedCsrBuilder {
 
   // `fill(lo, hi, writer)` adds the list of every point whose position is in [lo, hi) (of
   // 0 … n − 1; a block of at most kBlock positions), each point exactly once over all blocks.
-  // `pinned`: the positions run the way the caller's order does, so the fill and the copy give
-  // each thread one contiguous share (the static partitioner, see above); otherwise the fill is
+  // `pinned`: the positions run the way the caller's order does, so the fill, the offsets and the
+  // copy give each thread one contiguous share (the static partitioner, see above); otherwise the fill is
   // balanced by work stealing (a tree's leaves cost unevenly).
   template <class Fill>
   void build(std::size_t n, Csr& out, Fill&& fill, bool pinned = false) {
@@ -126,46 +127,22 @@ class OrderedCsrBuilder {
     };
     if (pinned) tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks), fill_blocks, tbb::static_partitioner());
     else tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks), fill_blocks);
-    // Offsets in the caller's order (a parallel prefix sum), then each list copied to its place.
-    out.offsets.resize(n + 1);
-    out.offsets[0] = 0;
-    const std::size_t total = tbb::parallel_scan(
-        tbb::blocked_range<std::size_t>(0, n, 16384), std::size_t{0},
-        [&](const tbb::blocked_range<std::size_t>& r, std::size_t sum, bool final) {
-          for (std::size_t i = r.begin(); i != r.end(); ++i) {
-            sum += slots_[i].count;
-            if (final) out.offsets[i + 1] = static_cast<Index>(sum);
-          }
-          return sum;
-        },
-        std::plus<>());
-    if (total > std::numeric_limits<Index>::max())
-      throw InputError("neighbour lists hold more than 2^32 entries; use a smaller radius");
-    if (total > out.items.capacity()) {  // regrow with headroom, without copying the old lists
-      out.items = {};
-      out.items.reserve(total + total / 8);
-    }
-    out.items.resize(total);
-    const auto copy_lists = [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t i = r.begin(); i != r.end(); ++i) {
-        const Slot& slot = slots_[i];
-        const Index* src = buffers_[slot.block].data.get() + slot.offset;
-        std::copy(src, src + slot.count, out.items.data() + out.offsets[i]);
-      }
-    };
-    if (pinned) tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), copy_lists, tbb::static_partitioner());
-    else tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), copy_lists);
+    place_lists(n, out, pinned);
   }
 
   [[nodiscard]] std::size_t memory_bytes() const {
-    std::size_t bytes = slots_.capacity() * sizeof(Slot);
+    std::size_t bytes = slots_.capacity() * sizeof(Slot) + block_total_.capacity() * sizeof(std::size_t);
     for (const auto& b : buffers_) bytes += b.capacity * sizeof(Index);
     return bytes;
   }
 
  private:
+  // Offsets in the caller's order, then each list copied there from its block's buffer.
+  void place_lists(std::size_t n, Csr& out, bool pinned);
+
   std::vector<Buffer> buffers_;
   std::vector<Slot> slots_;  // per caller's index
+  std::vector<std::size_t> block_total_;  // lists' length before each prefix block
 };
 
 }  // namespace softlab::neighbors
