@@ -47,9 +47,14 @@ inline void sort_small_scalar(Index* first, Index* last) {
 #endif
 namespace bitonic {
 
+// The network's steps are forced inline: left to the inliner, whether sort16 and sort_registers
+// were inlined into sort_small_simd changed with unrelated edits elsewhere in the translation
+// unit, and the calls cost 3-4 % of a random-order `grid` query.
+#define SOFTLAB_BITONIC_STEP [[gnu::always_inline]] inline
+
 // Lane i's partner is lane i ^ Xor; lanes whose bit `Upper` is set keep the larger value.
 template <int Xor, int Upper>
-inline __m512i exchange(__m512i x) {
+SOFTLAB_BITONIC_STEP __m512i exchange(__m512i x) {
   const __m512i lane = _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0);
   const __m512i partner = _mm512_xor_si512(lane, _mm512_set1_epi32(Xor));
   constexpr __mmask16 upper = [] {
@@ -61,12 +66,12 @@ inline __m512i exchange(__m512i x) {
   return _mm512_mask_max_epu32(_mm512_min_epu32(x, y), upper, x, y);
 }
 
-inline __m512i reverse(__m512i x) {
+SOFTLAB_BITONIC_STEP __m512i reverse(__m512i x) {
   return _mm512_permutexvar_epi32(_mm512_set_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15), x);
 }
 
 // Sorts the 16 lanes ascending: merges of 2, 4, 8, 16 (each a flip, then half-cleaners).
-inline __m512i sort16(__m512i x) {
+SOFTLAB_BITONIC_STEP __m512i sort16(__m512i x) {
   x = exchange<1, 1>(x);
   x = exchange<3, 2>(x);
   x = exchange<1, 1>(x);
@@ -80,7 +85,7 @@ inline __m512i sort16(__m512i x) {
 }
 
 // Sorts a bitonic-split register (every lane pair at distance 8, 4, 2, 1 still to clean).
-inline __m512i clean16(__m512i x) {
+SOFTLAB_BITONIC_STEP __m512i clean16(__m512i x) {
   x = exchange<8, 8>(x);
   x = exchange<4, 4>(x);
   x = exchange<2, 2>(x);
@@ -92,7 +97,7 @@ inline __m512i clean16(__m512i x) {
 // S − 1 − i: register j against the reversed register B − 1 − j), then half-cleans across
 // registers at distances B/4 … 1 and within each register.
 template <int R>
-inline void sort_registers(__m512i* v) {
+SOFTLAB_BITONIC_STEP void sort_registers(__m512i* v) {
   for (int j = 0; j < R; ++j) v[j] = sort16(v[j]);
   for (int block = 2; block <= R; block *= 2) {
     for (int b0 = 0; b0 < R; b0 += block) {
@@ -131,6 +136,7 @@ inline void sort_n(const Index* in, std::ptrdiff_t k, Index* out) {
   }
 }
 
+#undef SOFTLAB_BITONIC_STEP
 }  // namespace bitonic
 
 // Sorts [in, in + k) ascending into [out, out + k); `out` may equal `in`, or not overlap it.
