@@ -1,6 +1,7 @@
 #include "neighbors/cell_list.hpp"
 
 #include "neighbors/distance_kernels.hpp"
+#include "neighbors/prefix_sum.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -48,17 +49,14 @@ void CellList<Real>::build(std::span<const Vec3<Real>> pts, const Vec3d& origin,
       cell_of_point[i] = static_cast<Index>(row(c[1], c[2]) + c[0]);
     }
   }, tbb::static_partitioner());
-  // Stable counting sort by cell.
+  // Stable counting sort by cell. Cell c's count goes to cell_start_[c + 1], which the prefix
+  // sum turns into c's first slot; placing the points then moves it on to c's end, which is the
+  // next cell's start, so cell_start_[c] ends as c's first slot with no second array.
   cell_start_.assign(cells + 1, 0);
   for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell_of_point[i] + 1];
-  occupied_ = 0;
-  for (std::size_t c = 0; c < cells; ++c) {
-    occupied_ += cell_start_[c + 1] != 0;
-    cell_start_[c + 1] += cell_start_[c];
-  }
+  occupied_ = exclusive_prefix_sum(cell_start_.data() + 1, cells);
   ids_.resize(n);
-  fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) ids_[fill_[cell_of_point[i]]++] = static_cast<Index>(i);
+  for (std::size_t i = 0; i < n; ++i) ids_[cell_start_[cell_of_point[i] + 1]++] = static_cast<Index>(i);
   xs_.resize(n);
   ys_.resize(n);
   zs_.resize(n);
@@ -191,7 +189,7 @@ void CellList<Real>::query_points(std::span<const Vec3<Real>> queries, Real radi
 template <class Real>
 std::size_t CellList<Real>::memory_bytes() const {
   const std::size_t scratch =
-      builder_.memory_bytes() + (cell_of_point_.capacity() + fill_.capacity()) * sizeof(Index);
+      builder_.memory_bytes() + cell_of_point_.capacity() * sizeof(Index);
   return (cell_start_.capacity() + cell_of_.capacity() + ids_.capacity()) * sizeof(Index) +
          (xs_.capacity() + ys_.capacity() + zs_.capacity()) * sizeof(Real) + scratch;
 }

@@ -64,7 +64,7 @@ class CellList {
 
   // Scratch kept between calls (large buffers would otherwise be page-faulted in anew every
   // frame). This is why one object must not run two queries at once.
-  std::vector<Index> cell_of_point_, fill_;   // build: each point's cell, next slot per cell
+  std::vector<Index> cell_of_point_;  // build: each point's cell
   mutable OrderedCsrBuilder builder_;
 };
 

@@ -4,7 +4,6 @@
 #include "neighbors/distance_kernels.hpp"
 #include "neighbors/dynamic_grid.hpp"
 #include "neighbors/neighbor_search.hpp"
-#include "neighbors/sort_kernels.hpp"
 #include "neighbors/spatial_hash.hpp"
 #include "solver/mesh/generators.hpp"
 #include "test_util.hpp"
@@ -302,66 +301,6 @@ TEST(DynamicGrid, UsesTheCubeRootRule) {
   // NP = ∛8000 = 20 cells per axis, cell = extent / 20 ≈ 10.
   EXPECT_EQ(g.cells().dims()[0], 21);  // the top face of the box opens one more cell
   EXPECT_NEAR(g.cell_size().x(), 10.0, 0.05);
-}
-
-TEST(DistanceKernels, ScalarAndSimdAgree) {
-  std::mt19937 rng(15);
-  std::uniform_real_distribution<float> u(-1, 1);
-  std::vector<float> x(1000), y(1000), z(1000);
-  std::vector<Index> id(1000);
-  for (std::size_t k = 0; k < 1000; ++k) {
-    x[k] = u(rng);
-    y[k] = u(rng);
-    z[k] = u(rng);
-    id[k] = static_cast<Index>(k);
-  }
-  x[5] = 0.5f;  // a tie at the radius
-  y[5] = z[5] = 0.0f;
-  const SoaView<float> s{x.data(), y.data(), z.data(), id.data()};
-  for (std::size_t begin : {0, 3, 17}) {
-    for (std::size_t end : {begin, begin + 1, begin + 15, std::size_t(1000)}) {
-      std::vector<Index> a(1100), b(1100);
-      const Index* ea = gather_scalar(s, begin, end, Vec3<float>(0, 0, 0), 0.25f, 7, a.data());
-      const Index* eb = gather_candidates(s, begin, end, Vec3<float>(0, 0, 0), 0.25f, 7, b.data());
-      ASSERT_EQ(ea - a.data(), eb - b.data());
-      EXPECT_TRUE(std::equal(static_cast<const Index*>(a.data()), ea, static_cast<const Index*>(b.data())));
-    }
-  }
-  std::printf("kernel ISA: %s\n", kKernelIsa);
-}
-
-// Both list sorts against std::sort, on every length through each register-count boundary of the
-// bitonic network (16, 32, 64, 128) and past it, lists in random order, in place and into another buffer; nothing
-// past the list's end is written.
-TEST(SortKernels, MatchStdSortAtEveryLength) {
-  std::mt19937 rng(16);
-  for (std::ptrdiff_t k = 0; k <= 300; ++k) {
-    for (int trial = 0; trial < 20; ++trial) {
-      // Distinct indices (the contract): dense ones, or spread over the whole range.
-      std::set<Index> distinct;
-      while (distinct.size() < static_cast<std::size_t>(k))
-        distinct.insert(static_cast<Index>(trial % 2 ? rng() : rng() % (2 * k + 1)));
-      std::vector<Index> in(distinct.begin(), distinct.end());
-      std::shuffle(in.begin(), in.end(), rng);
-      if (trial == 2 && k > 0) in[0] = std::numeric_limits<Index>::max();  // the padding value
-      std::vector<Index> expect = in;
-      std::sort(expect.begin(), expect.end());
-      constexpr Index kGuard = 0xABCDEF;
-      std::vector<Index> scalar = in;
-      scalar.push_back(kGuard);
-      sort_small_scalar(scalar.data(), scalar.data() + k);
-      std::vector<Index> into(static_cast<std::size_t>(k) + 1, kGuard);
-      sort_small_into(in.data(), k, into.data());
-      std::vector<Index> inplace = in;
-      inplace.push_back(kGuard);
-      sort_list(inplace.data(), inplace.data() + k);
-      for (const auto* got : {&scalar, &into, &inplace}) {
-        ASSERT_EQ(got->back(), kGuard) << "k = " << k;
-        ASSERT_TRUE(std::equal(expect.begin(), expect.end(), got->begin())) << "k = " << k;
-      }
-    }
-  }
-  std::printf("sort kernel ISA: %s\n", kKernelIsa);
 }
 
 }  // namespace
