@@ -111,8 +111,8 @@ class OrderedCsrBuilder {
   // `fill(lo, hi, writer)` adds the list of every point whose position is in [lo, hi) (of
   // 0 … n − 1; a block of at most kBlock positions), each point exactly once over all blocks.
   // `pinned`: the positions run the way the caller's order does, so the fill, the offsets and the
-  // copy give each thread one contiguous share (the static partitioner, see above); otherwise the fill is
-  // balanced by work stealing (a tree's leaves cost unevenly).
+  // copy give each thread one contiguous share (the static partitioner, see above); otherwise
+  // the fill is balanced by work stealing (a tree's leaves cost unevenly).
   template <class Fill>
   void build(std::size_t n, Csr& out, Fill&& fill, bool pinned = false) {
     const std::size_t blocks = (n + kBlock - 1) / kBlock;

@@ -1,7 +1,7 @@
 // The counting sort's prefix sum (CellList::build): each cell's count replaced by the number of
 // points in the cells before it. A body's grid is mostly empty cells (40,962 points on a sphere:
-// 12,370 of 185,193 occupied), so this pass over every cell costs as much as the passes over
-// the points.
+// 12,370 of 185,193 occupied), and a scalar pass over every cell took about 80 µs per build
+// there, more than counting and placing the points (about 55).
 //
 // Two implementations of one contract, tested against each other and std::exclusive_scan
 // (tests/neighbors):

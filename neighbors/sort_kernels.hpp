@@ -49,7 +49,7 @@ namespace bitonic {
 
 // The network's steps are forced inline: left to the inliner, whether sort16 and sort_registers
 // were inlined into sort_small_simd changed with unrelated edits elsewhere in the translation
-// unit, and the calls cost 3-4 % of a random-order `grid` query.
+// unit, and the calls cost 4 % of a random-order `grid` query (20,000 points, 1 thread).
 #define SOFTLAB_BITONIC_STEP [[gnu::always_inline]] inline
 
 // Lane i's partner is lane i ^ Xor; lanes whose bit `Upper` is set keep the larger value.

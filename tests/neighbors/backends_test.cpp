@@ -1,7 +1,6 @@
 // Every backend answers exactly like `brute`, list for list, on random, clustered, degenerate
 // and extreme inputs, in float and in double.
 #include "neighbors/brute.hpp"
-#include "neighbors/distance_kernels.hpp"
 #include "neighbors/dynamic_grid.hpp"
 #include "neighbors/neighbor_search.hpp"
 #include "neighbors/spatial_hash.hpp"

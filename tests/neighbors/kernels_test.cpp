@@ -94,7 +94,8 @@ TEST(PrefixSumKernels, MatchExclusiveScanAtEveryLength) {
       if (trial == 5) std::fill(counts.begin(), counts.begin() + static_cast<std::ptrdiff_t>(m / 2), 0u);
       std::vector<Index> expect(m);
       std::exclusive_scan(counts.begin(), counts.end(), expect.begin(), Index{0});
-      const auto nonzero = static_cast<std::size_t>(std::count_if(counts.begin(), counts.end(), [](Index c) { return c != 0; }));
+      const auto nonzero = static_cast<std::size_t>(
+          std::count_if(counts.begin(), counts.end(), [](Index c) { return c != 0; }));
       constexpr Index kGuard = 0xABCDEF;
       std::vector<std::vector<Index>> got;
       std::vector<std::size_t> got_nonzero;
