@@ -62,7 +62,8 @@ if(SOFTLAB_SANITIZE)
 endif()
 
 # The layers, lowest first; each includes only itself and the layers below it:
-#   neighbors/  search backends and the basic types (points, indices, CSR, errors)
+#   core/       errors, limits, reading and writing files
+#   neighbors/  search backends and the basic types (points, indices, CSR)
 #   solver/     the model: meshes, scenes, forces, integrators, collisions, the world
 #   run/        running a scene with its outputs: the run loop, CSV, summary, progress, signals
 #   lab/        the accuracy studies and sweeps;  bench/, tools/: the programs;  tests/
@@ -77,6 +78,7 @@ function(softlab_expose_headers target scope folder)
   target_include_directories(${target} ${scope} ${dir})
 endfunction()
 
+add_subdirectory(core)
 add_subdirectory(neighbors)
 add_subdirectory(solver)
 add_subdirectory(run)

@@ -19,11 +19,13 @@
 //   shape            RMS distance of the centred points from the reference's at 8 fixed times,
 //                    over the reference's RMS radius (mean of the 8)
 #include "bench/bullet_body.hpp"
+#include "core/files.hpp"
+#include "run/csv.hpp"
 #include "run/thread_limit.hpp"
 #include "solver/integrator.hpp"
 #include "solver/mesh/generators.hpp"
 #include "solver/scene/library.hpp"
-#include "solver/simulation_error.hpp"
+#include "core/errors.hpp"
 #include "solver/world.hpp"
 
 #include <algorithm>
@@ -255,13 +257,6 @@ double shape_error(const Track& t, const Track& ref) {
   return sum / static_cast<double>(t.samples.size());
 }
 
-std::string num(double v) {
-  if (!std::isfinite(v)) return "";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
 struct Row {
   std::string engine, case_name, scheme;
   int iterations;
@@ -269,36 +264,34 @@ struct Row {
   Track track;
 };
 
-void write(std::ostream& csv, const Row& r, const Track& ref) {
+void write(CsvFile& csv, const Row& r, const Track& ref) {
   const Track& t = r.track;
   const bool ran = t.status == "completed";
   const double ms_step = t.done ? 1e3 * t.seconds / static_cast<double>(t.done) : kNaN;
   const auto rel = [&](double a, double b) { return ran ? std::abs(a - b) / std::abs(b) : kNaN; };
-  std::string message = t.message;
-  std::replace(message.begin(), message.end(), '"', '\'');
-  csv << r.engine << ',' << r.case_name << ',' << r.scheme << ',' << r.iterations << ',' << num(r.dt) << ','
-      << t.status << ',' << t.steps << ',' << t.done << ',' << num(ms_step) << ',' << num(ms_step / r.dt) << ','
-      << num(ran ? t.settled_volume : kNaN) << ',' << num(ran ? t.first_contact : kNaN) << ','
-      << num(ran ? t.bounce : kNaN) << ',' << num(ran ? t.kinetic_end : kNaN) << ','
-      << num(rel(t.settled_volume, ref.settled_volume)) << ','
-      << num(ran ? std::abs(t.first_contact - ref.first_contact) : kNaN) << ','
-      << num(ran ? std::abs(t.bounce - ref.bounce) : kNaN) << ',' << num(ran ? shape_error(t, ref) : kNaN) << ",\""
-      << message << "\"\n";
+  csv.row(join(r.engine, r.case_name, r.scheme, std::to_string(r.iterations), num(r.dt), t.status,
+               std::to_string(t.steps), std::to_string(t.done), num(ms_step), num(ms_step / r.dt),
+               num(ran ? t.settled_volume : kNaN), num(ran ? t.first_contact : kNaN), num(ran ? t.bounce : kNaN),
+               num(ran ? t.kinetic_end : kNaN), num(rel(t.settled_volume, ref.settled_volume)),
+               num(ran ? std::abs(t.first_contact - ref.first_contact) : kNaN),
+               num(ran ? std::abs(t.bounce - ref.bounce) : kNaN), num(ran ? shape_error(t, ref) : kNaN),
+               csv_quoted(t.message)));
 }
 
 int run_map(const Plan& plan, const std::filesystem::path& out) {
   const ThreadLimit limit(plan.threads);
-  std::filesystem::create_directories(out);
-  std::ofstream csv(out / plan.file);
-  if (!csv) throw std::runtime_error("cannot write " + (out / plan.file).string());
-  csv << "# cost map: wall ms per simulated second (" << plan.threads << (plan.threads == 1 ? " thread" : " threads")
-      << ") against the error from the engine's own converged run\n";
+  CsvFile::Context context{{"cost map", "wall ms per simulated second (" + std::to_string(plan.threads) +
+                                              (plan.threads == 1 ? " thread" : " threads") +
+                                              ") against the error from the engine's own converged run"}};
   for (const CostCase& c : plan.cases)
-    csv << "# " << c.name << ": softlab reference " << c.reference.scheme.label() << " at " << num(c.reference.dt) << " s"
-        << (c.bullet.empty() ? std::string() : "; Bullet reference: its own " + num(c.bullet_reference) + " s run") << "\n";
-  csv << "engine,case,scheme,iterations,dt,status,steps,steps_done,ms_per_step,ms_per_simulated_second,"
-         "settled_volume_rel,first_contact_s,bounce_m,kinetic_end_j,err_settled_volume,err_first_contact_s,"
-         "err_bounce_m,err_shape_rms,message\n";
+    context.emplace_back(c.name, "softlab reference " + c.reference.scheme.label() + " at " + num(c.reference.dt) + " s" +
+                                     (c.bullet.empty() ? std::string()
+                                                       : "; Bullet reference: its own " + num(c.bullet_reference) + " s run"));
+  CsvFile csv(files::Output::in(files::Folder::user(out), plan.file),
+              "engine,case,scheme,iterations,dt,status,steps,steps_done,ms_per_step,ms_per_simulated_second,"
+              "settled_volume_rel,first_contact_s,bounce_m,kinetic_end_j,err_settled_volume,err_first_contact_s,"
+              "err_bounce_m,err_shape_rms,message",
+              context);
   const auto report = [](const Row& r) {
     std::printf("  %-7s %-22s dt %-9.3g %-9s V %-8.4g %.3f ms/step\n", r.engine.c_str(), r.scheme.c_str(), r.dt,
                 r.track.status.c_str(), r.track.settled_volume,

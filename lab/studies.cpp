@@ -1,5 +1,6 @@
 #include "lab/studies.hpp"
 
+#include "core/files.hpp"
 #include "lab/sweep_pool.hpp"
 #include "run/stop_signal.hpp"
 
@@ -29,7 +30,7 @@ std::span<const StudyInfo> studies() { return kStudies; }
 
 const StudyInfo& find_study(std::string_view name) {
   if (const StudyInfo* s = find_named(kStudies, name)) return *s;
-  throw InputError("unknown study '" + std::string(name) + "' (expected one of: " + joined_names(kStudies) +
+  throw UsageError("unknown study '" + std::string(name) + "' (expected one of: " + joined_names(kStudies) +
                    ", all)");
 }
 
@@ -48,8 +49,9 @@ int run_studies(std::span<const StudyInfo* const> chosen, const StudyOptions& o,
     arena.execute([&] { chosen[k]->run(mine, table); });
     RunOutput out{k, "", table.str(), {}};
     if (read_back) {
+      const files::Folder scratch = files::Folder::user(mine.out);
       for (const auto& e : std::filesystem::directory_iterator(mine.out))
-        out.files.push_back({e.path().filename().string(), take_file(e.path())});
+        out.files.push_back({e.path().filename().string(), scratch.take(e.path().filename().string())});
       std::filesystem::remove(mine.out);
     }
     return out;

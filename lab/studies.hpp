@@ -50,11 +50,12 @@ struct StudyInfo {
 // than 0 print nothing. Returns this rank's number.
 int run_studies(std::span<const StudyInfo* const> chosen, const StudyOptions& o, std::ostream& log);
 
-// A study's CSV file: its first context line names the study.
+// A study's CSV file, a name of its own in the study's --out folder: its first context line
+// names the study.
 inline CsvFile study_csv(const std::filesystem::path& path, std::string_view study, std::string_view header,
                          CsvFile::Context context = {}) {
   context.insert(context.begin(), {"study", std::string(study)});
-  return CsvFile(path, header, context);
+  return CsvFile(files::Output::in(files::Folder::user(path.parent_path()), path.filename().string()), header, context);
 }
 
 }  // namespace softlab::lab

@@ -2,9 +2,14 @@
 
 #include "lab/sweep_files.hpp"
 #include "lab/sweep_pool.hpp"
+#include "core/files.hpp"
+#include "core/locks.hpp"
+#include "core/hash.hpp"
+#include "core/limits.hpp"
 #include "run/csv.hpp"
 #include "run/stop_signal.hpp"
 #include "solver/pressure_force.hpp"
+#include "solver/scene/builtin_scenes.hpp"
 #include "solver/world.hpp"
 
 #include <tbb/task_arena.h>
@@ -13,6 +18,7 @@
 #include <chrono>
 #include <functional>
 #include <map>
+#include <set>
 #include <ostream>
 #include <sstream>
 #include <thread>
@@ -21,10 +27,12 @@ namespace softlab::lab {
 
 namespace {
 
-std::string file_safe(const std::string& s) {
-  std::string out;
-  for (char c : s) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_') ? c : '-';
-  return out;
+// The number of runs, checked against the runs limit before any is planned.
+std::size_t run_count(const std::vector<SweepAxis>& axes) {
+  double n = 1;
+  for (const SweepAxis& a : axes) n *= static_cast<double>(a.values.size());
+  check_limit(LimitKind::runs, n, "sweep: the product of the --set lists");
+  return static_cast<std::size_t>(n);
 }
 
 std::vector<std::vector<Override>> product(const std::vector<SweepAxis>& axes) {
@@ -121,7 +129,7 @@ SweepAxis parse_axis(std::string_view text) {
   while (true) {
     const auto comma = rest.find(',');
     const std::string v(rest.substr(0, comma));
-    if (v.empty()) throw InputError("--set " + std::string(text) + ": empty value in the list");
+    if (v.empty()) throw UsageError("--set " + std::string(text) + ": empty value in the list");
     a.values.push_back(v);
     if (comma == std::string_view::npos) break;
     rest = rest.substr(comma + 1);
@@ -144,7 +152,7 @@ void parse_shard(std::string_view text, SweepOptions& o) {
   std::size_t i = 0, n = 0;
   if (slash == std::string_view::npos || !number(text.substr(0, slash), i) || !number(text.substr(slash + 1), n) ||
       n == 0 || i >= n)
-    throw InputError("--shard " + std::string(text) + ": expected I/N with 0 <= I < N (e.g. 0/4)");
+    throw UsageError("--shard " + std::string(text) + ": expected I/N with 0 <= I < N (e.g. 0/4)");
   o.shard = i;
   o.shards = n;
 }
@@ -154,6 +162,7 @@ namespace {
 // Every combination, validated before the first run: a typo in the last value must not wait.
 std::vector<SweepRun> plan(const SweepOptions& o, std::vector<Scene>& scenes) {
   std::vector<SweepRun> runs;
+  runs.reserve(run_count(o.axes));
   for (auto& combo : product(o.axes)) {
     std::vector<Override> all = o.fixed;
     all.insert(all.end(), combo.begin(), combo.end());
@@ -165,9 +174,11 @@ std::vector<SweepRun> plan(const SweepOptions& o, std::vector<Scene>& scenes) {
       if (!r.label.empty()) r.label.append(" ");
       r.label.append(a.key).append("=").append(a.value);
     }
+    // A name, never a path: the swept text made safe, and short enough for any file system (the
+    // run index in front keeps it unique when the rest is cut).
     std::string stem = "run" + std::to_string(r.index);
-    for (const Override& a : combo) stem.append("_").append(file_safe(a.key)).append("-").append(file_safe(a.value));
-    r.csv = o.out / (stem + ".csv");
+    for (const Override& a : combo) stem.append("_").append(a.key).append("-").append(a.value);
+    r.csv = o.out / (files::safe_name(stem, "run", 200) + ".csv");
     r.rest_volume = rest_volume_of(scene);
     runs.push_back(std::move(r));
     scenes.push_back(std::move(scene));
@@ -176,35 +187,50 @@ std::vector<SweepRun> plan(const SweepOptions& o, std::vector<Scene>& scenes) {
 }
 
 // The complete runs already in the summary of `o.out` (resume), by run index: their rows.
-std::map<std::size_t, std::string> complete_runs(const SweepOptions& o, const std::filesystem::path& file,
+std::map<std::size_t, std::string> complete_runs(const SweepOptions& o, const files::Folder& out, const std::string& name,
                                                  const std::string& header, const CsvFile::Context& context,
                                                  std::ostream& log) {
   std::map<std::size_t, std::string> kept;
-  std::error_code ec;
-  if (!std::filesystem::exists(file, ec)) {
-    log << "sweep: --resume: no " << file.string() << " yet; every run is to do\n";
+  if (!out.has(name)) {
+    log << "sweep: --resume: no " << (out / name).string() << " yet; every run is to do\n";
     return kept;
   }
-  const SummaryFile old = read_summary(file);
+  const SummaryFile old = parse_summary(out.read(name), out / name);
   std::vector<std::string> lines;
   for (const auto& [k, v] : context) lines.push_back(std::string("# ").append(k).append(": ").append(v));
-  if (old.header != header || old.context != lines)
-    throw InputError("--resume " + o.out.string() + ": " + file.filename().string() +
-                     " is of another sweep (its header or # lines differ from this one's); give the same scene, "
-                     "--set, --fix and --shard, or another --out");
+  if (const std::string why = sweep_difference(old, header, lines); !why.empty())
+    throw InputError("--resume " + o.out.string() + ": " + name + " is of another sweep (" + why +
+                     "); give the same scene files, --set, --fix, --frames, --precision and --shard, or another --out");
   for (const SummaryRow& r : old.rows) {
     std::string why;
     if (r.run % o.shards != o.shard) continue;
-    if (run_complete(old.header, r.text, o.out, why)) kept[r.run] = r.text;
+    if (run_complete(old.header, r.text, out, why)) kept[r.run] = r.text;
     else log << "sweep: --resume: run " << r.run << " is redone: " << why << "\n";
   }
   return kept;
 }
 
+// One hash of every input the runs read: the scene's text (a file's bytes, or a built-in's) and
+// every mesh file any run reads, so that an edited scene or mesh is another sweep.
+std::string input_hash(const SweepOptions& o, const std::vector<Scene>& scenes) {
+  std::uint64_t h = kFnvOffset;
+  if (const BuiltinScene* b = find_named(builtin_scenes(), o.scene)) h = fnv1a(b->text, h);
+  std::set<std::filesystem::path> files;
+  for (const Scene& s : scenes)
+    for (const auto& [file, what] : scene_inputs(s)) files.insert(file);
+  for (const std::filesystem::path& f : files) h = fnv1a(files::read_file(f), h);
+  char text[32];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
+
 // The summary's # lines: with the header they name the sweep, so a resume or a merge can tell
-// another sweep's files from this one's.
-CsvFile::Context summary_context(const SweepOptions& o, std::size_t runs) {
-  CsvFile::Context context{{"study", "sweep"}, {"scene", o.scene}};
+// another sweep's files from this one's: the scene and what it read, the values, and every
+// option that changes a run's rows.
+CsvFile::Context summary_context(const SweepOptions& o, const std::vector<Scene>& scenes, std::size_t runs) {
+  CsvFile::Context context{{"study", "sweep"}, {"scene", o.scene}, {"inputs", input_hash(o, scenes)}};
+  context.emplace_back("frames", o.frames >= 0 ? std::to_string(o.frames) : std::string("the scene's"));
+  context.emplace_back("precision", o.single_precision ? "float" : "double");
   for (const Override& f : o.fixed) context.emplace_back("set", f.key + "=" + f.value);
   for (const SweepAxis& a : o.axes) {
     std::string values;
@@ -221,6 +247,7 @@ CsvFile::Context summary_context(const SweepOptions& o, std::size_t runs) {
 RunOutput execute_run(const SweepOptions& o, SweepRun& r, const Scene& scene, const std::filesystem::path& dir,
                       bool read_back, int threads) {
   RunOptions ro;
+  ro.owned_outputs = true;  // names in a folder the sweep owns: never through a planted link
   ro.frames = o.frames;
   ro.single_precision = o.single_precision;
   ro.csv = dir / r.csv.filename();
@@ -243,9 +270,28 @@ RunOutput execute_run(const SweepOptions& o, SweepRun& r, const Scene& scene, co
                 std::string(run_status(r.result)).c_str(), r.result.frames_done,
                 r.rest_volume > 0 ? r.result.measures.end[Measure::enclosed_volume] / r.rest_volume : 0.0);
   out.note = note;
-  if (read_back)
-    for (RunOutput::File& f : out.files) f.bytes = take_file(dir / f.name);
+  if (read_back) {
+    const files::Folder scratch = files::Folder::user(dir);
+    for (RunOutput::File& f : out.files) f.bytes = scratch.take(f.name);
+  }
   return out;
+}
+
+// No run may write over what a run reads: a scene or mesh file that lies in --out under the name
+// of a file the sweep writes there is refused before the first run (UsageError naming both).
+void check_inputs_apart(const SweepOptions& o, const std::vector<SweepRun>& runs, const std::vector<Scene>& scenes) {
+  std::set<std::string> written{summary_name(o.shard, o.shards)};
+  for (const SweepRun& r : runs) {
+    const std::string stem = r.csv.stem().string();
+    written.insert({r.csv.filename().string(), stem + ".summary.json", stem + ".budget.csv"});
+  }
+  std::set<std::filesystem::path> seen;
+  for (const Scene& s : scenes)
+    for (const auto& [file, what] : scene_inputs(s))
+      if (seen.insert(file).second && written.count(file.filename().string()) &&
+          files::same_file(file.parent_path().empty() ? "." : file.parent_path(), o.out))
+        throw UsageError("--out " + o.out.string() + ": the sweep writes " + file.filename().string() + " there, which is " +
+                         what + " (" + file.string() + "); softlab never writes over its input");
 }
 
 }  // namespace
@@ -266,15 +312,20 @@ std::vector<SweepRun> run_sweep(const SweepOptions& o, std::ostream& log) {
     run_pool({}, jobs, o.out, execute, {}, stop, log);
     return {};
   }
-  std::filesystem::create_directories(o.out);
+  check_inputs_apart(o, all, scenes);
+  const files::Folder folder = files::Folder::user(o.out);
+  // A second sweep on this folder is refused; the shards of one sweep share it, one owner a shard.
+  const files::FolderLock lock(folder, "sweep or merge",
+                               o.shards > 1 ? "shard-" + std::to_string(o.shard) + "-of-" + std::to_string(o.shards) : "");
   std::string header = "run";
   for (const SweepAxis& a : o.axes) header.append(",").append(a.key);
   header.append(",").append(sweep_summary_columns(o.force_budget));
   BudgetRollup budget(header);
-  const CsvFile::Context context = summary_context(o, all.size());
-  const std::filesystem::path file = o.out / summary_name(o.shard, o.shards);
-  const auto kept = o.resume ? complete_runs(o, file, header, context, log) : std::map<std::size_t, std::string>{};
-  CsvFile summary(file, header, context);  // rewritten: the kept rows first, then each run as it ends
+  const CsvFile::Context context = summary_context(o, scenes, all.size());
+  const std::string name = summary_name(o.shard, o.shards);
+  const std::filesystem::path file = folder / name;
+  const auto kept = o.resume ? complete_runs(o, folder, name, header, context, log) : std::map<std::size_t, std::string>{};
+  CsvFile summary(files::Output::in(folder, name), header, context);  // the kept rows first, then each run as it ends
   std::vector<std::size_t> todo, mine;
   for (SweepRun& r : all) {
     if (r.index % o.shards != o.shard) continue;

@@ -6,6 +6,8 @@
 // newline and its summary JSON is whole. Anything less is redone, never trusted.
 #pragma once
 
+#include "core/files.hpp"
+
 #include <cstddef>
 #include <filesystem>
 #include <iosfwd>
@@ -27,6 +29,13 @@ struct SummaryFile {
 
 // Throws InputError naming the file when it is not a sweep summary.
 [[nodiscard]] SummaryFile read_summary(const std::filesystem::path& file);
+// The same from the file's text (`file` names it in messages; the fuzzer's entry).
+[[nodiscard]] SummaryFile parse_summary(std::string_view text, const std::filesystem::path& file);
+
+// Empty when `s` is of the sweep with this header and these # lines; else what differs first
+// ("its line '# frames: 30' is '# frames: 60' here").
+[[nodiscard]] std::string sweep_difference(const SummaryFile& s, const std::string& header,
+                                           const std::vector<std::string>& context);
 
 // The fields of one CSV row ("quoted, fields" as the writer quotes them).
 [[nodiscard]] std::vector<std::string> csv_fields(const std::string& row);
@@ -34,15 +43,16 @@ struct SummaryFile {
 // summary.csv, or summary.shard-I-of-N.csv for shard I of N (N > 1).
 [[nodiscard]] std::string summary_name(std::size_t shard, std::size_t shards);
 
-// Whether the summary row `row` (under `header`) is of a run whose files are all complete.
-// `why` says what is missing when it is not.
-[[nodiscard]] bool run_complete(const std::string& header, const std::string& row, const std::filesystem::path& dir,
+// Whether the summary row `row` (under `header`) is of a run whose files in `dir` are all
+// complete (read without following links). `why` says what is missing when it is not.
+[[nodiscard]] bool run_complete(const std::string& header, const std::string& row, const files::Folder& dir,
                                 std::string& why);
 
 // Joins the summaries of `dirs` (shard folders, or one folder holding every shard's summary)
 // into OUT/summary.csv, rows in run order; copies each run's files into OUT when it is another
-// folder. Throws InputError when the summaries are of different sweeps or a run is missing.
-// Returns the number of runs.
+// folder. Throws InputError when the summaries are of different sweeps, a run is missing, or a
+// row names a run the sweep does not have. OUT is locked as a sweep locks it. Returns the
+// number of runs.
 std::size_t merge_sweeps(const std::vector<std::filesystem::path>& dirs, const std::filesystem::path& out,
                          std::ostream& log);
 

@@ -1,5 +1,7 @@
 #include "lab/sweep_pool.hpp"
 
+#include "core/files.hpp"
+#include "core/locks.hpp"
 #include "neighbors/types.hpp"
 
 #if SOFTLAB_HAVE_MPI
@@ -15,7 +17,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <deque>
-#include <fstream>
+#include <exception>
 #include <map>
 #include <mutex>
 #include <ostream>
@@ -34,10 +36,10 @@ class Queue {
  public:
   Queue(const std::vector<std::size_t>& todo, const std::function<bool()>& stop) : todo_(todo), stop_(stop) {}
 
-  // The next run for `rank`, or -1 when there is none (or a stop was asked for).
+  // The next run for `rank`, or -1 when there is none (or a stop was asked for, or a run failed).
   long take(int rank) {
     const std::lock_guard lock(mutex_);
-    if (stop_() || next_ >= todo_.size()) return -1;
+    if (failure_ || stop_() || next_ >= todo_.size()) return -1;
     const std::size_t run = todo_[next_++];
     flight_[rank].insert(run);
     return static_cast<long>(run);
@@ -59,6 +61,15 @@ class Queue {
   }
   bool stopped() const { return stop_(); }
   std::mutex& mutex() { return mutex_; }
+  // A run that threw (a full disk, a file that cannot be made): no run is handed out after it,
+  // and the first such error is rethrown once every slot has stopped.
+  void fail(std::exception_ptr e) {
+    const std::lock_guard lock(mutex_);
+    if (!failure_) failure_ = std::move(e);
+  }
+  void rethrow() const {
+    if (failure_) std::rethrow_exception(failure_);
+  }
 
  private:
   const std::vector<std::size_t>& todo_;
@@ -66,6 +77,7 @@ class Queue {
   std::mutex mutex_;
   std::size_t next_ = 0;
   std::map<int, std::set<std::size_t>> flight_;
+  std::exception_ptr failure_;
 };
 
 // `slots` threads of rank 0 taking runs from the queue until it is empty.
@@ -74,7 +86,12 @@ std::vector<std::thread> local_slots(Queue& q, int slots, const fs::path& out, c
   std::vector<std::thread> threads;
   for (int s = 0; s < slots; ++s)
     threads.emplace_back([&q, &out, &execute, &finished, many_ranks] {
-      for (long k; (k = q.take(0)) >= 0;) q.finish(execute(static_cast<std::size_t>(k), out, false), 0, many_ranks, finished);
+      try {
+        for (long k; (k = q.take(0)) >= 0;)
+          q.finish(execute(static_cast<std::size_t>(k), out, false), 0, many_ranks, finished);
+      } catch (...) {  // never past the thread: std::terminate would lose the message and the status
+        q.fail(std::current_exception());
+      }
     });
   return threads;
 }
@@ -120,12 +137,6 @@ RunOutput decode(const std::string& b) {
   return o;
 }
 
-void write_file(const fs::path& file, const std::string& bytes) {
-  std::ofstream f(file, std::ios::binary | std::ios::trunc);
-  f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  f.close();
-  if (!f) throw IoError(file.string() + ": write failed (disk full?)");
-}
 
 // Rank 0: its own slots, and the answers to the other ranks' requests, until each said done.
 // A stop (Ctrl-C, or mpirun's SIGTERM when another rank died) is reported once with the runs
@@ -156,21 +167,29 @@ void serve(Queue& q, int slots, const fs::path& out, const ExecuteRun& execute, 
       continue;
     }
     if (!buf.empty()) {
-      const RunOutput o = decode(buf);
-      for (const RunOutput::File& f : o.files) write_file(out / f.name, f.bytes);
-      q.finish(o, st.MPI_SOURCE, true, finished);
+      try {
+        const RunOutput o = decode(buf);
+        const files::Folder folder = files::Folder::user(out);
+        for (const RunOutput::File& f : o.files) files::Output::in(folder, f.name).write_atomic(f.bytes);  // a name, never a path
+        q.finish(o, st.MPI_SOURCE, true, finished);
+      } catch (...) {
+        q.fail(std::current_exception());  // the other ranks are told there is no more work, then it is rethrown
+      }
     }
     const std::int64_t next = q.take(st.MPI_SOURCE);
     MPI_Send(&next, 1, MPI_INT64_T, st.MPI_SOURCE, kAssign, MPI_COMM_WORLD);
   }
   for (auto& t : locals) t.join();
+  q.rethrow();
 }
 
 // Ranks 1..P-1: `slots` runs at once, each asked of rank 0 and its result sent back with the
-// next request. Files are written to a scratch folder of this machine and sent, then deleted.
+// next request. Files are written to a private scratch folder of this machine (mkdtemp, removed
+// at the end and, if this rank is killed, by the next sweep on the machine) and sent, then
+// deleted. A run that throws here ends the whole job: MPI_Abort with the run's exit status.
 void work(int slots, const ExecuteRun& execute) {
-  const fs::path scratch = fs::temp_directory_path() / ("softlab-sweep-" + std::to_string(::getpid()));
-  fs::create_directories(scratch);
+  const files::ScratchFolder folder("softlab-sweep");
+  const fs::path scratch = folder.folder().path();
   const auto request = [](const std::string& payload) {
     MPI_Send(payload.data(), static_cast<int>(payload.size()), MPI_BYTE, 0, kRequest, MPI_COMM_WORLD);
     std::int64_t next = -1;
@@ -185,10 +204,17 @@ void work(int slots, const ExecuteRun& execute) {
   const auto start = [&](std::int64_t k) {
     ++active;
     threads.emplace_back([&, k] {
-      RunOutput o = execute(static_cast<std::size_t>(k), scratch, true);
-      const std::lock_guard lock(mutex);
-      results.push_back(std::move(o));
-      ready.notify_one();
+      try {
+        RunOutput o = execute(static_cast<std::size_t>(k), scratch, true);
+        const std::lock_guard lock(mutex);
+        results.push_back(std::move(o));
+        ready.notify_one();
+      } catch (const std::exception& e) {
+        const bool io = dynamic_cast<const IoError*>(&e) != nullptr;
+        std::fprintf(stderr, "softlab: rank %d, run %lld: %s%s\n", mpi_world().rank, static_cast<long long>(k),
+                     io ? "I/O error: " : "error: ", e.what());
+        MPI_Abort(MPI_COMM_WORLD, io ? 5 : 1);
+      }
     });
   };
   for (int s = 0; s < slots; ++s) {
@@ -207,8 +233,6 @@ void work(int slots, const ExecuteRun& execute) {
   }
   for (auto& t : threads) t.join();
   MPI_Send(nullptr, 0, MPI_BYTE, 0, kDone, MPI_COMM_WORLD);
-  std::error_code ec;
-  fs::remove_all(scratch, ec);
 }
 
 bool launched_by_mpirun() {
@@ -217,16 +241,6 @@ bool launched_by_mpirun() {
 #endif
 
 }  // namespace
-
-std::string take_file(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw IoError(file.string() + ": cannot be read back to send it to rank 0");
-  std::ostringstream text;
-  text << in.rdbuf();
-  in.close();
-  fs::remove(file);
-  return text.str();
-}
 
 const MpiWorld& mpi_world() {
   static const MpiWorld world = [] {
@@ -266,6 +280,7 @@ void run_pool(const std::vector<std::size_t>& todo, int slots, const fs::path& o
   (void)world;
   (void)log;
   for (auto& t : local_slots(q, slots, out, execute, finished, false)) t.join();
+  q.rethrow();
 }
 
 }  // namespace softlab::lab

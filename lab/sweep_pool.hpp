@@ -39,10 +39,6 @@ struct RunOutput {
   std::vector<File> files;
 };
 
-// The bytes of `file`, which is then deleted: a scratch file on its way to rank 0. Throws
-// IoError when it cannot be read.
-[[nodiscard]] std::string take_file(const std::filesystem::path& file);
-
 // Runs `run` with its files in `dir`; with `read_back`, returns their bytes in the output (and
 // deletes them: `dir` is then another rank's scratch folder).
 using ExecuteRun = std::function<RunOutput(std::size_t run, const std::filesystem::path& dir, bool read_back)>;
@@ -51,8 +47,9 @@ using ExecuteRun = std::function<RunOutput(std::size_t run, const std::filesyste
 using RunFinished = std::function<void(const RunOutput&, int rank, const std::string& in_flight)>;
 
 // Runs every index of `todo` on `slots` slots of each rank. Rank 0 writes remote runs' files
-// into `out` before calling `finished`. Stops handing out runs once `stop()` says so. On ranks
-// other than 0, `todo` and `finished` are not used.
+// into `out` before calling `finished`. Stops handing out runs once `stop()` says so. A run that
+// throws stops the handing out too; once every slot is idle, its exception is rethrown here. On
+// ranks other than 0, `todo` and `finished` are not used.
 void run_pool(const std::vector<std::size_t>& todo, int slots, const std::filesystem::path& out,
               const ExecuteRun& execute, const RunFinished& finished, const std::function<bool()>& stop,
               std::ostream& log);

@@ -5,5 +5,5 @@ add_library(softlab_neighbors ${softlab_neighbors_sources})
 softlab_expose_headers(softlab_neighbors PUBLIC neighbors)
 target_include_directories(softlab_neighbors SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(softlab_neighbors
-  PUBLIC softlab_options Eigen3::Eigen TBB::tbb
+  PUBLIC softlab_core softlab_options Eigen3::Eigen TBB::tbb
   PRIVATE nanoflann::nanoflann ${OCTOMAP_LIBRARIES})

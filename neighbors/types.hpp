@@ -1,7 +1,9 @@
-// The basic types of the lowest layer: points, indices, CSR lists and the input error. Every
-// layer above (solver/, run/, lab/, bench/, tools/) uses them; this folder includes nothing of
-// theirs (tools/check_structure.py checks it).
+// The basic types of the search layer: points, indices, CSR lists. Every layer above (solver/,
+// run/, lab/, bench/, tools/) uses them; this folder includes only core/ (the errors), nothing of
+// the layers above (tools/check_structure.py checks it).
 #pragma once
+
+#include "core/errors.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // cross products
@@ -34,20 +36,6 @@ struct Csr {
     return {items.data() + offsets[i], items.data() + offsets[i + 1]};
   }
   [[nodiscard]] std::size_t row_size(std::size_t i) const { return offsets[i + 1] - offsets[i]; }
-};
-
-// Every error a user can cause (a file, a scene field, an argument) is reported as this, with a
-// message that names the file and line or the field. softlab exits with status 1 on it.
-class InputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// A file that could not be written (disk full, an unwritable folder): not the user's input, so
-// its own kind and its own exit status (5), with a message naming the file.
-class IoError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
 };
 
 // "a, b, c": the names of a table's entries ({name, ...}), for "expected one of" messages.

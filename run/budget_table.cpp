@@ -15,7 +15,7 @@ std::string number(double v) {
 
 }  // namespace
 
-BudgetTable::BudgetTable(const std::filesystem::path& file)
+BudgetTable::BudgetTable(const files::Output& file)
     : csv_(file, "frame,time,body,term,weight,rms,max,net_x,net_y,net_z") {}
 
 template <class Real>

@@ -19,7 +19,7 @@ namespace softlab {
 
 class BudgetTable {
  public:
-  explicit BudgetTable(const std::filesystem::path& file);
+  explicit BudgetTable(const files::Output& file);
   // The rows of one frame; `times`: the frame's phase times (not counted for frame 0).
   template <class Real>
   void add(const World<Real>& world, const ForceBudget<Real>& budget, long long frame, const PhaseTimes& times);

@@ -1,8 +1,10 @@
 // The one CSV writer (a run's frames, a sweep's summary, the lab's studies): `# key: value`
-// context lines, a header, then rows flushed one by one so an interrupted run or study keeps
-// everything it measured. A file that cannot be written is an IoError naming it.
+// context lines, a header, then rows written one by one (each one write(2), no buffer to lose)
+// so an interrupted run or study keeps everything it measured. The file is opened through
+// core/files.hpp; a file that cannot be written is an IoError naming it.
 #pragma once
 
+#include "core/files.hpp"
 #include "solver/types.hpp"
 
 #include <cmath>
@@ -19,46 +21,30 @@ class CsvFile {
  public:
   using Context = std::vector<std::pair<std::string, std::string>>;
 
-  CsvFile(const std::filesystem::path& path, std::string_view header, const Context& context = {})
-      : path_(path) {
-    std::error_code ec;
-    if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
-    file_ = ec ? nullptr : std::fopen(path.string().c_str(), "w");
-    if (!file_) throw IoError(path.string() + ": cannot be opened for writing");
-    for (const auto& [k, v] : context) std::fprintf(file_, "# %s: %s\n", k.c_str(), v.c_str());
-    std::fprintf(file_, "%s\n", std::string(header).c_str());
-    flush();
-  }
-  CsvFile(const CsvFile&) = delete;
-  CsvFile& operator=(const CsvFile&) = delete;
-  ~CsvFile() {
-    if (file_) std::fclose(file_);
+  CsvFile(const files::Output& file, std::string_view header, const Context& context = {}) : stream_(file.open()) {
+    std::string head;
+    for (const auto& [k, v] : context) head.append("# ").append(one_line(k)).append(": ").append(one_line(v)).append("\n");
+    head.append(header).append("\n");
+    stream_.write(head);
   }
 
-  // One row, already formatted (fields joined by commas).
+  // One row, already formatted (fields joined by commas), written at once.
   void row(std::string_view line) {
-    std::fwrite(line.data(), 1, line.size(), file_);
-    std::fputc('\n', file_);
-    flush();
+    std::string text(line);
+    text += '\n';
+    stream_.write(text);
   }
-  // Closes the file; an error that only shows now (a full disk) is an IoError too.
-  void close() {
-    if (!file_) return;
-    const bool failed = std::fflush(file_) != 0 || std::ferror(file_) != 0;
-    const bool close_failed = std::fclose(file_) != 0;
-    file_ = nullptr;
-    if (failed || close_failed) throw IoError(path_.string() + ": write failed (disk full?)");
-  }
-  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
+  // Closes the file; an error that only shows now is an IoError too.
+  void close() { stream_.close(); }
+  [[nodiscard]] const std::filesystem::path& path() const { return stream_.path(); }
 
  private:
-  void flush() {
-    if (std::fflush(file_) != 0 || std::ferror(file_))
-      throw IoError(path_.string() + ": write failed (disk full?)");
+  static std::string one_line(std::string s) {  // a context value never starts a line of its own
+    for (char& c : s)
+      if (c == '\n' || c == '\r') c = ' ';
+    return s;
   }
-
-  std::filesystem::path path_;
-  std::FILE* file_ = nullptr;
+  files::Stream stream_;
 };
 
 // Formats a number for a CSV field: %.6g, or empty when it is not finite (never "nan").

@@ -5,7 +5,7 @@
 #pragma once
 
 #include "run/stop_signal.hpp"
-#include "solver/simulation_error.hpp"
+#include "core/errors.hpp"
 #include "solver/world.hpp"
 
 #include <chrono>
@@ -27,7 +27,8 @@ struct LoopOutcome {
 
 enum class Advance { frame, step };
 
-// Calls after(done) once after each completed advance.
+// Calls after(done) once after each completed advance. A SimulationError from `after` (a measure
+// that is not finite) is a blow-up too, and that advance is not counted: no sink saw it.
 template <class Real, class After>
 LoopOutcome run_loop(World<Real>& world, long long count, Advance advance, bool stop_on_signal, After&& after) {
   LoopOutcome o;
@@ -40,13 +41,13 @@ LoopOutcome run_loop(World<Real>& world, long long count, Advance advance, bool 
     try {
       if (advance == Advance::frame) world.advance_frame();
       else world.step();
+      after(o.done + 1);
     } catch (const SimulationError& e) {
       o.blew_up = true;
       o.error = e.what();
       break;
     }
     ++o.done;
-    after(o.done);
   }
   o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return o;

@@ -1,6 +1,5 @@
 #include "run/run_summary.hpp"
 
-#include "solver/mesh/mesh_io.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -8,7 +7,7 @@
 
 namespace softlab {
 
-void write_run_summary(const std::filesystem::path& file, const Scene& scene, const RunResult& r,
+void write_run_summary(const files::Output& file, const Scene& scene, const RunResult& r,
                        std::string_view status) {
   char hash[32];
   std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(r.state_hash));
@@ -24,7 +23,7 @@ void write_run_summary(const std::filesystem::path& file, const Scene& scene, co
   for (const RunResult::Fluid& f : r.fluid)  // solver/fluid_strength.hpp
     j["fluid"].push_back({{"body", f.body}, {"strength", f.strength}, {"k", f.k}});
   // Replacement characters for bytes that are not UTF-8 (a scene name from a hostile file).
-  write_file_atomic(file, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  file.write_atomic(j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
 }  // namespace softlab

@@ -2,6 +2,7 @@
 // place, so a reader never sees half of one.
 #pragma once
 
+#include "core/files.hpp"
 #include "run/runner.hpp"
 
 #include <filesystem>
@@ -9,7 +10,7 @@
 
 namespace softlab {
 
-void write_run_summary(const std::filesystem::path& file, const Scene& scene, const RunResult& r,
+void write_run_summary(const files::Output& file, const Scene& scene, const RunResult& r,
                        std::string_view status);
 
 }  // namespace softlab

@@ -10,6 +10,7 @@
 #include "solver/mesh/mesh_io.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iomanip>
 #include <memory>
@@ -35,7 +36,7 @@ class FrameSink {
 template <class Real>
 class CsvSink final : public FrameSink<Real> {
  public:
-  explicit CsvSink(const std::filesystem::path& path) : csv_(path, frame_csv_header()) {}
+  explicit CsvSink(const files::Output& file) : csv_(file, frame_csv_header()) {}
   void start(const World<Real>&, const FrameStats& s) override { csv_.row(frame_csv_row(0, s, {})); }
   void frame(const World<Real>& w, int frame, const FrameStats& s) override {
     csv_.row(frame_csv_row(frame, s, w.frame_times()));
@@ -51,10 +52,10 @@ class MeshFrameSink final : public FrameSink<Real> {
  public:
   MeshFrameSink(const RunOptions& o, const ForceBudget<Real>* budget) : o_(o), budget_(budget) {}
   void start(const World<Real>& w, const FrameStats&) override {
-    std::error_code ec;
-    std::filesystem::create_directories(o_.frames_dir, ec);
-    if (ec) throw IoError(o_.frames_dir.string() + ": cannot create the frames folder (" + ec.message() + ")");
-    if (o_.frame_format == "vtp") vtk_.emplace(o_.frames_dir, w, o_.csv, o_.every);
+    const auto& dir = o_.frames_dir;
+    folder_.emplace(o_.owned_outputs ? files::Folder::user(dir.parent_path()).sub(dir.filename().string())
+                                     : files::Folder::user(dir));
+    if (o_.frame_format == "vtp") vtk_.emplace(*folder_, w, o_.csv, o_.every);
     write(w, 0);
   }
   void frame(const World<Real>& w, int frame, const FrameStats&) override {
@@ -70,13 +71,14 @@ class MeshFrameSink final : public FrameSink<Real> {
       for (std::size_t i = 0; i < b.size(); ++i) pts[b.user_point(i)] = b.x[i].template cast<double>();
       char name[64];
       std::snprintf(name, sizeof name, "frame_%06lld_body%zu.", frame, k);
-      const auto path = o_.frames_dir / (std::string(name) + o_.frame_format);
-      if (o_.frame_format == "ply") write_ply(path, pts, b.user_triangles());
-      else write_obj(path, pts, b.user_triangles());
+      const auto file = files::Output::in(*folder_, std::string(name) + o_.frame_format);
+      if (o_.frame_format == "ply") write_ply(file, pts, b.user_triangles());
+      else write_obj(file, pts, b.user_triangles());
     }
   }
   const RunOptions& o_;
   const ForceBudget<Real>* budget_;
+  std::optional<files::Folder> folder_;
   std::optional<VtkSeries<Real>> vtk_;
 };
 
@@ -114,15 +116,14 @@ class ProgressSink final : public FrameSink<Real> {
 template <class Real>
 class SummarySink final : public FrameSink<Real> {
  public:
-  SummarySink(std::filesystem::path file, const Scene& scene, const RunResult& r)
-      : file_(std::move(file)), scene_(scene) {
+  SummarySink(files::Output file, const Scene& scene, const RunResult& r) : file_(std::move(file)), scene_(scene) {
     write_run_summary(file_, scene_, r, "running");
   }
   void frame(const World<Real>&, int, const FrameStats&) override {}
   void finish(const World<Real>&, const RunResult& r) override { write_run_summary(file_, scene_, r, run_status(r)); }
 
  private:
-  std::filesystem::path file_;
+  files::Output file_;
   const Scene& scene_;
 };
 
@@ -141,6 +142,31 @@ void describe(std::ostream& log, const Scene& scene, const World<Real>& world, i
           << b.spec.weights.beta / b.spec.weights.alpha << "\n";
 }
 
+// Where an output path of the options goes (RunOptions::owned_outputs).
+files::Output output_of(const RunOptions& o, const std::filesystem::path& p) {
+  if (!o.owned_outputs) return files::Output::user(p);
+  return files::Output::in(files::Folder::user(p.parent_path()), p.filename().string());
+}
+
+// Every measure of a frame is a number: a CSV cell is never empty for want of one. The first that
+// is not stops the run as a blow-up, naming it.
+void check_finite(const FrameStats& s, long long frame) {
+  for (std::size_t m = 0; m < kMeasureCount; ++m)
+    if (!std::isfinite(s.values[m]))
+      throw SimulationError("frame " + std::to_string(frame) + ": the measure " + std::string(kMeasures[m].name) +
+                            " is " + (std::isnan(s.values[m]) ? "NaN" : "infinite") +
+                            " (the state overflowed: reduce dt or the stiffness, or check the scene's scales)");
+}
+
+void check_outputs(const Scene& scene, const RunOptions& o) {
+  files::IoPlan plan;
+  for (const auto& [file, what] : scene_inputs(scene)) plan.input(file, what);
+  plan.output(o.csv, "the CSV");
+  plan.output(o.summary, "the summary");
+  plan.output(o.force_budget, "the force budget");
+  plan.check();
+}
+
 template <class Real>
 RunResult run(const Scene& scene, const RunOptions& o, std::ostream& log) {
   RunResult result;
@@ -150,22 +176,23 @@ RunResult run(const Scene& scene, const RunOptions& o, std::ostream& log) {
   result.frames_requested = frames;
 
   World<Real> world(scene);
+  const FrameStats initial = world.stats();
+  check_finite(initial, 0);  // a scene whose start overflows writes nothing
   std::optional<ForceBudget<Real>> budget;  // measured before the sinks see a frame
   std::optional<BudgetTable> budget_table;
   if (!o.force_budget.empty()) {
     budget.emplace(world);
-    budget_table.emplace(o.force_budget);
+    budget_table.emplace(output_of(o, o.force_budget));
     budget->measure(world);
     budget_table->add(world, *budget, 0, PhaseTimes{});
   }
   std::vector<std::unique_ptr<FrameSink<Real>>> sinks;  // in the order they are told of a frame
-  if (!o.summary.empty()) sinks.push_back(std::make_unique<SummarySink<Real>>(o.summary, scene, result));
-  if (!o.csv.empty()) sinks.push_back(std::make_unique<CsvSink<Real>>(o.csv));
+  if (!o.summary.empty()) sinks.push_back(std::make_unique<SummarySink<Real>>(output_of(o, o.summary), scene, result));
+  if (!o.csv.empty()) sinks.push_back(std::make_unique<CsvSink<Real>>(output_of(o, o.csv)));
   if (!o.frames_dir.empty()) sinks.push_back(std::make_unique<MeshFrameSink<Real>>(o, budget ? &*budget : nullptr));
   if (o.progress) sinks.push_back(std::make_unique<ProgressSink<Real>>(log, frames));
   for (const auto& b : world.bodies())
     if (b.spec.weights.beta > 0) result.fluid.push_back({b.spec.name, b.fluid_strength, b.spec.sph_k});
-  const FrameStats initial = world.stats();
   for (auto& s : sinks) s->start(world, initial);
   result.measures.add(initial);
   describe(log, scene, world, frames, o.single_precision);
@@ -176,6 +203,7 @@ RunResult run(const Scene& scene, const RunOptions& o, std::ostream& log) {
       budget_table->add(world, *budget, frame, world.frame_times());
     }
     const FrameStats s = world.stats();
+    check_finite(s, frame);
     result.measures.add(s);
     for (auto& sink : sinks) sink->frame(world, static_cast<int>(frame), s);
   });
@@ -204,7 +232,18 @@ std::string_view run_status(const RunResult& r) {
   return "completed";
 }
 
+std::vector<std::pair<std::filesystem::path, std::string>> scene_inputs(const Scene& scene) {
+  std::vector<std::pair<std::filesystem::path, std::string>> in;
+  if (!scene.source.empty()) in.emplace_back(scene.source, "the scene file");
+  for (const BodySpec& b : scene.bodies)
+    if (!b.mesh.file.empty()) in.emplace_back(b.mesh.file, "the mesh of body '" + b.name + "'");
+  for (const ColliderSpec& c : scene.colliders)
+    if (!c.file.empty()) in.emplace_back(c.file, "the mesh of collider '" + c.name + "'");
+  return in;
+}
+
 RunResult run_scene(const Scene& scene, const RunOptions& options, std::ostream& log) {
+  check_outputs(scene, options);
   return options.single_precision ? run<float>(scene, options, log) : run<double>(scene, options, log);
 }
 

@@ -27,7 +27,11 @@ struct RunOptions {
   std::filesystem::path summary;     // empty: none. A JSON status file, rewritten atomically
   std::filesystem::path force_budget;  // empty: none. Each term's forces per frame (run/budget_table.hpp)
   bool progress = true;
-  bool stop_on_signal = true;        // SIGINT/SIGTERM end the run after the current frame
+  bool stop_on_signal = true;        // SIGINT/SIGTERM/SIGHUP/SIGPIPE end the run after the current frame
+  // false: each output path is one the user named (its folder made when missing, a link to a
+  // regular file followed). true: the outputs are softlab's own names in a folder it owns (a
+  // sweep's --out, a per-run frames folder): never written through a link (core/files.hpp).
+  bool owned_outputs = false;
 };
 
 struct RunResult {
@@ -51,6 +55,11 @@ struct RunResult {
 // "completed", "interrupted" or "blew_up".
 [[nodiscard]] std::string_view run_status(const RunResult& r);
 
+// Before anything is written, refuses (UsageError) an output that is one of the scene's inputs
+// (its file, a body's or collider's mesh) or another output of the run, naming both.
 RunResult run_scene(const Scene& scene, const RunOptions& options, std::ostream& log);
+
+// The scene's input files: its own and every mesh it reads, each with what it is for messages.
+[[nodiscard]] std::vector<std::pair<std::filesystem::path, std::string>> scene_inputs(const Scene& scene);
 
 }  // namespace softlab

@@ -154,7 +154,7 @@ const VtkArray* VtkPolyData::point_array(std::string_view name) const {
   return nullptr;
 }
 
-void write_vtp(const std::filesystem::path& file, const VtkPolyData& d) {
+void write_vtp(const files::Output& file, const VtkPolyData& d) {
   const std::size_t n = d.points.tuples(), t = d.triangles.size() / 3;
   std::string xml, blocks;
   xml += "<?xml version=\"1.0\"?>\n"
@@ -179,10 +179,10 @@ void write_vtp(const std::filesystem::path& file, const VtkPolyData& d) {
   xml += "      </Polys>\n    </Piece>\n  </PolyData>\n  <AppendedData encoding=\"raw\">\n   _";
   xml += blocks;
   xml += "\n  </AppendedData>\n</VTKFile>\n";
-  write_file_atomic(file, xml);
+  file.write_atomic(xml);
 }
 
-VtkPolyData read_vtp(const std::filesystem::path& file) { return parse_vtp(read_file_bytes(file), file); }
+VtkPolyData read_vtp(const std::filesystem::path& file) { return parse_vtp(files::read_file(file), file); }
 
 // long: one check after the other, each with its message
 VtkPolyData parse_vtp(std::string_view bytes, const std::filesystem::path& file) {
@@ -233,7 +233,7 @@ VtkPolyData parse_vtp(std::string_view bytes, const std::filesystem::path& file)
   return d;
 }
 
-void write_pvd(const std::filesystem::path& file, std::span<const PvdEntry> entries) {
+void write_pvd(const files::Output& file, std::span<const PvdEntry> entries) {
   std::string xml =
       "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
       "  <Collection>\n";
@@ -244,10 +244,10 @@ void write_pvd(const std::filesystem::path& file, std::span<const PvdEntry> entr
     xml += buf;
   }
   xml += "  </Collection>\n</VTKFile>\n";
-  write_file_atomic(file, xml);
+  file.write_atomic(xml);
 }
 
-std::vector<PvdEntry> read_pvd(const std::filesystem::path& file) { return parse_pvd(read_file_bytes(file), file); }
+std::vector<PvdEntry> read_pvd(const std::filesystem::path& file) { return parse_pvd(files::read_file(file), file); }
 
 std::vector<PvdEntry> parse_pvd(std::string_view xml, const std::filesystem::path& file) {
   if (xml.find("<VTKFile type=\"Collection\"") == std::string_view::npos)

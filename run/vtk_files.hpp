@@ -11,6 +11,8 @@
 // every VTK file.
 #pragma once
 
+#include "core/files.hpp"
+
 #include <cstdint>
 #include <filesystem>
 #include <span>
@@ -48,7 +50,7 @@ struct VtkPolyData {
 };
 
 // Writes atomically (a temporary file renamed over `file`). Throws IoError.
-void write_vtp(const std::filesystem::path& file, const VtkPolyData& data);
+void write_vtp(const files::Output& file, const VtkPolyData& data);
 // Throws InputError naming the file and the fault.
 [[nodiscard]] VtkPolyData read_vtp(const std::filesystem::path& file);
 // The same from the file's bytes (`file` only names it in messages; the fuzzer's entry).
@@ -60,7 +62,7 @@ struct PvdEntry {
   int part = 0;
   std::string file;  // relative to the .pvd
 };
-void write_pvd(const std::filesystem::path& file, std::span<const PvdEntry> entries);
+void write_pvd(const files::Output& file, std::span<const PvdEntry> entries);
 [[nodiscard]] std::vector<PvdEntry> read_pvd(const std::filesystem::path& file);
 [[nodiscard]] std::vector<PvdEntry> parse_pvd(std::string_view xml, const std::filesystem::path& file);
 

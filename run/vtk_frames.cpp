@@ -98,7 +98,7 @@ VtkPolyData collider_surfaces(const Scene& scene, const Vec3d& center, double pl
 }
 
 template <class Real>
-VtkSeries<Real>::VtkSeries(std::filesystem::path dir, const World<Real>& world, const std::filesystem::path& csv,
+VtkSeries<Real>::VtkSeries(files::Folder dir, const World<Real>& world, const std::filesystem::path& csv,
                            int every)
     : dir_(std::move(dir)) {
   const Scene& scene = world.scene();
@@ -111,7 +111,7 @@ VtkSeries<Real>::VtkSeries(std::filesystem::path dir, const World<Real>& world, 
   j["every"] = every;
   std::error_code ec;
   j["csv"] = csv.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(std::filesystem::relative(
-                                                          std::filesystem::absolute(csv), std::filesystem::absolute(dir_), ec).generic_string());
+                                                          std::filesystem::absolute(csv), std::filesystem::absolute(dir_.path()), ec).generic_string());
   j["series"] = "run.pvd";
   Vec3d lo = Vec3d::Constant(1e300), hi = -lo;
   for (std::size_t k = 0; k < world.bodies().size(); ++k) {
@@ -125,10 +125,10 @@ VtkSeries<Real>::VtkSeries(std::filesystem::path dir, const World<Real>& world, 
     j["colliders"].push_back({{"name", c.name}, {"type", std::string(collider_types()[std::size_t(c.kind)].name)}});
   if (!scene.colliders.empty()) {
     VtkPolyData surfaces = collider_surfaces(scene, (lo + hi) / 2, 4 * std::max((hi - lo).norm(), 1e-3));
-    write_vtp(dir_ / "colliders.vtp", surfaces);
+    write_vtp(files::Output::in(dir_, "colliders.vtp"), surfaces);
     j["colliders_file"] = "colliders.vtp";
   }
-  write_file_atomic(dir_ / "run.json", j.dump(2) + "\n");
+  files::Output::in(dir_, "run.json").write_atomic(j.dump(2) + "\n");
 }
 
 template <class Real>
@@ -136,10 +136,10 @@ void VtkSeries<Real>::write(const World<Real>& world, long long frame, const For
   for (std::size_t k = 0; k < world.bodies().size(); ++k) {
     char name[64];
     std::snprintf(name, sizeof name, "frame_%06lld_body%zu.vtp", frame, k);
-    write_vtp(dir_ / name, body_frame(world, k, budget));
+    write_vtp(files::Output::in(dir_, name), body_frame(world, k, budget));
     entries_.push_back({world.time(), static_cast<int>(k), name});
   }
-  write_pvd(dir_ / "run.pvd", entries_);
+  write_pvd(files::Output::in(dir_, "run.pvd"), entries_);
 }
 
 template VtkPolyData body_frame(const World<float>&, std::size_t, const ForceBudget<float>*);

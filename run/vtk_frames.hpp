@@ -39,12 +39,12 @@ template <class Real>
 template <class Real>
 class VtkSeries {
  public:
-  // Writes colliders.vtp and run.json; `csv` (may be empty) is named relative to `dir`.
-  VtkSeries(std::filesystem::path dir, const World<Real>& world, const std::filesystem::path& csv, int every);
+  // Writes colliders.vtp and run.json into `dir`; `csv` (may be empty) is named relative to it.
+  VtkSeries(files::Folder dir, const World<Real>& world, const std::filesystem::path& csv, int every);
   void write(const World<Real>& world, long long frame, const ForceBudget<Real>* budget = nullptr);
 
  private:
-  std::filesystem::path dir_;
+  files::Folder dir_;
   std::vector<PvdEntry> entries_;
 };
 

@@ -1,7 +1,7 @@
 #include "solver/fast_mass_spring.hpp"
 
 #include "solver/parallel.hpp"
-#include "solver/simulation_error.hpp"
+#include "core/errors.hpp"
 
 #include <Eigen/SparseCholesky>
 

@@ -2,7 +2,7 @@
 
 #include "solver/gravity_force.hpp"
 #include "solver/pressure_force.hpp"
-#include "solver/simulation_error.hpp"
+#include "core/errors.hpp"
 #include "solver/sph_force.hpp"
 #include "solver/spring_force.hpp"
 

@@ -2,7 +2,7 @@
 
 #include "solver/parallel.hpp"
 #include "solver/point_simd.hpp"
-#include "solver/simulation_error.hpp"
+#include "core/errors.hpp"
 
 #include <algorithm>
 #include <limits>

@@ -1,7 +1,7 @@
 #include "solver/sph_force.hpp"
 
 #include "solver/parallel.hpp"
-#include "solver/simulation_error.hpp"
+#include "core/errors.hpp"
 
 #include <algorithm>
 #include <cmath>

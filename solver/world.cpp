@@ -1,10 +1,11 @@
 #include "solver/world.hpp"
 
+#include "core/hash.hpp"
 #include "solver/gravity_force.hpp"
 #include "solver/measures.hpp"
 #include "solver/parallel.hpp"
 #include "solver/pressure_force.hpp"
-#include "solver/simulation_error.hpp"
+#include "core/errors.hpp"
 #include "solver/sph_force.hpp"
 #include "solver/spring_force.hpp"
 #include "solver/sweep.hpp"
@@ -381,11 +382,8 @@ FrameStats World<Real>::stats() const {
 
 template <class Real>
 std::uint64_t World<Real>::state_hash() const {
-  std::uint64_t h = 1469598103934665603ULL;
-  const auto mix = [&h](const void* data, std::size_t bytes) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    for (std::size_t k = 0; k < bytes; ++k) h = (h ^ p[k]) * 1099511628211ULL;
-  };
+  std::uint64_t h = kFnvOffset;
+  const auto mix = [&h](const void* data, std::size_t bytes) { h = fnv1a(data, bytes, h); };
   for (const SoftBody<Real>& b : bodies_) {  // in the user's numbering: the stored order is ours
     const std::vector<Vec3<Real>> x = b.in_user_order(b.x), v = b.in_user_order(b.v);
     mix(x.data(), x.size() * sizeof(Vec3<Real>));

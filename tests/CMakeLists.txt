@@ -80,18 +80,19 @@ set_tests_properties(cli.list_keys PROPERTIES
   PASS_REGULAR_EXPRESSION "body.spring.ks +ks +number +N/m +100 +stiffness per spring")
 add_test(NAME cli.list_columns COMMAND softlab list --columns)
 set_tests_properties(cli.list_columns PROPERTIES PASS_REGULAR_EXPRESSION "contacts.*ms_neighbors.*roughness")
-# Errors by kind: a full disk and an unwritable folder are I/O failures (exit 5), not bad input.
+# Errors by kind: a device as target and an unwritable folder are I/O failures (exit 5), not bad
+# input; a full disk is tested in tests/tools/hostile_test.py (a file-size limit).
 function(softlab_expect_exit name status regex)
   add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCMD=${ARGN}" -DSTATUS=${status} "-DREGEX=${regex}"
            -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/expect_exit.cmake)
 endfunction()
-softlab_expect_exit(cli.io_error_disk_full 5 "I/O error: /dev/full: write failed"
+softlab_expect_exit(cli.io_error_device_target 5 "I/O error: /dev/full: is a character device, not a regular file"
   $<TARGET_FILE:softlab> run default --frames 2 --csv /dev/full --summary ${CMAKE_CURRENT_BINARY_DIR}/full.summary.json)
-softlab_expect_exit(cli.io_error_unwritable_folder 5 "I/O error: /proc/softlab/x.csv: cannot be opened"
+softlab_expect_exit(cli.io_error_unwritable_folder 5 "I/O error: /proc/softlab: cannot be created"
   $<TARGET_FILE:softlab> run default --frames 2 --csv /proc/softlab/x.csv --summary ${CMAKE_CURRENT_BINARY_DIR}/x.summary.json)
 softlab_expect_exit(cli.bad_input_exit 1 "bad_alpha.toml:[0-9]+: body.0..weights.alpha"
   $<TARGET_FILE:softlab> run ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_alpha.toml)
-softlab_expect_exit(cli.sweep_bad_shard 1 "--shard 4/4: expected I/N with 0 <= I < N"
+softlab_expect_exit(cli.sweep_bad_shard 2 "--shard 4/4: expected I/N with 0 <= I < N"
   $<TARGET_FILE:softlab> sweep default --set alpha=1,2 --shard 4/4)
 softlab_expect_exit(cli.sweep_merge_not_a_folder 1 "--merge ${CMAKE_CURRENT_BINARY_DIR}/no_such_sweep: not a folder"
   $<TARGET_FILE:softlab> sweep --merge ${CMAKE_CURRENT_BINARY_DIR}/no_such_sweep)

@@ -2,7 +2,7 @@
 """softlab's structure rules, as tests (README "Layout").
 
   check_structure.py layers ROOT   an #include that crosses a layer the wrong way: the layers,
-                                   lowest first, are neighbors/ < solver/ < run/ < lab/ < bench/,
+                                   lowest first, are core/ < neighbors/ < solver/ < run/ < lab/ < bench/,
                                    tools/; a file may include its own folder and those below it,
                                    tests/ anything
   check_structure.py sizes ROOT    a source file over 400 lines or a function over 80, unless a
@@ -19,12 +19,13 @@ import tempfile
 
 # What each top-level folder may include, besides itself.
 ALLOWED = {
-    "neighbors": set(),
-    "solver": {"neighbors"},
-    "run": {"neighbors", "solver"},
-    "lab": {"neighbors", "solver", "run"},
-    "bench": {"neighbors", "solver", "run"},
-    "tools": {"neighbors", "solver", "run", "lab"},
+    "core": set(),
+    "neighbors": {"core"},
+    "solver": {"core", "neighbors"},
+    "run": {"core", "neighbors", "solver"},
+    "lab": {"core", "neighbors", "solver", "run"},
+    "bench": {"core", "neighbors", "solver", "run"},
+    "tools": {"core", "neighbors", "solver", "run", "lab"},
 }
 LAYERS = set(ALLOWED) | {"tests"}
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]([^">]+)[">]')
@@ -32,7 +33,7 @@ SOURCES = (".cpp", ".hpp", ".h", ".cc", ".in")
 
 
 MAX_FILE, MAX_FUNCTION = 400, 80
-FOLDERS = ("neighbors", "solver", "run", "lab", "bench", "tools", "tests")
+FOLDERS = ("core", "neighbors", "solver", "run", "lab", "bench", "tools", "tests")
 START = re.compile(r"^\s*[\w:<>,~&*\[\]\s]+\([^;]*\)\s*(const)?\s*(override)?\s*(noexcept)?\s*(->\s*[\w:<>]+\s*)?\{\s*$")
 CONTROL = re.compile(r"^\s*(if|for|while|switch|catch|else|do|return)\b")
 
@@ -112,10 +113,12 @@ def self_test():
         (root / "run" / "ok.cpp").write_text('#include "solver/world.hpp"\n#include "run/csv.hpp"\n')
         assert violations(root) == [], violations(root)
         (root / "neighbors" / "bad.hpp").write_text('#include <cstdint>\n#include "solver/types.hpp"\n')
+        (root / "core" / "bad.hpp").write_text('#include "neighbors/types.hpp"\n')
         (root / "solver" / "bad.cpp").write_text('  #  include "lab/studies.hpp"\n#include "../run/x.hpp"\n')
         found = violations(root)
-        assert len(found) == 3, found
-        assert found[0].startswith("neighbors/bad.hpp:2:") and "solver/" in found[0], found
+        assert len(found) == 4, found
+        assert any(f.startswith("core/bad.hpp:1:") and "neighbors/" in f for f in found), found
+        assert any(f.startswith("neighbors/bad.hpp:2:") and "solver/" in f for f in found), found
         assert any("solver/bad.cpp:1:" in f and "lab/" in f for f in found), found
         assert any("solver/bad.cpp:2:" in f and ".." in f for f in found), found
         long_body = "\n".join(["int f() {"] + ["  ++x;"] * 85 + ["}"])
@@ -123,7 +126,7 @@ def self_test():
         (root / "run" / "reasoned.cpp").write_text("// long: a table\n" + long_body + "\n")
         found = oversized(root)
         assert len(found) == 1 and found[0].startswith("run/long.cpp:1:"), found
-    print("check_structure self-test: clean trees pass; 3 planted layer violations and 1 long function found")
+    print("check_structure self-test: clean trees pass; 4 planted layer violations and 1 long function found")
 
 
 def main():

@@ -27,26 +27,6 @@ bool iequals_ext(const std::filesystem::path& p, std::string_view ext) {
 
 }  // namespace
 
-std::string read_file_bytes(const std::filesystem::path& file) {
-  std::error_code ec;
-  const auto status = std::filesystem::status(file, ec);
-  if (ec || !std::filesystem::exists(status))
-    throw InputError(file.string() + ": no such file");
-  if (std::filesystem::is_directory(status))
-    throw InputError(file.string() + ": is a directory, not a file");
-  std::FILE* f = std::fopen(file.c_str(), "rb");
-  if (!f) throw InputError(file.string() + ": cannot be opened for reading (" + std::strerror(errno) + ")");
-  std::string bytes;
-  char buf[65536];
-  std::size_t got = 0;
-  while ((got = std::fread(buf, 1, sizeof buf, f)) > 0) bytes.append(buf, got);
-  const bool failed = std::ferror(f) != 0;
-  const int err = errno;
-  std::fclose(f);
-  if (failed) throw InputError(file.string() + ": read error (" + std::strerror(err) + ")");
-  return bytes;
-}
-
 Mesh parse_obj(std::string_view text, std::string_view name, const MeshReadOptions& options,
                MeshReadReport* report) {
   Mesh mesh;
@@ -115,8 +95,8 @@ Mesh parse_obj(std::string_view text, std::string_view name, const MeshReadOptio
 Mesh read_mesh(const std::filesystem::path& file, const MeshReadOptions& options,
                MeshReadReport* report) {
   const std::string name = file.string();
-  if (iequals_ext(file, ".obj")) return parse_obj(read_file_bytes(file), name, options, report);
-  if (iequals_ext(file, ".ply")) return parse_ply(read_file_bytes(file), name, options, report);
+  if (iequals_ext(file, ".obj")) return parse_obj(files::read_file(file), name, options, report);
+  if (iequals_ext(file, ".ply")) return parse_ply(files::read_file(file), name, options, report);
   throw InputError(name + ": unknown mesh format '" + file.extension().string() +
                    "' (expected .obj or .ply)");
 }
@@ -156,25 +136,10 @@ std::vector<Vec3d> read_point_set(const std::filesystem::path& file) {
   MeshReadOptions o;
   o.require_triangles = false;
   if (iequals_ext(file, ".obj") || iequals_ext(file, ".ply")) return read_mesh(file, o).points;
-  return parse_point_csv(read_file_bytes(file), file.string());
+  return parse_point_csv(files::read_file(file), file.string());
 }
 
-void write_file_atomic(const std::filesystem::path& file, std::string_view contents) {
-  const std::filesystem::path tmp = file.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw IoError(file.string() + ": cannot be opened for writing");
-    out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-    out.flush();
-    if (!out) throw IoError(file.string() + ": write failed (disk full?)");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, file, ec);
-  if (ec) throw IoError(file.string() + ": cannot rename temporary file: " + ec.message());
-}
-
-void write_obj(const std::filesystem::path& file, std::span<const Vec3d> points,
-               std::span<const Triangle> triangles) {
+void write_obj(const files::Output& file, std::span<const Vec3d> points, std::span<const Triangle> triangles) {
   std::string out;
   out.reserve(points.size() * 60 + triangles.size() * 24);
   char buf[128];
@@ -186,11 +151,11 @@ void write_obj(const std::filesystem::path& file, std::span<const Vec3d> points,
     const int len = std::snprintf(buf, sizeof buf, "f %u %u %u\n", t[0] + 1, t[1] + 1, t[2] + 1);
     out.append(buf, static_cast<std::size_t>(len));
   }
-  write_file_atomic(file, out);
+  file.write_atomic(out);
 }
 
-void write_ply(const std::filesystem::path& file, std::span<const Vec3d> points,
-               std::span<const Triangle> triangles, bool binary) {
+void write_ply(const files::Output& file, std::span<const Vec3d> points, std::span<const Triangle> triangles,
+               bool binary) {
   std::string out = "ply\nformat ";
   out += binary ? "binary_little_endian" : "ascii";
   out += " 1.0\ncomment written by softlab\nelement vertex " + std::to_string(points.size()) +
@@ -214,7 +179,7 @@ void write_ply(const std::filesystem::path& file, std::span<const Vec3d> points,
       out.append(buf, static_cast<std::size_t>(len));
     }
   }
-  write_file_atomic(file, out);
+  file.write_atomic(out);
 }
 
 }  // namespace softlab

@@ -8,6 +8,7 @@
 // checked against the file size before anything is allocated.
 #pragma once
 
+#include "core/files.hpp"
 #include "solver/mesh/mesh.hpp"
 
 #include <filesystem>
@@ -41,17 +42,10 @@ struct MeshReadReport {
 [[nodiscard]] std::vector<Vec3d> read_point_set(const std::filesystem::path& file);
 [[nodiscard]] std::vector<Vec3d> parse_point_csv(std::string_view text, std::string_view name);
 
-// Reads a whole regular file, refusing directories and unreadable paths with a clear message.
-[[nodiscard]] std::string read_file_bytes(const std::filesystem::path& file);
-
-// Writers go through a temporary file renamed into place, so a crash never leaves a
-// half-written file under the final name. Points are written with 17 significant digits.
-void write_obj(const std::filesystem::path& file, std::span<const Vec3d> points,
-               std::span<const Triangle> triangles);
-void write_ply(const std::filesystem::path& file, std::span<const Vec3d> points,
-               std::span<const Triangle> triangles, bool binary = true);
-
-// Writes `contents` to `file` atomically (temporary file + rename); IoError when it cannot.
-void write_file_atomic(const std::filesystem::path& file, std::string_view contents);
+// Writers go through core/files.hpp: a temporary file renamed into place, so a crash never leaves
+// a half-written file under the final name. Points are written with 17 significant digits.
+void write_obj(const files::Output& file, std::span<const Vec3d> points, std::span<const Triangle> triangles);
+void write_ply(const files::Output& file, std::span<const Vec3d> points, std::span<const Triangle> triangles,
+               bool binary = true);
 
 }  // namespace softlab

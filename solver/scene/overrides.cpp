@@ -1,7 +1,9 @@
 // The --set language: KEY=VALUE applied to a scene's TOML before it is read (so a bad value gets
 // the message a file would), short names from the schema, cases and presets.
+#include "core/limits.hpp"
 #include "solver/scene/scene_reader.hpp"
 #include "solver/scene/schema.hpp"
+#include "solver/scene/toml_guard.hpp"
 
 #include <array>
 #include <sstream>
@@ -33,8 +35,21 @@ void drop_exclusive(toml::table& t, const std::string& full) {
       }
 }
 
-// The TOML value of an override's text: integer, float, boolean, else string.
-void set_value(toml::table& t, const std::string& key, const std::string& text) {
+// The TOML value of an override's text: an array ("[0, -5, 0]"), integer, float, boolean, else
+// string.
+void set_value(toml::table& t, const std::string& key, const std::string& text, const std::string& key_given) {
+  if (!text.empty() && text.front() == '[') {
+    const std::string doc = "v = " + text;
+    check_toml_nesting(doc, "--set " + key_given);
+    try {
+      toml::table parsed = toml::parse(doc, "--set " + key_given);
+      if (toml::array* a = parsed.get_as<toml::array>("v")) t.insert_or_assign(key, std::move(*a));
+      else throw UsageError("--set " + key_given + "=" + text + ": not an array");
+    } catch (const toml::parse_error& e) {
+      throw UsageError("--set " + key_given + "=" + text + ": not a TOML array (" + std::string(e.description()) + ")");
+    }
+    return;
+  }
   if (text == "true" || text == "false") {
     t.insert_or_assign(key, text == "true");
     return;
@@ -53,33 +68,50 @@ void set_value(toml::table& t, const std::string& key, const std::string& text) 
   t.insert_or_assign(key, text);
 }
 
-// `path` relative to table t; `full` is the whole dotted path (to find its declaration).
-void set_path(toml::table& t, std::string_view path, const std::string& text, const std::string& full,
-              const std::string& key_given) {
-  const auto dot = path.find('.');
-  const std::string head(path.substr(0, dot));
-  if (head.empty()) throw InputError("--set " + key_given + ": empty key");
-  if (dot == std::string_view::npos) {
-    drop_exclusive(t, full);
-    return set_value(t, head, text);
+// `path` (dotted) below the root table; every table it passes is made when missing, and an array
+// of tables ([[body]], [[collider]]) takes the rest of the path in each entry the key applies to.
+// A loop over a work list, not a recursion: a --set path's length is the user's.
+void set_path(toml::table& root, const std::string& path, const std::string& text, const std::string& key_given) {
+  std::vector<std::string> parts;
+  for (std::size_t start = 0;;) {
+    const auto dot = path.find('.', start);
+    parts.emplace_back(path.substr(start, dot - start));
+    if (parts.back().empty()) throw UsageError("--set " + key_given + ": empty key");
+    if (dot == std::string::npos) break;
+    start = dot + 1;
   }
-  const std::string_view rest = path.substr(dot + 1);
-  toml::node* n = t.get(head);
-  if (n && n->is_array()) {  // [[body]] or [[collider]]: every entry the key applies to
-    const KeyInfo* key = find_scene_key(full);
-    for (auto& e : *n->as_array()) {
-      toml::table* et = e.as_table();
-      if (!et) continue;
-      if (key && !key->applies_to.empty() &&
-          (!et->get("type") || et->get("type")->value_or(std::string()) != key->applies_to))
-        continue;
-      set_path(*et, rest, text, full, key_given);
+  const int max = static_cast<int>(limit(LimitKind::key_depth));
+  if (static_cast<int>(parts.size()) > max)
+    throw UsageError("--set " + key_given.substr(0, 80) + (key_given.size() > 80 ? "..." : "") + ": a key of " +
+                     std::to_string(parts.size()) + " components; at most " + std::to_string(max) + " (" +
+                     limit_hint(LimitKind::key_depth) + ")");
+  const KeyInfo* key = find_scene_key(path);
+  std::vector<std::pair<toml::table*, std::size_t>> work{{&root, 0}};  // a table and the part it takes next
+  while (!work.empty()) {
+    auto [t, k] = work.back();
+    work.pop_back();
+    const std::string& head = parts[k];
+    if (k + 1 == parts.size()) {
+      drop_exclusive(*t, path);
+      set_value(*t, head, text, key_given);
+      continue;
     }
-    return;
+    toml::node* n = t->get(head);
+    if (n && n->is_array()) {  // [[body]] or [[collider]]: every entry the key applies to
+      for (auto& e : *n->as_array()) {
+        toml::table* et = e.as_table();
+        if (!et) continue;
+        if (key && !key->applies_to.empty() &&
+            (!et->get("type") || et->get("type")->value_or(std::string()) != key->applies_to))
+          continue;
+        work.emplace_back(et, k + 1);
+      }
+      continue;
+    }
+    if (!n) n = t->insert_or_assign(head, toml::table{}).first->second.as_table();
+    if (!n->is_table()) throw InputError("--set " + key_given + ": '" + head + "' is not a table in this scene");
+    work.emplace_back(n->as_table(), k + 1);
   }
-  if (!n) n = t.insert_or_assign(head, toml::table{}).first->second.as_table();
-  if (!n->is_table()) throw InputError("--set " + key_given + ": '" + head + "' is not a table in this scene");
-  set_path(*n->as_table(), rest, text, full, key_given);
 }
 
 void apply_case(toml::table& root, const Override& o, std::string_view scene_name, int depth) {
@@ -125,20 +157,24 @@ std::string node_text(const toml::node& n) {
     s << *n.value<double>();
     return s.str();
   }
-  throw InputError("a case's values must be numbers, booleans or strings");
+  if (const toml::array* a = n.as_array()) {  // as --set takes it: "[0, -5, 0]"
+    std::string out = "[";
+    for (std::size_t k = 0; k < a->size(); ++k) out += (k ? ", " : "") + node_text(*a->get(k));
+    return out + "]";
+  }
+  throw InputError("a case's values must be numbers, booleans, strings or arrays of them");
 }
 
 void apply_override(toml::table& root, const Override& o, std::string_view scene_name, int depth) {
   if (o.key == "case") return apply_case(root, o, scene_name, depth);
   if (o.key == "preset") return apply_preset(root, o, scene_name, depth);
-  const std::string path = expand_short_key(o.key);
-  set_path(root, path, o.value, path, o.key);
+  set_path(root, expand_short_key(o.key), o.value, o.key);
 }
 
 Override parse_override(std::string_view a) {
   const auto eq = a.find('=');
   if (eq == std::string_view::npos || eq == 0)
-    throw InputError("--set '" + std::string(a) + "': expected KEY=VALUE");
+    throw UsageError("--set '" + std::string(a) + "': expected KEY=VALUE");
   return {std::string(a.substr(0, eq)), std::string(a.substr(eq + 1))};
 }
 

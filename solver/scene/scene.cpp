@@ -1,9 +1,11 @@
 // Scenes from text, files or the built-in set; the reading itself is scene_reader.cpp's.
 #include "solver/scene/scene.hpp"
 
+#include "core/files.hpp"
 #include "solver/mesh/mesh_io.hpp"
 #include "solver/scene/builtin_scenes.hpp"
 #include "solver/scene/scene_reader.hpp"
+#include "solver/scene/toml_guard.hpp"
 
 #ifndef SOFTLAB_MESH_DIR
 #define SOFTLAB_MESH_DIR "solver/meshes"
@@ -23,10 +25,10 @@ SceneText scene_text(std::string_view file_or_builtin) {
     return {std::string(b->text), "<built-in " + std::string(b->name) + ">", mesh_dir(), {}};
   const std::filesystem::path path(file_or_builtin);
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec) || ec)
+  if (!std::filesystem::exists(std::filesystem::symlink_status(path, ec)) || ec)
     throw InputError(std::string(file_or_builtin) + ": no such scene file or built-in scene (built-in: " +
                      joined_names(builtin_scenes()) + ")");
-  return {read_file_bytes(path), path.string(), path.parent_path(), path};
+  return {files::read_file(path), path.string(), path.parent_path(), path};
 }
 
 }  // namespace
@@ -39,6 +41,7 @@ std::filesystem::path mesh_dir() {
 Scene parse_scene(std::string_view toml_text, std::string_view name, const std::filesystem::path& base_dir,
                   std::span<const Override> overrides) {
   toml::table root;
+  check_toml_nesting(toml_text, name);  // before toml++, which recurses as deep as the text nests
   try {
     root = toml::parse(toml_text, name);
   } catch (const toml::parse_error& e) {
@@ -66,6 +69,7 @@ Scene load_scene(std::string_view file_or_builtin, std::span<const Override> ove
 std::vector<std::string> scene_cases(std::string_view file_or_builtin) {
   const SceneText t = scene_text(file_or_builtin);
   std::vector<std::string> names;
+  check_toml_nesting(t.text, t.name);
   try {
     const toml::table root = toml::parse(t.text, t.name);
     if (const toml::table* cases = root.get_as<toml::table>("case"))

@@ -123,7 +123,7 @@ TEST(Lab, UnknownStudyIsRefusedByName) {
   try {
     (void)find_study("stabilty");
     FAIL() << "accepted an unknown study";
-  } catch (const InputError& e) {
+  } catch (const UsageError& e) {
     EXPECT_NE(std::string(e.what()).find("unknown study 'stabilty'"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("stability, drift"), std::string::npos) << "names the studies";
   }

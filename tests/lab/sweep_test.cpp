@@ -58,7 +58,7 @@ TEST(Sweep, RunsTheProductAndEachRunMatchesARunAlone) {
   ASSERT_EQ(runs.size(), 6u);
   const std::string summary = test::read_text(o.out / "summary.csv");
   EXPECT_NE(summary.find("run,alpha,gamma,status,frames_done"), std::string::npos) << summary;
-  EXPECT_EQ(std::count(summary.begin(), summary.end(), '\n'), 5 + 1 + 6);  // context, header, rows
+  EXPECT_EQ(std::count(summary.begin(), summary.end(), '\n'), 8 + 1 + 6);  // context, header, rows
   EXPECT_NE(log.str().find("sweep: 6/6 done"), std::string::npos) << log.str();
   for (const SweepRun& r : runs) {
     EXPECT_EQ(run_status(r.result), "completed") << r.label;
@@ -151,7 +151,7 @@ TEST(Sweep, EveryCombinationIsValidatedBeforeTheFirstRun) {
   std::ostringstream log;
   test::expect_input_error([&] { (void)run_sweep(o, log); }, {"alpha", "must be > 0"});
   EXPECT_FALSE(std::filesystem::exists(o.out / "summary.csv"));
-  test::expect_input_error([] { (void)parse_axis("alpha=1,,2"); }, {"empty value"});
+  test::expect_usage_error([] { (void)parse_axis("alpha=1,,2"); }, {"empty value"});
 }
 
 // A summary's rows by run, each without its wall_seconds field; and the header.
@@ -276,7 +276,7 @@ TEST(Sweep, AResumedSweepRedoesExactlyTheRunsAKillLeftIncomplete) {
 TEST(Sweep, AShardIsIOfNWithIBelowN) {
   SweepOptions o;
   for (const char* bad : {"3/3", "1", "a/2", "1/0", "-1/2", "1/2/3", ""})
-    test::expect_input_error([&] { parse_shard(bad, o); }, {"--shard", "expected I/N"});
+    test::expect_usage_error([&] { parse_shard(bad, o); }, {"--shard", "expected I/N"});
   parse_shard("2/5", o);
   EXPECT_EQ(o.shard, 2u);
   EXPECT_EQ(o.shards, 5u);

@@ -87,8 +87,8 @@ TEST(MeshFiles, ObjAndPlyRoundTripExactly) {
   const Mesh m = icosphere(2, 0.3);
   for (const char* name : {"s.obj", "s_ascii.ply", "s_binary.ply"}) {
     const auto path = dir.path() / name;
-    if (std::strcmp(name, "s.obj") == 0) write_obj(path, m.points, m.triangles);
-    else write_ply(path, m.points, m.triangles, std::strcmp(name, "s_binary.ply") == 0);
+    if (std::strcmp(name, "s.obj") == 0) write_obj(files::Output::user(path), m.points, m.triangles);
+    else write_ply(files::Output::user(path), m.points, m.triangles, std::strcmp(name, "s_binary.ply") == 0);
     const Mesh back = read_mesh(path);
     ASSERT_EQ(back.points.size(), m.points.size()) << name;
     ASSERT_EQ(back.triangles, m.triangles) << name;

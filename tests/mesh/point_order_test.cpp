@@ -5,7 +5,7 @@
 #include "solver/mesh/generators.hpp"
 #include "solver/mesh/point_order.hpp"
 #include "solver/scene/library.hpp"
-#include "solver/simulation_error.hpp"
+#include "core/errors.hpp"
 #include "solver/soft_body.hpp"
 #include "solver/world.hpp"
 #include "test_util.hpp"

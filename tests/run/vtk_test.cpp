@@ -28,7 +28,7 @@ void check_round_trip() {
   const World<Real> w = landed_world<Real>();
   ASSERT_GT(w.contacts(), 0u) << "the body never reached the floor";
   test::TempDir dir;
-  write_vtp(dir.path() / "f.vtp", body_frame(w, 0));
+  write_vtp(files::Output::user(dir.path() / "f.vtp"), body_frame(w, 0));
   const VtkPolyData d = read_vtp(dir.path() / "f.vtp");
   const SoftBody<Real>& b = w.bodies()[0];
   EXPECT_EQ(d.time, w.time());
@@ -103,7 +103,7 @@ TEST(VtkFiles, ReaderNamesTheFileAndTheFault) {
   const std::vector<double> xyz{0, 0, 0, 1, 0, 0, 0, 1, 0};
   d.points = VtkArray::of<double>("Points", xyz, 3);
   d.triangles = {0, 1, 2};
-  write_vtp(dir.path() / "good.vtp", d);
+  write_vtp(files::Output::user(dir.path() / "good.vtp"), d);
   const std::string good = test::read_text(dir.path() / "good.vtp");
   EXPECT_EQ(read_vtp(dir.path() / "good.vtp").triangles, d.triangles);
   const auto cut = dir.file("cut.vtp", good.substr(0, good.size() - 40));
@@ -124,7 +124,7 @@ TEST(VtkFiles, ReaderNamesTheFileAndTheFault) {
 TEST(VtkFiles, CollectionRoundTrip) {
   test::TempDir dir;
   const std::vector<PvdEntry> e{{0.0, 0, "a.vtp"}, {0.1 + 0.2, 1, "b.vtp"}};
-  write_pvd(dir.path() / "run.pvd", e);
+  write_pvd(files::Output::user(dir.path() / "run.pvd"), e);
   const std::vector<PvdEntry> r = read_pvd(dir.path() / "run.pvd");
   ASSERT_EQ(r.size(), 2u);
   EXPECT_EQ(r[1].time, 0.1 + 0.2);  // 17 digits: the time's bits

@@ -9,6 +9,7 @@ namespace softlab {
 namespace {
 
 using test::expect_input_error;
+using test::expect_usage_error;
 
 const std::string kBody = R"(
 [[body]]
@@ -250,7 +251,7 @@ TEST(SceneOverrides, BadKeysAndValuesAreRefusedLikeTheFile) {
   expect_input_error([] { (void)with({{"alpha", "0"}}); }, {"body[0].weights.alpha", "must be > 0"});
   expect_input_error([] { (void)with({{"integrator", "leapfrog"}}); }, {"unknown integrator 'leapfrog'"});
   expect_input_error([] { (void)with({{"frames", "many"}}); }, {"simulation.frames", "integer"});
-  expect_input_error([] { (void)parse_override("alpha"); }, {"expected KEY=VALUE"});
+  expect_usage_error([] { (void)parse_override("alpha"); }, {"expected KEY=VALUE"});
 }
 
 TEST(SceneOverrides, CasesApplyTheirAssignmentsAndAreListed) {

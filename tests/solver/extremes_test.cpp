@@ -2,7 +2,7 @@
 // detector with its message — never a crash, a hang, or a non-finite number in the CSV.
 #include "run/runner.hpp"
 #include "solver/scene/library.hpp"
-#include "solver/simulation_error.hpp"
+#include "core/errors.hpp"
 #include "solver/world.hpp"
 #include "test_util.hpp"
 

@@ -3,7 +3,7 @@
 // search's answer to a blown-up point.
 #include "solver/fluid_strength.hpp"
 #include "solver/scene/builtin_scenes.hpp"
-#include "solver/simulation_error.hpp"
+#include "core/errors.hpp"
 #include "solver/sph_force.hpp"
 #include "solver/spring_force.hpp"
 #include "test_util.hpp"

@@ -2,7 +2,7 @@
 #include "run/runner.hpp"
 #include "solver/scene/builtin_scenes.hpp"
 #include "solver/scene/library.hpp"
-#include "solver/simulation_error.hpp"
+#include "core/errors.hpp"
 #include "solver/world.hpp"
 #include "test_util.hpp"
 

@@ -56,11 +56,17 @@ def finished_rows(path):
     return sum(1 for r in csv.reader(lines[1:]) if len(r) > status and r[status] != "interrupted")
 
 
+BLEW_UP = 3  # softlab's exit status when a run blew up
+
+
 def main():
     softlab, work = sys.argv[1], sys.argv[2]
     shutil.rmtree(work, ignore_errors=True)
     whole, killed = os.path.join(work, "whole"), os.path.join(work, "killed")
-    subprocess.run([softlab, *SWEEP, "--out", whole], check=True, stderr=subprocess.DEVNULL)
+    # Four of the eight runs blow up (alpha 2 and 4): a finished sweep with such runs exits 3.
+    if subprocess.run([softlab, *SWEEP, "--out", whole], stderr=subprocess.DEVNULL).returncode != BLEW_UP:
+        print("FAIL: the sweep with runs that blow up did not exit %d" % BLEW_UP)
+        return 1
 
     proc = subprocess.Popen([softlab, *SWEEP, "--out", killed], stderr=subprocess.DEVNULL, stdout=subprocess.DEVNULL)
     summary = os.path.join(killed, "summary.csv")
@@ -77,7 +83,7 @@ def main():
     run = subprocess.run([softlab, *SWEEP, "--resume", killed], capture_output=True, text=True)
     print(run.stderr.splitlines()[0] if run.stderr else "")
     kept = "%d kept from the last sweep" % done
-    if run.returncode != 0 or kept not in run.stderr:
+    if run.returncode != BLEW_UP or kept not in run.stderr:
         print("FAIL: resume exit %d, expected '%s' in:\n%s" % (run.returncode, kept, run.stderr))
         return 1
     if not same_results(whole, killed):

@@ -21,7 +21,7 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import csv  # noqa: E402
-from sweep_kill_test import SWEEP, finished_rows, same_results  # noqa: E402
+from sweep_kill_test import BLEW_UP, SWEEP, finished_rows, same_results  # noqa: E402
 
 MPIRUN = ["mpirun", "--allow-run-as-root", "--oversubscribe"]
 # The kills' sweep: every run lasts its 600 frames (SWEEP's α = 2 and 4 blow up within a few
@@ -105,12 +105,14 @@ def main():
     softlab, work = sys.argv[1], sys.argv[2]
     subprocess.run(["rm", "-rf", work], check=True)
     whole = os.path.join(work, "whole")
-    subprocess.run([softlab, *SWEEP, "--out", whole], check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    if subprocess.run([softlab, *SWEEP, "--out", whole], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode != BLEW_UP:
+        print("FAIL: the one-process sweep (half its runs blow up) did not exit %d" % BLEW_UP)
+        return 1
     ok = True
     for p in (2, 3):
         out = os.path.join(work, "np%d" % p)
         run = subprocess.run([*MPIRUN, "-np", str(p), softlab, *SWEEP, "--out", out], capture_output=True, text=True)
-        same = run.returncode == 0 and same_results(whole, out)
+        same = run.returncode == BLEW_UP and same_results(whole, out)
         print("mpirun -np %d: %s" % (p, "same as one process" if same else "DIFFERENT (exit %d)" % run.returncode))
         ok &= same
     whole_kill = os.path.join(work, "whole_kill")

@@ -4,7 +4,7 @@
   * a two-run sweep with VTK frames under its --out: the sweep's page lists both runs from
     summary.csv and links each to its own run page, which has its data;
   * --serve 0 picks a free port, serves the page's files byte for byte, answers 404 to paths
-    that leave the folder, 405 to other methods, and stops on SIGTERM with exit 0;
+    that leave the folder, 400 to a bad escape, 405 to other methods, and stops on SIGTERM with exit 0;
   * a missing folder, a folder that is neither a run nor a sweep, and a cut-short frame are
     refused with messages naming them.
 
@@ -83,10 +83,11 @@ def check_serve(softlab, folder):
             status, body = get(port, "GET", path)
             if status != 200 or body != open(os.path.join(folder, file), "rb").read():
                 fail(f"GET {path}: status {status}, {len(body)} bytes, not {file}")
-        for path in ["/../run.json", "/%2e%2e/%2e%2e/etc/passwd", "/no_such_file", "/%zz"]:
+        for path, want in [("/../run.json", 404), ("/%2e%2e/%2e%2e/etc/passwd", 404), ("/no_such_file", 404),
+                           ("/%zz", 400)]:
             status, _ = get(port, "GET", path)
-            if status != 404:
-                fail(f"GET {path}: status {status}, expected 404")
+            if status != want:
+                fail(f"GET {path}: status {status}, expected {want}")
         status, body = get(port, "HEAD", "/index.html")
         if status != 200 or body:
             fail(f"HEAD: status {status}, {len(body)} bytes of body")

@@ -6,6 +6,8 @@
 //   softlab-render --scene wine_glass --out strip.png f100.obj f1000.obj f2000.obj ...
 // Each positional argument is one tile; several files in one argument, separated by '+',
 // share a tile (the two lungs).
+#include "core/exit_status.hpp"
+#include "core/files.hpp"
 #include "solver/collision.hpp"
 #include "solver/mesh/mesh_io.hpp"
 #include "solver/scene/scene.hpp"
@@ -61,17 +63,22 @@ std::array<double, 16> look_at(const Vec3d& eye, const Vec3d& centre, const Vec3
           -s.dot(eye), -u.dot(eye), f.dot(eye), 1};
 }
 
+// The PNG is made in memory, then written as every softlab output is (core/files.hpp): never
+// onto a device or through a link the user did not name, a failure an IoError.
 void write_png(const std::string& file, int width, int height, const std::vector<unsigned char>& rgba) {
-  std::FILE* fp = std::fopen(file.c_str(), "wb");
-  if (!fp) throw InputError(file + ": cannot be opened for writing");
+  std::string bytes;
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png_create_info_struct(png);
   if (!png || !info || setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
-    std::fclose(fp);
-    throw InputError(file + ": PNG write failed");
+    throw IoError(file + ": PNG encoding failed");
   }
-  png_init_io(png, fp);
+  png_set_write_fn(
+      png, &bytes,
+      [](png_structp p, png_bytep data, png_size_t n) {
+        static_cast<std::string*>(png_get_io_ptr(p))->append(reinterpret_cast<const char*>(data), n);
+      },
+      [](png_structp) {});
   png_set_IHDR(png, info, png_uint_32(width), png_uint_32(height), 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
@@ -79,7 +86,7 @@ void write_png(const std::string& file, int width, int height, const std::vector
     png_write_row(png, const_cast<png_bytep>(rgba.data() + std::size_t(y) * std::size_t(width) * 4));
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  if (std::fclose(fp) != 0) throw InputError(file + ": write failed");
+  files::Output::user(file).write_atomic(bytes);
 }
 
 std::vector<std::string> split_plus(const std::string& s) {
@@ -194,11 +201,18 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "PNG file")->capture_default_str();
   app.add_option("--size", size, "Tile size in pixels")->capture_default_str()->check(CLI::Range(16, 4096));
   app.add_option("--up", up, "The meshes' up axis (the head mesh has z up)")->capture_default_str()->check(CLI::IsMember({"y", "z"}));
-  CLI11_PARSE(app, argc, argv);
+  // The exit statuses are softlab's (softlab --help): 1 bad input, 2 bad usage, 5 a file not written.
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    (void)app.exit(e);
+    return 2;
+  }
   try {
     return render(scene, tiles, out, size, up[0]);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "softlab-render: error: %s\n", e.what());
-    return 1;
+  } catch (...) {
+    return report_current_exception("softlab-render");
   }
 }

@@ -35,5 +35,7 @@ Handler add_view(CLI::App& sub);
 void add_threads_option(CLI::App& sub, int& threads);
 // --precision float|double.
 void add_precision_option(CLI::App& sub, std::string& precision);
+// --limit NAME=N (repeatable): raises or lowers one of the limits of core/limits.hpp.
+void add_limit_option(CLI::App& sub);
 
 }  // namespace softlab::cli

@@ -1,11 +1,12 @@
 // softlab — the command-line front end. Each sub-command is one function (its own file here)
 // and one line of the table below.
 #include "commands.hpp"
-#include "solver/simulation_error.hpp"
+#include "core/exit_status.hpp"
+#include "core/limits.hpp"
 
 #include <array>
+#include <csignal>
 #include <cstdio>
-#include <filesystem>
 
 namespace softlab::cli {
 
@@ -37,6 +38,16 @@ void add_threads_option(CLI::App& sub, int& threads) {
   sub.add_option("--threads", threads, "Worker threads (0 = all cores)")->check(CLI::NonNegativeNumber);
 }
 
+void add_limit_option(CLI::App& sub) {
+  std::string names;
+  for (const Limit& l : limits()) names += "\n    " + std::string(l.name) + " (" + std::to_string(static_cast<long long>(l.value)) + "): " + std::string(l.doc);
+  sub.add_option_function<std::vector<std::string>>(
+         "--limit", [](const std::vector<std::string>& v) { for (const std::string& s : v) set_limit(s); },
+         "NAME=N: a limit checked before allocating (repeatable):" + names)
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+}
+
 void add_precision_option(CLI::App& sub, std::string& precision) {
   sub.add_option("--precision", precision, "Floating-point type of the solver")
       ->capture_default_str()->check(CLI::IsMember({"float", "double"}));
@@ -47,35 +58,33 @@ void add_precision_option(CLI::App& sub, std::string& precision) {
 int main(int argc, char** argv) {
   using namespace softlab;
   CLI::App app{"softlab — a performance lab for the general soft body model.\n"
-               "Exit status: 0 ok, 1 bad input, 2 bad usage, 3 the simulation blew up,\n"
+               "Exit status: 0 ok, 1 bad input (a file, a scene field, a limit), 2 bad usage (an option,\n"
+               "or an output that is also an input), 3 the simulation blew up (a sweep: a run did),\n"
                "4 a backend disagreed with brute (neighbors --backend all), 5 a file could not be\n"
-               "written (disk full, unwritable folder), 128+N stopped by signal N (Ctrl-C: 130,\n"
-               "SIGTERM: 143) after a whole frame."};
+               "written (disk full, unwritable folder, a device or link as target), 128+N stopped by\n"
+               "signal N (Ctrl-C: 130, SIGTERM: 143, SIGHUP: 129, SIGPIPE: 141) after a whole frame."};
   app.require_subcommand(1);
+  std::signal(SIGXFSZ, SIG_IGN);  // a file-size limit is a failed write (exit 5), not a core dump
   std::vector<std::pair<CLI::App*, cli::Handler>> handlers;
   for (const cli::Command& c : cli::kCommands) {
     CLI::App* sub = app.add_subcommand(std::string(c.name), std::string(c.doc));
     handlers.emplace_back(sub, c.add(*sub));
   }
-  CLI11_PARSE(app, argc, argv);
   try {
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+      return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+      return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+      (void)app.exit(e);  // prints CLI11's message and the hint to --help
+      return 2;
+    }
     for (auto& [sub, run] : handlers)
       if (*sub) return run();
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "softlab: error: %s\n", e.what());
-    return 1;
-  } catch (const SimulationError& e) {
-    std::fprintf(stderr, "softlab: simulation stopped: %s\n", e.what());
-    return 3;
-  } catch (const IoError& e) {
-    std::fprintf(stderr, "softlab: I/O error: %s\n", e.what());
-    return 5;
-  } catch (const std::filesystem::filesystem_error& e) {
-    std::fprintf(stderr, "softlab: I/O error: %s\n", e.what());
-    return 5;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "softlab: error: %s\n", e.what());
-    return 1;
+  } catch (...) {
+    return report_current_exception("softlab");
   }
   return 0;
 }

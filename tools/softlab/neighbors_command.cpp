@@ -1,6 +1,7 @@
 // softlab neighbors: every pair within a radius in the user's own points, with one backend or
 // all of them side by side (each checked against brute force).
 #include "commands.hpp"
+#include "core/files.hpp"
 #include "neighbors/neighbor_search.hpp"
 #include "run/search_timing.hpp"
 #include "run/thread_limit.hpp"
@@ -54,7 +55,7 @@ void write_pairs(const std::filesystem::path& file, const Csr& lists) {
         const int len = std::snprintf(buf, sizeof buf, "%zu,%u\n", i, j);
         out.append(buf, static_cast<std::size_t>(len));
       }
-  write_file_atomic(file, out);
+  files::Output::user(file).write_atomic(out);
   std::printf("pairs: %s\n", file.string().c_str());
 }
 
@@ -97,8 +98,18 @@ int neighbors_with(const NeighborArgs& a) {
 
 int neighbors_command(const NeighborArgs& a) {
   if (!(a.radius > 0) || !std::isfinite(a.radius))
-    throw InputError("--radius must be positive and finite (got " + std::to_string(a.radius) + ")");
-  if (a.backend != "all") (void)neighbors::find_backend(a.backend);  // before reading the file
+    throw UsageError("--radius must be positive and finite (got " + std::to_string(a.radius) + ")");
+  if (a.backend != "all") {  // before reading the file
+    try {
+      (void)neighbors::find_backend(a.backend);
+    } catch (const InputError& e) {
+      throw UsageError(std::string("--backend: ") + e.what());
+    }
+  }
+  files::IoPlan plan;
+  plan.input(a.file, "the point file");
+  plan.output(a.pairs, "--pairs");
+  plan.check();
   const ThreadLimit limit(a.threads);
   return a.precision == "float" ? neighbors_with<float>(a) : neighbors_with<double>(a);
 }
@@ -116,6 +127,7 @@ Handler add_neighbors(CLI::App& sub) {
   sub.add_option("--repeat", a->repeat, "Timed repetitions (the best is reported)")
       ->capture_default_str()->check(CLI::PositiveNumber);
   add_precision_option(sub, a->precision);
+  add_limit_option(sub);
   return [a] { return neighbors_command(*a); };
 }
 

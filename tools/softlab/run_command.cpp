@@ -1,6 +1,7 @@
 // softlab run: one scene, its CSV, summary and mesh frames.
 #include "commands.hpp"
 #include "neighbors/neighbor_search.hpp"
+#include "core/files.hpp"
 #include "run/runner.hpp"
 #include "solver/integrator.hpp"
 #include "solver/scene/schema.hpp"
@@ -31,12 +32,18 @@ struct RunArgs {
   std::string preset;
 };
 
+// The default CSV's name: the scene's name made a safe file name (a name is not a path: "../x"
+// or "/etc/x" stays in the working folder), else the scene file's stem.
+std::string default_csv(const RunArgs& a, const Scene& scene) {
+  return files::safe_name(scene.name, std::filesystem::path(a.scene).stem().string()) + ".csv";
+}
+
 RunOptions options_of(const RunArgs& a, const Scene& scene) {
   RunOptions o;
   o.frames = a.frames;
   o.threads = a.threads;
   o.single_precision = a.precision == "float";
-  if (!a.no_csv) o.csv = a.csv.empty() ? scene.name + ".csv" : a.csv;
+  if (!a.no_csv) o.csv = a.csv.empty() ? default_csv(a, scene) : a.csv;
   if (!a.summary.empty()) o.summary = a.summary;
   else if (!o.csv.empty()) o.summary = o.csv.parent_path() / (o.csv.stem().string() + ".summary.json");
   o.frames_dir = a.frames_out;
@@ -52,7 +59,7 @@ int run_command(const RunArgs& a) {
     try {
       return std::string(find().name);
     } catch (const InputError& e) {
-      throw InputError(std::string(name) + ": " + e.what());
+      throw UsageError(std::string(name) + ": " + e.what());
     }
   };
   if (!a.backend.empty()) scene.backend = option("--backend", [&] { return neighbors::find_backend(a.backend); });
@@ -84,7 +91,7 @@ int run_command(const RunArgs& a) {
 Handler add_run(CLI::App& sub) {
   auto a = std::make_shared<RunArgs>();
   sub.add_option("scene", a->scene, "Scene file (.toml) or built-in scene name")->capture_default_str();
-  sub.add_option("--frames", a->frames, "Frames to run (default: the scene's)");
+  sub.add_option("--frames", a->frames, "Frames to run (default: the scene's)")->check(CLI::NonNegativeNumber);
   add_threads_option(sub, a->threads);
   sub.add_option("--csv", a->csv, "Per-frame CSV output (default: SCENE_NAME.csv; softlab list --columns)");
   sub.add_flag("--no-csv", a->no_csv, "Do not write a CSV");
@@ -103,6 +110,7 @@ Handler add_run(CLI::App& sub) {
   sub.add_option("--set", a->set, "KEY=VALUE: change the scene (repeatable). Keys: " + short_key_names() +
                                       ", dotted paths, case=NAME, preset=NAME (softlab list --keys)");
   sub.add_option("--preset", a->preset, "A published model's weights (softlab list)");
+  add_limit_option(sub);
   return [a] { return run_command(*a); };
 }
 

@@ -48,7 +48,7 @@ lab::SweepOptions options_of(const SweepArgs& a) {
                         : std::filesystem::path(a.out);
   if (!a.resume.empty()) {
     if (!a.out.empty() && std::filesystem::path(a.out) != std::filesystem::path(a.resume))
-      throw InputError("--resume " + a.resume + " and --out " + a.out + ": a resumed sweep writes where it began; give one");
+      throw UsageError("--resume " + a.resume + " and --out " + a.out + ": a resumed sweep writes where it began; give one");
     o.out = a.resume;
     o.resume = true;
   }
@@ -74,13 +74,13 @@ int sweep_command(const SweepArgs& a) {
   }
   if (!a.merge.empty()) {
     if (!a.scene.empty() || !a.set.empty() || !a.shard.empty() || !a.resume.empty())
-      throw InputError("--merge joins finished shard folders: give it only the folders (and --out)");
+      throw UsageError("--merge joins finished shard folders: give it only the folders (and --out)");
     const std::filesystem::path out = a.out.empty() ? std::filesystem::path(a.merge.front()) : std::filesystem::path(a.out);
     const std::size_t n = lab::merge_sweeps({a.merge.begin(), a.merge.end()}, out, std::cerr);
     std::printf("sweep: %zu run(s) merged\nsummary: %s\n", n, (out / "summary.csv").string().c_str());
     return 0;
   }
-  if (a.scene.empty()) throw InputError("sweep: give a scene (a .toml file or a built-in name), or --merge DIR...");
+  if (a.scene.empty()) throw UsageError("sweep: give a scene (a .toml file or a built-in name), or --merge DIR...");
   const lab::SweepOptions o = options_of(a);
   const auto runs = lab::run_sweep(o, std::cerr);
   int blew = 0, stopped = 0;
@@ -89,8 +89,13 @@ int sweep_command(const SweepArgs& a) {
     stopped += r.result.interrupted_by ? 1 : 0;
   }
   std::printf("sweep: %zu run(s), %d blew up, %d interrupted\nsummary: %s\n", runs.size(), blew, stopped,
-              (o.out / "summary.csv").string().c_str());
+              (o.out / lab::summary_name(o.shard, o.shards)).string().c_str());
   if (int sig = stop_requested()) return 128 + sig;
+  if (blew > 0) {  // the sweep finished, but not every run did: a script must be able to tell
+    std::fprintf(stderr, "softlab: %d of %zu run(s) blew up; their rows say where (status blew_up, error)\n", blew,
+                 runs.size());
+    return 3;
+  }
   return 0;
 }
 
@@ -106,7 +111,7 @@ Handler add_sweep(CLI::App& sub) {
   sub.add_option("--fix", a->fixed, "KEY=VALUE applied to every run (repeatable)");
   sub.add_option("--out", a->out, "Output folder (default: results/sweep/SCENE)");
   sub.add_option("--jobs", a->jobs, "Runs at once (0 = one per core)")->check(CLI::NonNegativeNumber);
-  sub.add_option("--frames", a->frames, "Frames per run (default: the scene's)");
+  sub.add_option("--frames", a->frames, "Frames per run (default: the scene's)")->check(CLI::NonNegativeNumber);
   add_precision_option(sub, a->precision);
   sub.add_option("--frames-out", a->frames_out, "Folder for mesh frames (one subfolder per run)");
   sub.add_option("--every", a->every, "Write a mesh frame every K frames")->capture_default_str()->check(CLI::PositiveNumber);
@@ -123,6 +128,7 @@ Handler add_sweep(CLI::App& sub) {
   sub.add_flag("--force-budget", a->force_budget,
                "Each run's force budget (RUN.budget.csv: each term of eq. 3.1 and the collision response per "
                "frame), each term's share and ms/frame in summary.csv, and a closing per-term summary");
+  add_limit_option(sub);
   return [a] { return sweep_command(*a); };
 }
 

@@ -22,7 +22,7 @@ int view_command(const ViewArgs& a) {
   if (!std::filesystem::is_directory(dir)) throw InputError(a.dir + ": not a folder");
   const std::filesystem::path assets = view_assets();
   if (std::filesystem::is_regular_file(dir / "run.json")) {
-    const PageInfo p = write_run_page(dir, assets);
+    const PageInfo p = write_run_page(dir, assets, dir);
     std::printf("page: %s (%zu frames, data %.1f MB)\n", p.page.string().c_str(), p.frames, double(p.data_bytes) / 1e6);
   } else {
     const PageInfo p = write_sweep_page(dir, assets);
@@ -40,6 +40,7 @@ Handler add_view(CLI::App& sub) {
       ->required();
   sub.add_option("--serve", a->port, "Serve the folder on 127.0.0.1:PORT until Ctrl-C (0: any free port)")
       ->check(CLI::Range(0, 65535));
+  add_limit_option(sub);
   return [a] { return view_command(*a); };
 }
 

@@ -1,12 +1,17 @@
 #include "view_page.hpp"
 
+#include "core/activity.hpp"
+#include "core/files.hpp"
+#include "core/limits.hpp"
 #include "lab/sweep_files.hpp"
+#include "run/frame_table.hpp"
 #include "neighbors/types.hpp"
 #include "run/vtk_files.hpp"
 #include "solver/mesh/mesh_io.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -52,42 +57,81 @@ void append_bytes(std::string& out, const T& value) {
 
 Json read_json(const fs::path& file) {
   try {
-    return Json::parse(read_file_bytes(file));
+    Json j = Json::parse(files::read_file(file));
+    if (!j.is_object()) throw InputError(file.string() + ": not a JSON object");
+    return j;
   } catch (const Json::exception& e) {
     throw InputError(file.string() + ": not valid JSON (" + e.what() + ")");
   }
 }
 
-void copy_assets(const fs::path& assets, const fs::path& dir) {
+void copy_assets(const fs::path& assets, const files::Folder& dir) {
   const fs::path npm = assets / "node_modules";
   const std::pair<fs::path, fs::path> files[] = {
-      {assets / "index.html", dir / "index.html"},
-      {assets / "viewer.js", dir / "lib/viewer.js"},
-      {assets / "viewer.css", dir / "lib/viewer.css"},
-      {npm / "three/build/three.min.js", dir / "lib/three.min.js"},
-      {npm / "three/LICENSE", dir / "lib/three.LICENSE"},
-      {npm / "uplot/dist/uPlot.iife.min.js", dir / "lib/uPlot.iife.min.js"},
-      {npm / "uplot/dist/uPlot.min.css", dir / "lib/uPlot.min.css"},
-      {npm / "uplot/LICENSE", dir / "lib/uPlot.LICENSE"},
+      {assets / "index.html", "index.html"},
+      {assets / "viewer.js", "lib/viewer.js"},
+      {assets / "viewer.css", "lib/viewer.css"},
+      {npm / "three/build/three.min.js", "lib/three.min.js"},
+      {npm / "three/LICENSE", "lib/three.LICENSE"},
+      {npm / "uplot/dist/uPlot.iife.min.js", "lib/uPlot.iife.min.js"},
+      {npm / "uplot/dist/uPlot.min.css", "lib/uPlot.min.css"},
+      {npm / "uplot/LICENSE", "lib/uPlot.LICENSE"},
   };
-  std::error_code ec;
-  fs::create_directories(dir / "lib", ec);
-  if (ec) throw IoError((dir / "lib").string() + ": cannot be created (" + ec.message() + ")");
+  const files::Folder lib = dir.sub("lib");  // never through a link planted as DIR/lib
   for (const auto& [from, to] : files) {
     if (!fs::is_regular_file(from))
       throw InputError(from.string() + ": missing; the viewer's libraries are installed by tools/install-deps.sh "
                                        "(npm ci --prefix " + assets.string() + ")");
-    write_file_atomic(to, read_file_bytes(from));
+    const std::string name = to.filename().string();
+    files::Output::in(to.has_parent_path() ? lib : dir, name).write_atomic(files::read_file(from));
   }
+}
+
+// `name`, a path that a file of the folder gives (run.json, run.pvd), resolved inside `root`:
+// links resolved, so that neither "../" nor a link can name a file outside. InputError naming
+// `what` and the file otherwise.
+fs::path inside(const fs::path& root, const fs::path& dir, const std::string& name, const std::string& what) {
+  std::error_code ec;
+  const fs::path base = fs::canonical(root, ec);
+  const fs::path p = ec ? fs::path() : fs::weakly_canonical(dir / name, ec);
+  if (!ec && !name.empty() && fs::path(name).is_relative()) {
+    const auto [end, rest] = std::mismatch(base.begin(), base.end(), p.begin(), p.end());
+    if (end == base.end()) return p;
+  }
+  throw InputError(what + ": '" + name.substr(0, 200) + "' lies outside " + root.string() +
+                   "; softlab view reads only files inside the folder it shows");
+}
+
+// The CSV that run.json names: a file inside the folder shown, or a softlab frame CSV beside it
+// (`softlab run --csv X --frames-out DIR` puts it there), known by its header. Nothing else on
+// the machine can be read into the page. Empty when it is neither.
+fs::path run_csv(const fs::path& root, const fs::path& dir, const std::string& name, const fs::path& meta_file) {
+  try {
+    return inside(root, dir, name, meta_file.string() + ": csv");
+  } catch (const InputError&) {
+  }
+  std::error_code ec;
+  const fs::path p = fs::weakly_canonical(dir / name, ec);
+  if (!ec && p.extension() == ".csv" && fs::is_regular_file(p, ec)) {
+    const std::string text = files::read_file(p);
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line) && line.starts_with("#")) {}
+    if (line == frame_csv_header()) return p;
+  }
+  std::fprintf(stderr, "softlab view: %s: csv '%s' is neither inside %s nor a softlab frame CSV; the page has no plot\n",
+               meta_file.string().c_str(), name.substr(0, 200).c_str(), root.string().c_str());
+  return {};
 }
 
 // The run's CSV as columns (the `# key: value` lines skipped); null when there is none.
 Json read_csv_columns(const fs::path& file) {
-  if (file.empty() || !fs::is_regular_file(file)) {
+  if (file.empty()) return nullptr;
+  if (!fs::is_regular_file(file)) {
     std::fprintf(stderr, "softlab view: %s: no CSV there; the page has no plot\n", file.string().c_str());
     return nullptr;
   }
-  std::istringstream in(read_file_bytes(file));
+  std::istringstream in(files::read_file(file));
   std::string line;
   while (std::getline(in, line) && line.starts_with("#")) {}
   Json columns = Json::array(), data = Json::array();
@@ -107,14 +151,14 @@ Json read_csv_columns(const fs::path& file) {
 }
 
 // One body's frames packed for the page: positions and each per-point array, frame after frame.
-Json pack_body(const fs::path& dir, const std::vector<std::string>& files, const Json& spec) {
+Json pack_body(const files::Folder& dir, const std::vector<std::string>& frame_files, const Json& spec) {
   std::string positions, triangles;
   std::map<std::string, std::pair<std::string, bool>> arrays;  // name: bytes, uint8?
   std::vector<std::string> order;
   std::size_t points = 0;
-  for (std::size_t f = 0; f < files.size(); ++f) {
-    const fs::path file = dir / files[f];
-    const VtkPolyData d = read_vtp(file);
+  for (std::size_t f = 0; f < frame_files.size(); ++f) {
+    const fs::path file = dir / frame_files[f];
+    const VtkPolyData d = parse_vtp(dir.read(frame_files[f]), file);
     if (f == 0) {
       points = d.points.tuples();
       for (std::uint32_t t : d.triangles) append_bytes(triangles, t);
@@ -138,27 +182,52 @@ Json pack_body(const fs::path& dir, const std::vector<std::string>& files, const
       }
     }
   }
-  Json out{{"name", spec.value("name", "body")}, {"points", points}, {"triangles", base64(triangles)},
-           {"positions", base64(positions)}, {"arrays", Json::array()}};
+  Json out{{"name", spec.is_object() ? spec.value("name", "body") : "body"}, {"points", points},
+           {"triangles", base64(triangles)}, {"positions", base64(positions)}, {"arrays", Json::array()}};
   for (const std::string& name : order) {
     const auto& [bytes, u8] = arrays[name];
-    if (bytes.size() != files.size() * points * (u8 ? 1 : 4))
-      throw InputError((dir / files.back()).string() + ": array '" + name + "' is missing from some frames");
+    if (bytes.size() != frame_files.size() * points * (u8 ? 1 : 4))
+      throw InputError((dir / frame_files.back()).string() + ": array '" + name + "' is missing from some frames");
     out["arrays"].push_back({{"name", name}, {"type", u8 ? "u8" : "f32"}, {"values", base64(bytes)}});
   }
   return out;
 }
 
-Json pack_colliders(const fs::path& file, const Json& colliders) {
-  const VtkPolyData d = read_vtp(file);
+// The bytes one frame of these bodies adds to the page (base64 of float32 positions and arrays),
+// from each body's first frame.
+double page_bytes_per_frame(const files::Folder& dir, const std::vector<std::vector<std::string>>& frame_files) {
+  double bytes = 0;
+  for (const auto& body : frame_files) {
+    if (body.empty()) continue;
+    const VtkPolyData d = parse_vtp(dir.read(body.front()), dir / body.front());
+    double per_point = 12;
+    for (const VtkArray& a : d.point_data)
+      per_point += a.type == VtkType::uint8 && a.components == 1 ? 1 : (a.components == 1 || a.components == 3 ? 4 : 0);
+    bytes += per_point * static_cast<double>(d.points.tuples());
+  }
+  return bytes * 4 / 3;
+}
+
+// A plain name of a file in the frames folder, as softlab writes them; anything else is refused.
+std::string file_of_folder(const Json& value, const std::string& fallback, const fs::path& where, const char* what) {
+  const std::string name = value.is_string() ? value.get<std::string>() : fallback;
+  if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos ||
+      name.find('\0') != std::string::npos)
+    throw InputError(where.string() + ": " + what + " '" + name.substr(0, 200) +
+                     "' is not a file of the folder (softlab view reads only files inside the folder it shows)");
+  return name;
+}
+
+Json pack_colliders(const VtkPolyData& d, const Json& colliders) {
   std::string pos, tri, which;
   for (double x : d.points.as_doubles()) append_bytes(pos, static_cast<float>(x));
   for (std::uint32_t t : d.triangles) append_bytes(tri, t);
   const VtkArray* cell = d.cell_data.empty() ? nullptr : &d.cell_data[0];
-  if (!cell || cell->tuples() != d.triangles.size() / 3) throw InputError(file.string() + ": no 'collider' cell array");
+  if (!cell || cell->tuples() != d.triangles.size() / 3) throw InputError("colliders.vtp: no 'collider' cell array");
   for (double c : cell->as_doubles()) append_bytes(which, static_cast<std::uint32_t>(c));
   Json types = Json::array();
-  for (const Json& c : colliders) types.push_back(c.value("type", ""));
+  if (colliders.is_array())
+    for (const Json& c : colliders) types.push_back(c.is_object() ? c.value("type", "") : "");
   return {{"positions", base64(pos)}, {"triangles", base64(tri)}, {"which", base64(which)}, {"types", types}};
 }
 
@@ -198,41 +267,71 @@ fs::path view_assets() {
   return SOFTLAB_VIEW_DIR;
 }
 
-PageInfo write_run_page(const fs::path& dir, const fs::path& assets) {
+// long: the page's parts, read and checked one after the other
+PageInfo write_run_page(const fs::path& dir, const fs::path& assets, const fs::path& root) {
   const fs::path meta_file = dir / "run.json";
   if (!fs::is_regular_file(meta_file))
     throw InputError(dir.string() + ": no run.json; write the frames with --frames-out DIR --format vtp");
+  const files::Folder folder = files::Folder::user(dir);
   const Json meta = read_json(meta_file);
-  const std::vector<PvdEntry> entries = read_pvd(dir / meta.value("series", "run.pvd"));
-  const std::size_t bodies = meta.contains("bodies") ? meta["bodies"].size() : 0;
-  std::vector<std::vector<std::string>> files(bodies);
-  Json frames = Json::array();
+  const std::string series = file_of_folder(meta.value("series", Json()), "run.pvd", meta_file, "series");
+  const std::vector<PvdEntry> entries = parse_pvd(folder.read(series), dir / series);
+  const std::size_t bodies = meta.contains("bodies") && meta["bodies"].is_array() ? meta["bodies"].size() : 0;
+  std::vector<std::vector<std::string>> frame_files(bodies);
+  std::vector<Json> all_frames;
   for (const PvdEntry& e : entries) {
     if (e.part < 0 || std::size_t(e.part) >= bodies)
-      throw InputError((dir / "run.pvd").string() + ": part " + std::to_string(e.part) + " is not a body of run.json");
-    files[std::size_t(e.part)].push_back(e.file);
+      throw InputError((dir / series).string() + ": part " + std::to_string(e.part) + " is not a body of run.json");
+    frame_files[std::size_t(e.part)].push_back(file_of_folder(e.file, "", dir / series, "DataSet file"));
     if (e.part != 0) continue;
     long long frame = 0;
-    if (std::sscanf(e.file.c_str(), "frame_%lld_body", &frame) != 1) frame = static_cast<long long>(frames.size());
-    frames.push_back({{"frame", frame}, {"time", e.time}});
+    if (std::sscanf(e.file.c_str(), "frame_%lld_body", &frame) != 1) frame = static_cast<long long>(all_frames.size());
+    all_frames.push_back({{"frame", frame}, {"time", e.time}});
   }
-  if (frames.empty()) throw InputError((dir / "run.pvd").string() + ": no frames");
+  if (all_frames.empty()) throw InputError((dir / series).string() + ": no frames");
+  for (std::size_t k = 0; k < bodies; ++k)
+    if (frame_files[k].size() != all_frames.size())
+      throw InputError((dir / series).string() + ": body " + std::to_string(k) + " has " +
+                       std::to_string(frame_files[k].size()) + " frames, body 0 " + std::to_string(all_frames.size()));
+  // The page's size is known before it is packed: past the page limits, every k-th frame is kept.
+  const double per_frame = page_bytes_per_frame(folder, frame_files);
+  if (per_frame > limit(LimitKind::page_bytes))
+    throw InputError(dir.string() + ": one frame takes " + std::to_string(static_cast<long long>(per_frame / 1e6)) +
+                     " MB of the page, more than its limit of " +
+                     std::to_string(static_cast<long long>(limit(LimitKind::page_bytes) / 1e6)) + " MB (" +
+                     limit_hint(LimitKind::page_bytes) + ")");
+  const double fit = std::min(limit(LimitKind::page_frames), std::floor(limit(LimitKind::page_bytes) / std::max(per_frame, 1.0)));
+  const std::size_t stride = static_cast<std::size_t>(std::ceil(static_cast<double>(all_frames.size()) / std::max(fit, 1.0)));
+  Json frames = Json::array();
+  for (std::size_t f = 0; f < all_frames.size(); f += stride) frames.push_back(all_frames[f]);
+  if (stride > 1) {
+    for (auto& body : frame_files) {
+      std::vector<std::string> kept;
+      for (std::size_t f = 0; f < body.size(); f += stride) kept.push_back(body[f]);
+      body = std::move(kept);
+    }
+    std::fprintf(stderr,
+                 "softlab view: %s: %zu frames do not fit the page (at most %.0f frames and %.0f MB): every %zu-th frame "
+                 "is shown, %zu in all (--limit page_frames=N and page_bytes=N keep more)\n",
+                 dir.string().c_str(), all_frames.size(), limit(LimitKind::page_frames),
+                 limit(LimitKind::page_bytes) / 1e6, stride, frames.size());
+  }
   Json run{{"meta", meta}, {"frames", frames}, {"bodies", Json::array()}, {"colliders", nullptr}, {"csv", nullptr}};
-  for (std::size_t k = 0; k < bodies; ++k) {
-    if (files[k].size() != frames.size())
-      throw InputError((dir / "run.pvd").string() + ": body " + std::to_string(k) + " has " +
-                       std::to_string(files[k].size()) + " frames, body 0 " + std::to_string(frames.size()));
-    run["bodies"].push_back(pack_body(dir, files[k], meta["bodies"][k]));
+  {
+    const Activity doing("packing " + std::to_string(frames.size()) + " frames of " + dir.string());
+    for (std::size_t k = 0; k < bodies; ++k) run["bodies"].push_back(pack_body(folder, frame_files[k], meta["bodies"][k]));
   }
-  if (meta.contains("colliders_file") && meta["colliders_file"].is_string())
-    run["colliders"] = pack_colliders(dir / meta["colliders_file"].get<std::string>(), meta["colliders"]);
-  if (meta.contains("csv") && meta["csv"].is_string()) run["csv"] = read_csv_columns(dir / meta["csv"].get<std::string>());
-  copy_assets(assets, dir);
-  std::error_code ec;
-  fs::create_directories(dir / "data", ec);
-  const fs::path data = dir / "data/run.js";
-  write_file_atomic(data, "window.SOFTLAB_RUN = " + run.dump() + ";\n");
-  return {dir / "index.html", frames.size(), 0, fs::file_size(data)};
+  if (meta.contains("colliders_file") && meta["colliders_file"].is_string()) {
+    const std::string name = file_of_folder(meta["colliders_file"], "", meta_file, "colliders_file");
+    run["colliders"] = pack_colliders(parse_vtp(folder.read(name), dir / name),
+                                      meta.contains("colliders") ? meta["colliders"] : Json::array());
+  }
+  if (meta.contains("csv") && meta["csv"].is_string())
+    run["csv"] = read_csv_columns(run_csv(root, dir, meta["csv"].get<std::string>(), meta_file));
+  copy_assets(assets, folder);
+  const std::string js = "window.SOFTLAB_RUN = " + run.dump(-1, ' ', false, Json::error_handler_t::replace) + ";\n";
+  files::Output::in(folder.sub("data"), "run.js").write_atomic(js);
+  return {dir / "index.html", frames.size(), 0, js.size()};
 }
 
 // long: the page is one table written top to bottom
@@ -240,8 +339,9 @@ PageInfo write_sweep_page(const fs::path& dir, const fs::path& assets) {
   const fs::path summary = dir / "summary.csv";
   if (!fs::is_regular_file(summary))
     throw InputError(dir.string() + ": neither a run's frames folder (run.json) nor a sweep's output (summary.csv)");
+  const files::Folder folder = files::Folder::user(dir);
   const std::map<std::string, fs::path> folders = frames_folders(dir);
-  std::istringstream in(read_file_bytes(summary));
+  std::istringstream in(folder.read("summary.csv"));
   std::string line, context;
   while (std::getline(in, line) && line.starts_with("#")) context += html_escaped(line.substr(1)) + "<br>\n";
   const std::vector<std::string> header = csv_fields(line);
@@ -256,7 +356,7 @@ PageInfo write_sweep_page(const fs::path& dir, const fs::path& assets) {
     std::string link = "<td>no frames</td>";
     if (csv_column < fields.size()) {
       if (const auto it = folders.find(fields[csv_column]); it != folders.end()) {
-        write_run_page(it->second, assets);
+        write_run_page(it->second, assets, dir);
         const std::string href = fs::relative(it->second / "index.html", dir).generic_string();
         link = "<td><a href=\"" + html_escaped(href) + "\">view</a></td>";
         ++info.linked;
@@ -270,16 +370,14 @@ PageInfo write_sweep_page(const fs::path& dir, const fs::path& assets) {
   std::string head = "<tr><th>page</th>";
   for (const std::string& h : header) head.append("<th>").append(html_escaped(h)).append("</th>");
   head += "</tr>\n";
-  std::error_code ec;
-  fs::create_directories(dir / "lib", ec);
-  write_file_atomic(dir / "lib/viewer.css", read_file_bytes(assets / "viewer.css"));
+  files::Output::in(folder.sub("lib"), "viewer.css").write_atomic(files::read_file(assets / "viewer.css"));
   std::string page = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>softlab sweep</title>\n"
                      "<link rel=\"stylesheet\" href=\"lib/viewer.css\">\n</head>\n<body>\n<header><h1>softlab sweep</h1>"
                      "<span id=\"subtitle\">";
   page.append(std::to_string(info.frames)).append(" runs, ").append(std::to_string(info.linked));
   page.append(" with frames</span></header>\n<main>\n<p>").append(context).append("</p>\n<table class=\"runs\">\n");
   page.append(head).append(rows).append("</table>\n</main>\n</body>\n</html>\n");
-  write_file_atomic(info.page, page);
+  files::Output::in(folder, "index.html").write_atomic(page);
   return info;
 }
 

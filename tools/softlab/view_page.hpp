@@ -28,8 +28,13 @@ struct PageInfo {
 // The viewer's files: $SOFTLAB_VIEW_DIR, else the source tree's tools/view.
 [[nodiscard]] std::filesystem::path view_assets();
 
-// Throws InputError naming the file at fault (a missing run.json, a cut-short frame, ...).
-PageInfo write_run_page(const std::filesystem::path& frames_dir, const std::filesystem::path& assets);
+// Throws InputError naming the file at fault (a missing run.json, a cut-short frame, a file it
+// names outside the folder, ...). Every name run.json and run.pvd give is a file of the frames
+// folder, read without following links; the CSV lies inside `root` (the folder `softlab view`
+// shows: the frames folder, or the sweep's) or is a softlab frame CSV. Frames past the page
+// limits (page_frames, page_bytes) are thinned to every k-th, with a message that says so.
+PageInfo write_run_page(const std::filesystem::path& frames_dir, const std::filesystem::path& assets,
+                        const std::filesystem::path& root);
 PageInfo write_sweep_page(const std::filesystem::path& sweep_dir, const std::filesystem::path& assets);
 
 }  // namespace softlab::cli

@@ -1,0 +1,6 @@
+# The lowest layer: the errors every layer throws, the limits checked before allocating, and the
+# one way to read and write files (core/files.hpp). It includes nothing of the layers above.
+file(GLOB softlab_core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(softlab_core ${softlab_core_sources})
+softlab_expose_headers(softlab_core PUBLIC core)
+target_link_libraries(softlab_core PUBLIC softlab_options)

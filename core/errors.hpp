@@ -1,0 +1,37 @@
+// The errors a user can meet, one class per exit status (README "Exit status"). Every layer
+// throws these; only the programs' main() turns them into a message and a status.
+#pragma once
+
+#include <stdexcept>
+
+namespace softlab {
+
+// Bad input: a file, a scene field, a value out of range, a limit passed. The message names the
+// file and line, or the field. Exit status 1.
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Bad usage: options that contradict each other or an output that is also an input. Exit 2,
+// the status of an option the parser itself refuses.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A simulation that cannot go on (a blow-up, a measure that is not finite) stops with this; its
+// message names the frame, the body, the point and the quantity where they are known. Exit 3.
+class SimulationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A file that could not be written (a full disk, an unwritable folder, a target that is a
+// device or a link softlab will not follow): not the user's input, so its own status, 5.
+class IoError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace softlab
