@@ -167,9 +167,22 @@
     $('frame').value = String(current);
     const f = run.frames[current];
     $('frame-label').textContent = `frame ${f.frame} · t = ${f.time.toFixed(4)} s (${current + 1}/${frameCount})`;
-    $('legend').innerHTML = colorBy ? `${colorBy}: ${ranges[colorBy][0].toPrecision(4)} … ${ranges[colorBy][1].toPrecision(4)}${bodies[0].arrays[colorBy] instanceof Uint8Array ? '' : ' (1–99 %)'}<div class="bar"></div>` : '';
+    showLegend();
     placeCursor();
     render();
+  }
+  // Every string from a data file (array and column names, the scene's name) goes in as text,
+  // never as HTML: a name like `<img onerror=…>` is shown, not run.
+  function showLegend() {
+    const legend = $('legend');
+    legend.replaceChildren();
+    if (!colorBy) return;
+    const [lo, hi] = ranges[colorBy];
+    const spread = bodies[0].arrays[colorBy] instanceof Uint8Array ? '' : ' (1–99 %)';
+    legend.append(document.createTextNode(`${colorBy}: ${lo.toPrecision(4)} … ${hi.toPrecision(4)}${spread}`));
+    const bar = document.createElement('div');
+    bar.className = 'bar';
+    legend.append(bar);
   }
   function placeCursor() {
     if (plot) plot.setCursor({ left: cursorLeft(current), top: plot.valToPos(csv.data[plotColumn][csvRow(current)], 'y') });
