@@ -148,7 +148,7 @@ void CellList<Real>::query_pairs(Real threshold, const std::array<int, 3>& reach
 
 template <class Real>
 void CellList<Real>::query_points(std::span<const Vec3<Real>> queries, Real radius,
-                                  const std::array<int, 3>& reach, Csr& out) const {
+                                  const std::array<double, 3>& reach, Csr& out) const {
   const Real r2 = radius * radius;
   const SoaView<Real> soa{xs_.data(), ys_.data(), zs_.data(), ids_.data()};
   const Index none = std::numeric_limits<Index>::max();  // an outside point is no indexed point
@@ -159,10 +159,10 @@ void CellList<Real>::query_points(std::span<const Vec3<Real>> queries, Real radi
       // The cell the query would fall in, unclamped (it may lie outside the grid); one far
       // outside touches no cell, and is decided in double before any cast to an integer.
       const double c = std::floor((static_cast<double>(q[a]) - origin_[a]) * inv_cell_[a]);
-      if (!(c >= -reach[a] && c <= static_cast<double>(dims_[a] - 1 + reach[a]))) return;
-      const auto ci = static_cast<std::int64_t>(c);
-      lo[a] = std::max<std::int64_t>(ci - reach[a], 0);
-      hi[a] = std::min<std::int64_t>(ci + reach[a], dims_[a] - 1);
+      const double last = static_cast<double>(dims_[a] - 1);
+      if (!(c >= -reach[a] && c <= last + reach[a])) return;
+      lo[a] = static_cast<std::int64_t>(std::max(c - reach[a], 0.0));
+      hi[a] = static_cast<std::int64_t>(std::min(c + reach[a], last));
     }
     std::size_t candidates = 0;
     for (std::int64_t y = lo[1]; y <= hi[1]; ++y)

@@ -37,8 +37,9 @@ class CellList {
   // Pairs i < j within `threshold`, sorted; same stencil.
   void query_pairs(Real threshold, const std::array<int, 3>& reach, std::vector<PointPair>& out) const;
 
-  // The indexed points within `radius` of each outside point, ascending; CSR in query order.
-  void query_points(std::span<const Vec3<Real>> queries, Real radius, const std::array<int, 3>& reach,
+  // The indexed points within `radius` of each outside point, ascending; CSR in query order. The
+  // reach is in cells and may be any size (a huge radius): the stencil is found in double.
+  void query_points(std::span<const Vec3<Real>> queries, Real radius, const std::array<double, 3>& reach,
                     Csr& out) const;
 
   [[nodiscard]] std::size_t memory_bytes() const;

@@ -1,5 +1,6 @@
 #include "neighbors/dynamic_grid.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace softlab::neighbors {
@@ -30,10 +31,19 @@ void DynamicGrid<Real>::do_build() {
 }
 
 template <class Real>
+std::array<double, 3> DynamicGrid<Real>::reach_cells(Real threshold) const {
+  std::array<double, 3> k{};
+  for (int a = 0; a < 3; ++a) k[a] = std::ceil((static_cast<double>(threshold) + margin_) / cell_[a]);
+  return k;
+}
+
+template <class Real>
 std::array<int, 3> DynamicGrid<Real>::reach(Real threshold) const {
+  // Clamped in double, before the cast: a radius of 10^9 over cells of 10^-2 is every cell, not
+  // an overflow of int to no cell at all.
+  const std::array<double, 3> cells = reach_cells(threshold);
   std::array<int, 3> k{};
-  for (int a = 0; a < 3; ++a)
-    k[a] = static_cast<int>(std::ceil((static_cast<double>(threshold) + margin_) / cell_[a]));
+  for (int a = 0; a < 3; ++a) k[a] = static_cast<int>(std::min(cells[a], static_cast<double>(cells_.dims()[a])));
   return k;
 }
 

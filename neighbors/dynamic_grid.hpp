@@ -28,10 +28,13 @@ class DynamicGrid final : public NeighborSearch<Real> {
     cells_.query_pairs(threshold, reach(threshold), out);
   }
   void do_query_points(std::span<const Vec3<Real>> queries, Csr& out) const override {
-    cells_.query_points(queries, this->radius_, reach(this->radius_), out);
+    cells_.query_points(queries, this->radius_, reach_cells(this->radius_), out);
   }
 
  private:
+  // The cells a threshold spans per axis (any size), and the same clamped to the grid: a reach
+  // past its edge scans no more cells than one to it (all the points' own queries need).
+  [[nodiscard]] std::array<double, 3> reach_cells(Real threshold) const;
   [[nodiscard]] std::array<int, 3> reach(Real threshold) const;
 
   double fixed_cell_;

@@ -177,6 +177,16 @@ TEST_P(Backend, ZeroAndOnePoints) {
 
 TEST_P(Backend, RadiusLargerThanTheDomain) { expect_all(GetParam(), uniform(300, 1.0, 8), 5.0); }
 
+// Radii far past the domain and the cells (dynamic_grid's reach once overflowed an int and found
+// no pair at all above about 6e8): every pair, on clustered and spread points.
+TEST_P(Backend, HugeRadiiFindEveryPair) {
+  std::vector<Vec3d> pts = uniform(200, 1.0, 9);
+  const std::vector<Vec3d> far = uniform(100, 1e3, 10, Vec3d(-5e3, 2e3, -1e3));
+  pts.insert(pts.end(), far.begin(), far.end());
+  for (double r : {6e8, 1e9, 1e12}) expect_all(GetParam(), pts, r);
+  expect_same_as_brute<double>(GetParam(), pts, 1e30);
+}
+
 TEST_P(Backend, OneAndTwoThreadsGiveIdenticalLists) {
   // Uniform points, and three far-apart clusters in shuffled order.
   std::vector<Vec3d> clusters;
