@@ -19,13 +19,13 @@
 //   shape            RMS distance of the centred points from the reference's at 8 fixed times,
 //                    over the reference's RMS radius (mean of the 8)
 #include "bench/bullet_body.hpp"
+#include "core/errors.hpp"
 #include "core/files.hpp"
 #include "run/csv.hpp"
 #include "run/thread_limit.hpp"
 #include "solver/integrator.hpp"
 #include "solver/mesh/generators.hpp"
 #include "solver/scene/library.hpp"
-#include "core/errors.hpp"
 #include "solver/world.hpp"
 
 #include <algorithm>

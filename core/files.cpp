@@ -1,8 +1,8 @@
 #include "core/files.hpp"
 
 #include "core/errors.hpp"
-#include "core/unique_fd.hpp"
 #include "core/limits.hpp"
+#include "core/unique_fd.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>

@@ -4,8 +4,8 @@
 // sweep and the accuracy lab (steps) all run through it.
 #pragma once
 
-#include "run/stop_signal.hpp"
 #include "core/errors.hpp"
+#include "run/stop_signal.hpp"
 #include "solver/world.hpp"
 
 #include <chrono>

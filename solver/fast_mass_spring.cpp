@@ -1,7 +1,7 @@
 #include "solver/fast_mass_spring.hpp"
 
-#include "solver/parallel.hpp"
 #include "core/errors.hpp"
+#include "solver/parallel.hpp"
 
 #include <Eigen/SparseCholesky>
 

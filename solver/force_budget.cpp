@@ -1,8 +1,8 @@
 #include "solver/force_budget.hpp"
 
+#include "core/errors.hpp"
 #include "solver/gravity_force.hpp"
 #include "solver/pressure_force.hpp"
-#include "core/errors.hpp"
 #include "solver/sph_force.hpp"
 #include "solver/spring_force.hpp"
 

@@ -1,8 +1,8 @@
 #include "solver/pressure_force.hpp"
 
+#include "core/errors.hpp"
 #include "solver/parallel.hpp"
 #include "solver/point_simd.hpp"
-#include "core/errors.hpp"
 
 #include <algorithm>
 #include <limits>

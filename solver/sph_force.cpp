@@ -1,7 +1,7 @@
 #include "solver/sph_force.hpp"
 
-#include "solver/parallel.hpp"
 #include "core/errors.hpp"
+#include "solver/parallel.hpp"
 
 #include <algorithm>
 #include <cmath>

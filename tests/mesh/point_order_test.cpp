@@ -1,11 +1,11 @@
 // The stored point order (solver/mesh/point_order.hpp): reverse Cuthill–McKee is a permutation
 // that brings every spring's ends near each other, the renumbered mesh is the same surface, and
 // a body built from a mesh keeps the mesh's own numbering for what the user sees.
+#include "core/errors.hpp"
 #include "neighbors/cell_list.hpp"
 #include "solver/mesh/generators.hpp"
 #include "solver/mesh/point_order.hpp"
 #include "solver/scene/library.hpp"
-#include "core/errors.hpp"
 #include "solver/soft_body.hpp"
 #include "solver/world.hpp"
 #include "test_util.hpp"

@@ -1,8 +1,8 @@
 // The solver at the extremes: every case either runs stably or stops through the blow-up
 // detector with its message — never a crash, a hang, or a non-finite number in the CSV.
+#include "core/errors.hpp"
 #include "run/runner.hpp"
 #include "solver/scene/library.hpp"
-#include "core/errors.hpp"
 #include "solver/world.hpp"
 #include "test_util.hpp"
 

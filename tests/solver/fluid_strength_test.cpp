@@ -1,9 +1,9 @@
 // The fluid strength S (solver/fluid_strength.hpp): the closed form against a finite-difference
 // probe of the real force kernels on three meshes, a scene's strength setting k, and the SPH
 // search's answer to a blown-up point.
+#include "core/errors.hpp"
 #include "solver/fluid_strength.hpp"
 #include "solver/scene/builtin_scenes.hpp"
-#include "core/errors.hpp"
 #include "solver/sph_force.hpp"
 #include "solver/spring_force.hpp"
 #include "test_util.hpp"

@@ -1,8 +1,8 @@
+#include "core/errors.hpp"
 #include "neighbors/neighbor_search.hpp"
 #include "run/runner.hpp"
 #include "solver/scene/builtin_scenes.hpp"
 #include "solver/scene/library.hpp"
-#include "core/errors.hpp"
 #include "solver/world.hpp"
 #include "test_util.hpp"
 

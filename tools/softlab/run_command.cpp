@@ -1,7 +1,7 @@
 // softlab run: one scene, its CSV, summary and mesh frames.
 #include "commands.hpp"
-#include "neighbors/neighbor_search.hpp"
 #include "core/files.hpp"
+#include "neighbors/neighbor_search.hpp"
 #include "run/runner.hpp"
 #include "solver/integrator.hpp"
 #include "solver/scene/schema.hpp"

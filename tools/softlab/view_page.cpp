@@ -4,8 +4,8 @@
 #include "core/files.hpp"
 #include "core/limits.hpp"
 #include "lab/sweep_files.hpp"
-#include "run/frame_table.hpp"
 #include "neighbors/types.hpp"
+#include "run/frame_table.hpp"
 #include "run/vtk_files.hpp"
 #include "solver/mesh/mesh_io.hpp"
 
