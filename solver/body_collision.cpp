@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <limits>
 #include <numeric>
+#include <sstream>
 
 namespace softlab {
 
@@ -151,6 +152,27 @@ std::size_t BodyCollision<Real>::resolve(std::vector<SoftBody<Real>>& bodies) {
   });
   pairs_ = touching;
   return touching;
+}
+
+template <class Real>
+void BodyCollision<Real>::check_apart(const std::vector<SoftBody<Real>>& bodies) {
+  if (bodies.size() < 2) return;
+  broad_phase(bodies);
+  if (x_.empty()) return;
+  search_->build(x_, distance_);
+  search_->query_all(lists_);
+  for (std::size_t i = 0; i < x_.size(); ++i)
+    for (Index j : lists_.row(i)) {
+      const Real len = (x_[i] - x_[j]).norm();
+      if (body_of_[j] == body_of_[i] || !(len < distance_)) continue;
+      const SoftBody<Real>&a = bodies[body_of_[i]], &b = bodies[body_of_[j]];
+      std::ostringstream msg;
+      msg << "bodies '" << a.spec.name << "' and '" << b.spec.name << "' start in contact: point "
+          << a.user_point(point_of_[i]) << " of '" << a.spec.name << "' is " << len << " m from point "
+          << b.user_point(point_of_[j]) << " of '" << b.spec.name << "', closer than contact_distance " << distance_
+          << " m; move them apart (translate, spacing) or set contact_distance = 0";
+      throw InputError(msg.str());
+    }
 }
 
 template class BodyCollision<float>;

@@ -28,6 +28,11 @@ class BodyCollision {
   BodyCollision(double distance, double restitution, std::string_view backend);
   // Resolves contacts between different bodies; returns the number of points in contact.
   std::size_t resolve(std::vector<SoftBody<Real>>& bodies);
+
+  // Bodies that start in contact are refused (InputError naming the first pair of points of
+  // different bodies closer than the contact distance, in the order of bodies, then points):
+  // coincident bodies would be pushed apart by up to d/2 every step, forever.
+  void check_apart(const std::vector<SoftBody<Real>>& bodies);
   [[nodiscard]] std::size_t last_pairs() const { return pairs_; }
   // Points the latest broad phase kept for the search (those that can touch another body).
   [[nodiscard]] std::size_t last_candidates() const { return x_.size(); }

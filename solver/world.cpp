@@ -1,11 +1,11 @@
 #include "solver/world.hpp"
 
+#include "core/errors.hpp"
 #include "core/hash.hpp"
 #include "solver/gravity_force.hpp"
 #include "solver/measures.hpp"
 #include "solver/parallel.hpp"
 #include "solver/pressure_force.hpp"
-#include "core/errors.hpp"
 #include "solver/sph_force.hpp"
 #include "solver/spring_force.hpp"
 #include "solver/sweep.hpp"
@@ -108,9 +108,11 @@ template <class Real>
 void World<Real>::init_controls() {
   for (std::size_t k = 0; k < bodies_.size(); ++k)  // per body: schemes keep scratch between calls
     integrators_.push_back(make_integrator<Real>(scene_.integrator, IntegratorSettings::of(scene_)));
-  if (scene_.contact_distance > 0)
+  if (scene_.contact_distance > 0) {
     contact_ = std::make_unique<BodyCollision<Real>>(scene_.contact_distance, scene_.contact_restitution,
                                                      scene_.contact_backend);
+    contact_->check_apart(bodies_);
+  }
   lungs_.assign(bodies_.size(), LungState{});
   for (const SoftBody<Real>& b : bodies_) rest_harmonics_.push_back(rest_harmonics<Real>(b));
   for (std::size_t k = 0; k < bodies_.size(); ++k) {
