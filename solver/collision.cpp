@@ -26,6 +26,10 @@ Collider<Real>::Collider(const ColliderSpec& s)
   remove_unreferenced_points(m);
   scale(m, s.scale);
   translate(m, s.translate);
+  for (const Vec3d& p : m.points)
+    if (!(p.cwiseAbs().maxCoeff() <= 1e6))
+      throw InputError("collider '" + s.name + "' (" + s.file.string() + "): a point lies outside the +-1e6 m a scene "
+                       "may span after scale and translate");
   try {
     shape = std::make_shared<const MeshShape<Real>>(
         m, s.mode, s.threshold, s.depth);

@@ -123,7 +123,14 @@ template <class Real>
 SoftBody<Real> make_soft_body(const BodySpec& spec, const Mesh& mesh_in, std::string_view backend,
                               const neighbors::BackendOptions& options) {
   Mesh mesh = mesh_in;
-  const std::string who = "body '" + spec.name + "'";
+  const std::string who = "body '" + spec.name + "' (" +
+                          (spec.mesh.file.empty() ? "generator " + spec.mesh.generator : "mesh " + spec.mesh.file.string()) +
+                          ")";
+  for (std::size_t i = 0; i < mesh.points.size(); ++i)  // placed: scale and translate can carry a point off
+    if (!(mesh.points[i].cwiseAbs().maxCoeff() <= 1e6))
+      throw InputError(who + ": point " + std::to_string(i) + " lies at " + std::to_string(mesh.points[i].x()) + ", " +
+                       std::to_string(mesh.points[i].y()) + ", " + std::to_string(mesh.points[i].z()) +
+                       " m after scale and translate, outside the +-1e6 m a scene may span");
   if (mesh.points.empty()) throw InputError(who + ": the mesh has no points (empty body)");
   // Points no triangle uses would be free particles without springs; they are dropped.
   remove_unreferenced_points(mesh);
@@ -134,9 +141,12 @@ SoftBody<Real> make_soft_body(const BodySpec& spec, const Mesh& mesh_in, std::st
   // Checked in the user's numbering, so an error names the mesh's own triangles and points.
   const MeshTopology user_topology = build_topology(mesh);
   if (!user_topology.consistent_winding)
-    throw InputError(who + ": triangles are not consistently wound (normals would point both ways)");
-  if (spec.weights.gamma > 0 && spec.pressure_n > 0 && user_topology.closed() && signed_volume(mesh) <= 0)
-    throw InputError(who + ": the closed mesh is wound inward (negative volume); flip its faces");
+    throw InputError(who + ": triangles are not consistently wound: " + orientation_fault(mesh));
+  if (spec.weights.gamma > 0 && spec.pressure_n > 0 && user_topology.closed() && signed_volume(mesh) <= 0) {
+    const std::string fault = orientation_fault(mesh);
+    throw InputError(who + (fault.empty() ? ": the closed mesh is wound inward (negative volume); flip its faces"
+                                          : ": the closed mesh encloses no volume: " + fault));
+  }
   // Stored so that a point's springs and triangles lie near it in memory (solver/mesh/point_order.hpp).
   Renumbered stored = renumber(mesh, reverse_cuthill_mckee(user_topology, mesh.points));
   MeshTopology topology = build_topology(stored.mesh);

@@ -134,15 +134,20 @@ Mesh floor_grid(int divisions, double size) {
 }
 
 namespace {
+// Point counts in double, so that no parameter overflows them (the counts of the comments above).
+double sphere_points(const MeshSource& s) { return 2.0 + double(s.segments) * (double(s.rings) - 1.0); }
+
 constexpr std::array<GeneratorInfo, 4> kGenerators{{
     {"uv_sphere", [](const MeshSource& s) { return uv_sphere(s.segments, s.rings, s.radius); },
-     "UV sphere: segments, rings, radius (the seed's body: 32, 63)"},
+     "UV sphere: segments, rings, radius (the seed's body: 32, 63)", sphere_points},
     {"icosphere", [](const MeshSource& s) { return icosphere(s.subdivisions, s.radius); },
-     "subdivided icosahedron: subdivisions, radius (2: the 162-point space blob)"},
+     "subdivided icosahedron: subdivisions, radius (2: the 162-point space blob)",
+     [](const MeshSource& s) { return 10.0 * std::pow(4.0, s.subdivisions) + 2.0; }},
     {"lung", [](const MeshSource& s) { return lung_lobe(s.segments, s.rings, s.radius, s.side); },
-     "a lung-like lobe: segments, rings, radius, side (+1 right, -1 left)"},
+     "a lung-like lobe: segments, rings, radius, side (+1 right, -1 left)", sphere_points},
     {"floor", [](const MeshSource& s) { return floor_grid(s.divisions, s.size); },
-     "a square open floor in y = 0: divisions, size"},
+     "a square open floor in y = 0: divisions, size",
+     [](const MeshSource& s) { return (double(s.divisions) + 1.0) * (double(s.divisions) + 1.0); }},
 }};
 }  // namespace
 

@@ -29,6 +29,7 @@ struct GeneratorInfo {
   std::string_view name;
   Mesh (*build)(const MeshSource&);
   std::string_view doc;
+  double (*points)(const MeshSource&);  // how many points build() makes, before it allocates
 };
 [[nodiscard]] std::span<const GeneratorInfo> generators();
 // The generator called `name`; throws InputError naming the known ones otherwise.

@@ -1,6 +1,7 @@
 #include "solver/mesh/mesh.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <string>
@@ -86,6 +87,51 @@ MeshTopology build_topology(const Mesh& mesh) {
     for (Index v : mesh.triangles[t]) pt.emplace_back(v, static_cast<Index>(t));
   topo.point_triangles = make_csr(n, pt);
   return topo;
+}
+
+std::string orientation_fault(const Mesh& mesh) {
+  std::vector<std::pair<Triangle, std::size_t>> sorted;  // corners in order, the triangle
+  sorted.reserve(mesh.triangles.size());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    Triangle c = mesh.triangles[t];
+    std::sort(c.begin(), c.end());
+    sorted.emplace_back(c, t);
+  }
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t k = 1; k < sorted.size(); ++k)
+    if (sorted[k].first == sorted[k - 1].first)
+      return "triangle " + std::to_string(sorted[k].second) + " repeats the corners of triangle " +
+             std::to_string(sorted[k - 1].second) + " (a duplicated face; remove it)";
+  std::vector<Index> order(mesh.points.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<Index>(i);
+  const auto less = [&](Index a, Index b) {
+    const Vec3d &p = mesh.points[a], &q = mesh.points[b];
+    return p.x() != q.x() ? p.x() < q.x() : p.y() != q.y() ? p.y() < q.y() : p.z() != q.z() ? p.z() < q.z() : a < b;
+  };
+  std::sort(order.begin(), order.end(), less);
+  std::size_t same = 0;
+  Index first_a = 0, first_b = 0;
+  for (std::size_t k = 1; k < order.size(); ++k)
+    if (mesh.points[order[k]] == mesh.points[order[k - 1]] && same++ == 0)
+      first_a = order[k - 1], first_b = order[k];
+  if (same > 0) {
+    const Vec3d& p = mesh.points[first_a];
+    char where[96];
+    std::snprintf(where, sizeof where, "(%.9g, %.9g, %.9g)", p.x(), p.y(), p.z());
+    return std::to_string(same) + " point(s) coincide with others, the first points " + std::to_string(first_a) +
+           " and " + std::to_string(first_b) + " at " + where +
+           ": the mesh is not welded (its triangles share no edges there); merge them";
+  }
+  std::vector<std::pair<Edge, std::size_t>> directed;  // each triangle's edges, as they run
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) directed.push_back({{mesh.triangles[t][k], mesh.triangles[t][(k + 1) % 3]}, t});
+  std::sort(directed.begin(), directed.end());
+  for (std::size_t k = 1; k < directed.size(); ++k)
+    if (directed[k].first == directed[k - 1].first)
+      return "triangles " + std::to_string(directed[k - 1].second) + " and " + std::to_string(directed[k].second) +
+             " both run along edge " + std::to_string(directed[k].first[0]) + " -> " +
+             std::to_string(directed[k].first[1]) + " (flip one of them)";
+  return {};
 }
 
 MeshTopology spring_topology(std::size_t n, std::vector<Edge> edges) {

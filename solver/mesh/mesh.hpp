@@ -38,6 +38,11 @@ struct MeshTopology {
 // unique with lower index first. Throws InputError for an out-of-range or self edge.
 [[nodiscard]] MeshTopology spring_topology(std::size_t points, std::vector<Edge> edges);
 
+// Why a mesh's triangles cannot be wound one way, or enclose no volume, in the order a user fixes
+// them: a triangle that repeats another's corners, points that coincide (an unwelded mesh), or
+// the first edge two triangles run along the same way. Indices count from 0. Empty: none.
+[[nodiscard]] std::string orientation_fault(const Mesh& mesh);
+
 // Signed volume by the divergence theorem: positive when a closed mesh's winding is outward.
 [[nodiscard]] double signed_volume(const Mesh& mesh);
 

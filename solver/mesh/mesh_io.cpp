@@ -119,10 +119,12 @@ std::vector<Vec3d> parse_point_csv(std::string_view text, std::string_view name)
     if (tok.size() != 3)
       fail(name, lines.number(), "expected 3 values (x,y,z), found " + std::to_string(tok.size()));
     Vec3d p;
-    bool numeric = true;
-    for (int c = 0; c < 3; ++c) numeric = numeric && parse_double(tok[c], p[c]);
-    if (!numeric) {
-      if (points.empty() && lines.number() == 1) continue;  // a header line such as x,y,z
+    int numbers = 0;
+    for (int c = 0; c < 3; ++c) numbers += parse_double(tok[c], p[c]) ? 1 : 0;
+    if (numbers < 3) {
+      // A header names its columns (x,y,z): no field of it is a number. A first line with some
+      // numbers is a data row with a typo, and is refused as one.
+      if (numbers == 0 && points.empty() && lines.number() == 1) continue;
       fail(name, lines.number(), "bad number in " + show(line));
     }
     if (!p.allFinite()) fail(name, lines.number(), "non-finite coordinate in " + show(line));

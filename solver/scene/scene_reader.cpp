@@ -3,6 +3,7 @@
 // every key no declaration names is refused.
 #include "solver/scene/scene_reader.hpp"
 
+#include "core/limits.hpp"
 #include "neighbors/neighbor_search.hpp"
 #include "solver/integrator.hpp"
 #include "solver/scene/schema_keys.hpp"
@@ -41,6 +42,28 @@ void check_name(const Fields& f, const toml::node* n, std::string_view key, Chec
   }
 }
 
+// The physical range of a value by its unit: finite is not enough (a plane at 1e300 m put inf in
+// every row). A length or a speed beyond 10^6 (1,000 km, 1,000 km/s) is no soft body's; a time
+// step under 10^-12 s never ends. Stiffnesses, energies and plain numbers stop at 10^15.
+struct Range {
+  double max_abs, min_positive;
+};
+Range range_of(std::string_view unit) {
+  if (unit == "m" || unit == "m/s" || unit == "m/s^2") return {1e6, unit == "m" ? 1e-9 : 0};
+  if (unit == "s") return {1e6, 1e-12};
+  if (unit == "kg") return {1e12, 1e-15};
+  return {1e15, 0};
+}
+
+void check_range(const Fields& f, const toml::node* n, std::string_view key, std::string_view unit, double v) {
+  const Range r = range_of(unit);
+  const std::string u = unit.empty() ? "" : " " + std::string(unit);
+  if (!(std::abs(v) <= r.max_abs))
+    f.fail(n, key, "must lie within +-" + format_number(r.max_abs) + u + " (got " + format_number(v) + ")");
+  if (v > 0 && v < r.min_positive)
+    f.fail(n, key, "must be 0 or at least " + format_number(r.min_positive) + u + " (got " + format_number(v) + ")");
+}
+
 void check_number(const Fields& f, const toml::node* n, std::string_view key, Check check, double v) {
   const std::string got = " (got " + format_number(v) + ")";
   if (check == Check::positive && !(v > 0)) f.fail(n, key, "must be > 0" + got);
@@ -64,6 +87,9 @@ void read_keys(Fields& f, const Section<T>& section, T& target) {
     if (n) {
       const schema::Value v = read_value(f, n, d.name, d.type, d.choices);
       if (d.type == KeyType::text) check_name(f, n, d.name, d.check, v.text);
+      if (d.type == KeyType::number) check_range(f, n, d.name, d.unit, v.number);
+      if (d.type == KeyType::vec3)
+        for (int c = 0; c < 3; ++c) check_range(f, n, d.name, d.unit, v.vec[c]);
       d.set(target, v);
     }
     if (const std::optional<double> number = d.number_of(target)) check_number(f, n, d.name, d.check, *number);
@@ -117,6 +143,20 @@ std::vector<BodySpec> read_body(const toml::table& t, const std::string& path, s
   b.lung.on = read_table(f, "lung", schema::kLung, b.lung);
   read_table(f, "pressure", schema::kPressure, b);
   f.finish();
+  // Limits before anything is built: the lattice's bodies, and the points a generator makes.
+  const double copies = double(b.copies[0]) * double(b.copies[1]) * double(b.copies[2]);
+  if (copies > limit(LimitKind::bodies))
+    f.fail(t.get("copies"), "copies", "a lattice of " + format_number(copies) + " bodies is over the limit of " +
+                                          format_number(limit(LimitKind::bodies)) + " (" +
+                                          limit_hint(LimitKind::bodies) + ")");
+  if (!b.mesh.generator.empty()) {
+    const double points = find_generator(b.mesh.generator).points(b.mesh) * copies;
+    if (points > limit(LimitKind::points))
+      f.fail(t.get("mesh"), "mesh", "generator " + b.mesh.generator + " makes " + format_number(points) +
+                                        " points" + (copies > 1 ? " over the lattice's copies" : "") +
+                                        ", over the limit of " + format_number(limit(LimitKind::points)) + " (" +
+                                        limit_hint(LimitKind::points) + ")");
+  }
   return lattice_copies(b);
 }
 
@@ -128,8 +168,9 @@ ColliderSpec read_collider(const toml::table& t, const std::string& path, std::s
   read_keys(f, schema::kCollider, c);
   if (!t.get("name")) c.name = std::string(entry_type(c));
   if (c.kind == ColliderSpec::Kind::plane) {
-    if (c.normal.norm() < 1e-12) f.fail(t.get("normal"), "normal", "must not be zero");
-    c.normal.normalize();
+    const double length = c.normal.norm();  // each component is within 1e15: no overflow
+    if (!(length >= 1e-12)) f.fail(t.get("normal"), "normal", "must not be zero (its length is " + format_number(length) + ")");
+    c.normal /= length;
   } else if (c.kind == ColliderSpec::Kind::sphere) {
     if (!t.get("radii")) c.radii = Vec3d::Constant(c.radius);
     if (!(c.radii.minCoeff() > 0)) f.fail(t.get("radii"), "radii", "every semi-axis must be > 0");
@@ -168,8 +209,12 @@ std::filesystem::path resolve_mesh_file(const Fields& f, const toml::node* node,
     p = exists(beside) ? beside : mesh_dir() / p;
   }
   if (!exists(p))
-    f.fail(node, "file", "mesh file '" + mesh_file + "' not found (looked in " + base_dir.string() + " and " +
-                             mesh_dir().string() + ")");
+    f.fail(node, "file", "mesh file '" + mesh_file + "' not found (" +
+                             (std::filesystem::path(mesh_file).is_absolute()
+                                  ? std::string("no such file")
+                                  : "looked beside the scene, in " + (base_dir.empty() ? "." : base_dir.string()) +
+                                        ", and in the built-in meshes, " + mesh_dir().string()) +
+                             ")");
   return p;
 }
 
@@ -188,6 +233,11 @@ Scene read_scene(const toml::table& root, std::string_view name, const std::file
   });
   top.finish();
   if (scene.bodies.empty()) top.fail(&root, "body", "the scene has no [[body]]");
+  double points = 0;
+  for (const BodySpec& b : scene.bodies)
+    if (!b.mesh.generator.empty()) points += find_generator(b.mesh.generator).points(b.mesh);
+  check_limit(LimitKind::bodies, static_cast<double>(scene.bodies.size()), std::string(name) + ": the scene's bodies");
+  check_limit(LimitKind::points, points, std::string(name) + ": the points its generators make");
   return scene;
 }
 

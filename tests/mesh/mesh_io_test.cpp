@@ -162,6 +162,15 @@ TEST(PlyReader, BinaryTruncationAndBadIndicesNameTheElement) {
   EXPECT_EQ(parse_ply(h + body + ok, "b.ply").triangles.size(), 1u);
 }
 
+// A header names its columns; a first line with a number in it is data, and a typo there is an
+// error like on any other line (it was once taken for a header and dropped without a word).
+TEST(PointFiles, OnlyAFirstLineWithoutNumbersIsAHeader) {
+  EXPECT_EQ(parse_point_csv("x,y,z\n1,2,3\n", "p.csv").size(), 1u);
+  EXPECT_EQ(parse_point_csv("1,2,3\n4 5 6\n", "p.csv").size(), 2u);
+  test::expect_input_error([] { (void)parse_point_csv("1,2,3x\n4,5,6\n", "p.csv"); }, {"p.csv:1:", "bad number"});
+  test::expect_input_error([] { (void)parse_point_csv("x,2,3\n4,5,6\n", "p.csv"); }, {"p.csv:1:", "bad number"});
+}
+
 }  // namespace
 }  // namespace softlab
 

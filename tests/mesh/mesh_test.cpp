@@ -71,6 +71,39 @@ TEST(Generators, FloorIsOpenAndFacesUp) {
   EXPECT_EQ(boundary_loops(m)[0].size(), 16u);
 }
 
+// The counts the scene reader checks against the points limit before anything is built are the
+// counts the generators then make.
+TEST(Generators, EachKnowsHowManyPointsItMakesBeforeItMakesThem) {
+  for (const GeneratorInfo& g : generators())
+    for (int k : {0, 1, 3}) {
+      MeshSource s;
+      s.generator = std::string(g.name);
+      s.segments = 5 + k;
+      s.rings = 4 + 2 * k;
+      s.subdivisions = k;
+      s.divisions = 2 + k;
+      EXPECT_EQ(g.points(s), static_cast<double>(g.build(s).points.size())) << g.name << " " << k;
+    }
+}
+
+// What makes a mesh impossible to wind one way is named, not called a winding problem.
+TEST(MeshFaults, DuplicatedFacesCoincidentPointsAndFlippedTrianglesAreNamed) {
+  Mesh m = icosphere(1, 1.0);
+  EXPECT_EQ(orientation_fault(m), "");
+  Mesh dup = m;
+  dup.triangles.push_back(m.triangles[5]);
+  EXPECT_NE(orientation_fault(dup).find("repeats the corners of triangle 5"), std::string::npos) << orientation_fault(dup);
+  Mesh coincident = m;
+  coincident.points.push_back(m.points[3]);
+  coincident.triangles[0][0] == 3 ? coincident.triangles[0][0] = 42 : coincident.triangles[0][1] = 42;
+  EXPECT_NE(orientation_fault(coincident).find("points 3 and 42"), std::string::npos) << orientation_fault(coincident);
+  EXPECT_NE(orientation_fault(coincident).find("not welded"), std::string::npos);
+  Mesh flipped = m;
+  std::swap(flipped.triangles[7][1], flipped.triangles[7][2]);
+  EXPECT_NE(orientation_fault(flipped).find("both run along edge"), std::string::npos) << orientation_fault(flipped);
+  EXPECT_NE(orientation_fault(flipped).find("7"), std::string::npos);
+}
+
 TEST(Generators, RefuseBadParameters) {
   test::expect_input_error([] { (void)uv_sphere(2, 10, 1.0); }, {"segments"});
   test::expect_input_error([] { (void)uv_sphere(8, 8, -1.0); }, {"radius"});
