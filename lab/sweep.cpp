@@ -1,11 +1,11 @@
 #include "lab/sweep.hpp"
 
-#include "lab/sweep_files.hpp"
-#include "lab/sweep_pool.hpp"
 #include "core/files.hpp"
-#include "core/locks.hpp"
 #include "core/hash.hpp"
 #include "core/limits.hpp"
+#include "core/locks.hpp"
+#include "lab/sweep_files.hpp"
+#include "lab/sweep_pool.hpp"
 #include "run/csv.hpp"
 #include "run/stop_signal.hpp"
 #include "solver/pressure_force.hpp"
@@ -125,15 +125,22 @@ class BudgetRollup {
 SweepAxis parse_axis(std::string_view text) {
   const Override o = parse_override(text);
   SweepAxis a{o.key, {}};
-  std::string_view rest = o.value;
-  while (true) {
-    const auto comma = rest.find(',');
-    const std::string v(rest.substr(0, comma));
-    if (v.empty()) throw UsageError("--set " + std::string(text) + ": empty value in the list");
-    a.values.push_back(v);
-    if (comma == std::string_view::npos) break;
-    rest = rest.substr(comma + 1);
+  // Values are split at the commas outside brackets, so arrays sweep too: gravity=[0,-5,0],[0,-9.81,0].
+  std::string v;
+  int depth = 0;
+  for (std::size_t i = 0; i <= o.value.size(); ++i) {
+    const char c = i < o.value.size() ? o.value[i] : ',';
+    if (c == ',' && depth == 0) {
+      if (v.empty()) throw UsageError("--set " + std::string(text) + ": empty value in the list");
+      a.values.push_back(std::move(v));
+      v.clear();
+      continue;
+    }
+    depth += c == '[' ? 1 : c == ']' ? -1 : 0;
+    if (depth < 0) throw UsageError("--set " + std::string(text) + ": a ']' without its '['");
+    v += c;
   }
+  if (depth != 0) throw UsageError("--set " + std::string(text) + ": a '[' without its ']'");
   return a;
 }
 

@@ -152,6 +152,10 @@ TEST(Sweep, EveryCombinationIsValidatedBeforeTheFirstRun) {
   test::expect_input_error([&] { (void)run_sweep(o, log); }, {"alpha", "must be > 0"});
   EXPECT_FALSE(std::filesystem::exists(o.out / "summary.csv"));
   test::expect_usage_error([] { (void)parse_axis("alpha=1,,2"); }, {"empty value"});
+  // Arrays sweep too: the list is split at the commas outside brackets.
+  const SweepAxis g = parse_axis("gravity=[0,-5,0],[0, -9.81, 0]");
+  EXPECT_EQ(g.values, (std::vector<std::string>{"[0,-5,0]", "[0, -9.81, 0]"}));
+  test::expect_usage_error([] { (void)parse_axis("gravity=[0,-5,0"); }, {"without its ']'"});
 }
 
 // A summary's rows by run, each without its wall_seconds field; and the header.
