@@ -301,15 +301,20 @@ void check_name(std::string_view name) {
 // ---- identity ------------------------------------------------------------------------------
 
 bool same_file(const fs::path& a, const fs::path& b) {
+  // A spelling through a folder that does not exist yet ("out/../x.csv") names, once written, what
+  // its lexical form names: both are tried.
+  std::error_code ec;
+  const auto normal = [&](const fs::path& p) { return fs::absolute(p, ec).lexically_normal(); };
+  const auto exists = [&](const fs::path& p, struct stat& st) {
+    return ::stat(p.c_str(), &st) == 0 || ::stat(normal(p).c_str(), &st) == 0;
+  };
   struct stat sa {}, sb {};
-  const bool ea = ::stat(a.c_str(), &sa) == 0, eb = ::stat(b.c_str(), &sb) == 0;
+  const bool ea = exists(a, sa), eb = exists(b, sb);
   if (ea && eb) return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
   if (ea != eb) return false;
-  std::error_code ec1, ec2;
-  const fs::path ca = fs::weakly_canonical(fs::absolute(a, ec1), ec1);
-  const fs::path cb = fs::weakly_canonical(fs::absolute(b, ec2), ec2);
-  if (ec1 || ec2) return fs::absolute(a, ec1).lexically_normal() == fs::absolute(b, ec2).lexically_normal();
-  return ca == cb;
+  std::error_code e1, e2;
+  const fs::path ca = fs::weakly_canonical(normal(a), e1), cb = fs::weakly_canonical(normal(b), e2);
+  return e1 || e2 ? normal(a) == normal(b) : ca == cb;
 }
 
 void IoPlan::input(const fs::path& file, std::string what) {

@@ -12,6 +12,7 @@ function(softlab_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
+softlab_test(core_tests core/files_test.cpp)
 softlab_test(mesh_tests mesh/mesh_test.cpp mesh/mesh_io_test.cpp mesh/point_order_test.cpp)
 softlab_test(scene_tests scene/scene_test.cpp)
 softlab_test(neighbors_tests neighbors/backends_test.cpp neighbors/estimate_test.cpp neighbors/kernels_test.cpp)

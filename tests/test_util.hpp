@@ -42,6 +42,10 @@ inline std::string read_text(const std::filesystem::path& p) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+inline void write_text(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream(p, std::ios::binary) << text;
+}
+
 // Runs `f`, expects an InputError whose message contains every one of `parts`.
 // Runs f and expects an error of type E whose message holds every one of `parts`.
 template <class E>
