@@ -149,9 +149,10 @@ bool on_readable(Client& c, const fs::path& root) {
   if (n == 0 || (n < 0 && errno != EAGAIN && errno != EINTR)) return false;
   if (n < 0 || c.replying) return true;  // bytes after the head are not read
   c.in.append(buf, static_cast<std::size_t>(n));
-  if (c.in.find("\r\n\r\n") != std::string::npos || c.in.find("\n\n") != std::string::npos) {
-    answer(c, root);
-  } else if (c.in.size() > kMaxRequestBytes) {
+  const std::size_t end = std::min(c.in.find("\r\n\r\n"), c.in.find("\n\n"));
+  if (end == std::string::npos ? c.in.size() <= kMaxRequestBytes : end <= kMaxRequestBytes) {
+    if (end != std::string::npos) answer(c, root);
+  } else {
     log_request(c, c.in.substr(0, c.in.find('\r')), 431, "request head over " + std::to_string(kMaxRequestBytes) + " bytes");
     reply_text(c, 431, "GET", "request too large\n");
   }
