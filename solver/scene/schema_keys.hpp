@@ -163,7 +163,7 @@ inline constexpr std::array kSimulationKeys{
     key<&Scene::substeps>("substeps", "substeps", "", C::at_least_one, "time steps per frame"),
     key<&Scene::integrator>("integrator", "integrator", "", C::integrator, "time integration"),
     key<&Scene::backend>("backend", "backend", "", C::backend, "neighbour search for SPH"),
-    key<&Scene::gravity>("gravity", "", "m/s^2", C::none, "gravitational acceleration"),
+    key<&Scene::gravity>("gravity", "gravity", "m/s^2", C::none, "gravitational acceleration"),
     key<&Scene::max_speed>("max_speed", "max_speed", "m/s", C::positive, "faster points stop the run as a blow-up"),
     key<&Scene::min_volume>("min_volume", "min_volume", "", C::non_negative, "a body enclosing less than this fraction of its rest volume stops the run as collapsed (0: never)"),
     key<&Scene::cg_tolerance>("cg_tolerance", "", "", C::positive, "backward Euler: relative CG residual"),
