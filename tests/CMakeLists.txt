@@ -14,7 +14,7 @@ endfunction()
 
 softlab_test(core_tests core/files_test.cpp)
 softlab_test(mesh_tests mesh/mesh_test.cpp mesh/mesh_io_test.cpp mesh/point_order_test.cpp)
-softlab_test(scene_tests scene/scene_test.cpp)
+softlab_test(scene_tests scene/scene_test.cpp scene/hostile_scene_test.cpp)
 softlab_test(neighbors_tests neighbors/backends_test.cpp neighbors/estimate_test.cpp neighbors/kernels_test.cpp)
 softlab_test(solver_tests
   solver/forces_test.cpp
@@ -143,6 +143,21 @@ endif()
 add_test(NAME viewer.browser COMMAND ${SOFTLAB_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/viewer_browser_test.mjs
          $<TARGET_FILE:softlab> ${PROJECT_SOURCE_DIR}/tools/view ${CMAKE_CURRENT_BINARY_DIR}/viewer_browser ${viewer_load_run})
 set_tests_properties(viewer.browser PROPERTIES PASS_REGULAR_EXPRESSION "pass: the viewer draws" TIMEOUT 600)
+# Every way in, tried as a hostile user would (tests/tools/hostile_test.py): one test per class of
+# fault, each failing on a softlab that lets it through. The server ones run a real --serve on
+# 127.0.0.1; devices and FIFOs are made inside the work folder.
+foreach(case server_traversal server_robust output_targets planted_links mpi_scratch output_is_input
+        names_are_not_paths two_sweeps resume_identity page_reads_its_folder inputs_devices deep_keys disk_full
+        limits numbers exit_codes messages)
+  add_test(NAME hostile.${case} COMMAND ${SOFTLAB_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/hostile_test.py
+           $<TARGET_FILE:softlab> ${CMAKE_CURRENT_BINARY_DIR}/hostile/${case} ${case})
+  set_tests_properties(hostile.${case} PROPERTIES PASS_REGULAR_EXPRESSION "pass: ${case}" TIMEOUT 600)
+endforeach()
+# OpenMPI's own allocations outlive MPI_Finalize (as in cli.sweep_mpi).
+set_tests_properties(hostile.mpi_scratch PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+add_test(NAME viewer.hostile_names COMMAND ${SOFTLAB_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/viewer_hostile_test.mjs
+         $<TARGET_FILE:softlab> ${PROJECT_SOURCE_DIR}/tools/view ${CMAKE_CURRENT_BINARY_DIR}/viewer_hostile)
+set_tests_properties(viewer.hostile_names PROPERTIES PASS_REGULAR_EXPRESSION "pass: a script in an array name" TIMEOUT 300)
 add_test(NAME cli.help COMMAND softlab run --help)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "--frames.*--threads.*--csv")
 

@@ -4,6 +4,7 @@
 #include "solver/body_collision.hpp"
 #include "solver/scene/library.hpp"
 #include "solver/world.hpp"
+#include "test_util.hpp"
 
 #include <gtest/gtest.h>
 
@@ -108,6 +109,24 @@ TEST(BodyCollision, BodiesWhoseBoxesDoNotMeetAreNotSearched) {
   contact.resolve(bodies);
   EXPECT_GT(contact.last_candidates(), 0u);
   EXPECT_LT(contact.last_candidates(), 40u);
+}
+
+// Bodies made at one place with contacts on once rose by d/2 a step forever; they are refused at
+// the start, naming both bodies and the nearest pair's points. Apart, they are accepted.
+TEST(BodyCollision, BodiesThatStartInContactAreRefused) {
+  Scene scene = icosphere_scene(1, 0.2, springs_only(100, 0.1, 1.0));
+  scene.contact_distance = 0.01;
+  scene.bodies.push_back(scene.bodies[0]);
+  scene.bodies[0].name = "a";
+  scene.bodies[1].name = "b";
+  test::expect_input_error([&] { World<double> w(scene); }, {"bodies 'a' and 'b' start in contact", "contact_distance 0.01"});
+  scene.bodies[1].translate = Vec3d(0.405, 0, 0);  // 0.005 apart: still closer than 0.01
+  test::expect_input_error([&] { World<double> w(scene); }, {"start in contact"});
+  scene.bodies[1].translate = Vec3d(0.42, 0, 0);
+  EXPECT_NO_THROW(World<double> w(scene));
+  scene.contact_distance = 0;  // no contacts: bodies may overlap as before
+  scene.bodies[1].translate = Vec3d::Zero();
+  EXPECT_NO_THROW(World<double> w(scene));
 }
 
 // 16 space blobs piled up (contacts from about step 280): the broad phase's parallel passes
