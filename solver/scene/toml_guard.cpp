@@ -3,6 +3,7 @@
 #include "core/errors.hpp"
 #include "core/limits.hpp"
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -30,7 +31,7 @@ std::size_t skip_string(std::string_view text, std::size_t i, std::size_t& line)
     if (c == q && (!multi || text.substr(i, 3) == std::string_view(q == '"' ? "\"\"\"" : "'''"))) return i + (multi ? 3 : 1);
     ++i;
   }
-  return i;
+  return std::min(i, text.size());  // an escape as the last byte steps past the end
 }
 
 }  // namespace

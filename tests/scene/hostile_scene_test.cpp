@@ -67,6 +67,10 @@ TEST(HostileScenes, DottedKeysAndNestingPastTheDepthLimitAreRefusedBeforeToml) {
   // Dots inside strings, numbers and comments are not keys.
   EXPECT_NO_THROW((void)parse("name = \"a.b.c.d.e.f.g.h.i.j.k.l.m.n.o.p.q.r.s.t.u.v.w.x.y.z.a.b.c.d.e.f.g\"\n" + kBody +
                               "# a.b.c.d.e.f.g.h.i.j.k.l.m.n.o.p.q.r.s.t.u.v.w.x.y.z.a.b.c.d.e.f.g\nmass = 1.25\n"));
+  // A string cut off by the end of the text right after a backslash (found by fuzz_scene: the
+  // scan stepped past the end).
+  expect_input_error([] { (void)parse(std::string("[a.\"b\\")); }, {"s.toml:"});
+  expect_input_error([] { (void)parse(std::string("name = \"\"\"x\\")); }, {"s.toml:"});
   std::vector<Override> deep{{key, "1"}};
   expect_usage_error([&] { (void)parse_scene(kBody, "s.toml", ".", deep); }, {"--set", "components", "key_depth"});
 }

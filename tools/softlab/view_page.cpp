@@ -55,6 +55,14 @@ void append_bytes(std::string& out, const T& value) {
   out.append(reinterpret_cast<const char*>(&value), sizeof value);
 }
 
+// obj[key] when obj is an object and that is a string, else `fallback`: a hostile run.json's
+// numbers where names belong are not a crash.
+std::string text_of(const Json& obj, const char* key, const char* fallback) {
+  if (!obj.is_object()) return fallback;
+  const auto it = obj.find(key);
+  return it != obj.end() && it->is_string() ? it->get<std::string>() : fallback;
+}
+
 Json read_json(const fs::path& file) {
   try {
     Json j = Json::parse(files::read_file(file));
@@ -182,7 +190,7 @@ Json pack_body(const files::Folder& dir, const std::vector<std::string>& frame_f
       }
     }
   }
-  Json out{{"name", spec.is_object() ? spec.value("name", "body") : "body"}, {"points", points},
+  Json out{{"name", text_of(spec, "name", "body")}, {"points", points},
            {"triangles", base64(triangles)}, {"positions", base64(positions)}, {"arrays", Json::array()}};
   for (const std::string& name : order) {
     const auto& [bytes, u8] = arrays[name];
@@ -227,7 +235,7 @@ Json pack_colliders(const VtkPolyData& d, const Json& colliders) {
   for (double c : cell->as_doubles()) append_bytes(which, static_cast<std::uint32_t>(c));
   Json types = Json::array();
   if (colliders.is_array())
-    for (const Json& c : colliders) types.push_back(c.is_object() ? c.value("type", "") : "");
+    for (const Json& c : colliders) types.push_back(text_of(c, "type", ""));
   return {{"positions", base64(pos)}, {"triangles", base64(tri)}, {"which", base64(which)}, {"types", types}};
 }
 
@@ -267,8 +275,10 @@ fs::path view_assets() {
   return SOFTLAB_VIEW_DIR;
 }
 
+namespace {
+
 // long: the page's parts, read and checked one after the other
-PageInfo write_run_page(const fs::path& dir, const fs::path& assets, const fs::path& root) {
+std::string pack_run_page(const fs::path& dir, const fs::path& root, std::size_t& frames_packed) {
   const fs::path meta_file = dir / "run.json";
   if (!fs::is_regular_file(meta_file))
     throw InputError(dir.string() + ": no run.json; write the frames with --frames-out DIR --format vtp");
@@ -328,10 +338,27 @@ PageInfo write_run_page(const fs::path& dir, const fs::path& assets, const fs::p
   }
   if (meta.contains("csv") && meta["csv"].is_string())
     run["csv"] = read_csv_columns(run_csv(root, dir, meta["csv"].get<std::string>(), meta_file));
+  frames_packed = frames.size();
+  return "window.SOFTLAB_RUN = " + run.dump(-1, ' ', false, Json::error_handler_t::replace) + ";\n";
+}
+
+}  // namespace
+
+std::string pack_run(const fs::path& dir, const fs::path& root, std::size_t& frames_packed) {
+  try {
+    return pack_run_page(dir, root, frames_packed);
+  } catch (const Json::exception& e) {  // a value of another type than softlab writes
+    throw InputError((dir / "run.json").string() + ": " + e.what());
+  }
+}
+
+PageInfo write_run_page(const fs::path& dir, const fs::path& assets, const fs::path& root) {
+  std::size_t frames = 0;
+  const std::string js = pack_run(dir, root, frames);
+  const files::Folder folder = files::Folder::user(dir);
   copy_assets(assets, folder);
-  const std::string js = "window.SOFTLAB_RUN = " + run.dump(-1, ' ', false, Json::error_handler_t::replace) + ";\n";
   files::Output::in(folder.sub("data"), "run.js").write_atomic(js);
-  return {dir / "index.html", frames.size(), 0, js.size()};
+  return {dir / "index.html", frames, 0, js.size()};
 }
 
 // long: the page is one table written top to bottom

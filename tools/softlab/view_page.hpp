@@ -35,6 +35,10 @@ struct PageInfo {
 // limits (page_frames, page_bytes) are thinned to every k-th, with a message that says so.
 PageInfo write_run_page(const std::filesystem::path& frames_dir, const std::filesystem::path& assets,
                         const std::filesystem::path& root);
+// What write_run_page puts in data/run.js, and how many frames (the fuzzer's entry: it reads the
+// folder and writes nothing).
+[[nodiscard]] std::string pack_run(const std::filesystem::path& frames_dir, const std::filesystem::path& root,
+                                   std::size_t& frames_packed);
 PageInfo write_sweep_page(const std::filesystem::path& sweep_dir, const std::filesystem::path& assets);
 
 }  // namespace softlab::cli
