@@ -1,5 +1,6 @@
 #include "lab/sweep.hpp"
 
+#include "core/activity.hpp"
 #include "core/files.hpp"
 #include "core/hash.hpp"
 #include "core/limits.hpp"
@@ -171,6 +172,7 @@ std::vector<SweepRun> plan(const SweepOptions& o, std::vector<Scene>& scenes) {
   std::vector<SweepRun> runs;
   runs.reserve(run_count(o.axes));
   for (auto& combo : product(o.axes)) {
+    const Activity doing("planning run " + std::to_string(runs.size()) + " of the sweep");
     std::vector<Override> all = o.fixed;
     all.insert(all.end(), combo.begin(), combo.end());
     Scene scene = load_scene(o.scene, all);

@@ -1,5 +1,7 @@
 #include "run/frame_table.hpp"
 
+#include "core/errors.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -25,6 +27,14 @@ const char* format_of(Format f) {
 }
 
 }  // namespace
+
+void require_finite(const FrameStats& s, long long frame) {
+  for (std::size_t m = 0; m < kMeasureCount; ++m)
+    if (!std::isfinite(s.values[m]))
+      throw SimulationError("frame " + std::to_string(frame) + ": the measure " + std::string(kMeasures[m].name) +
+                            " is " + (std::isnan(s.values[m]) ? "NaN" : "infinite") +
+                            " (the state overflowed: reduce dt or the stiffness, or check the scene's scales)");
+}
 
 std::string frame_csv_header() {
   std::string h = "frame";

@@ -17,6 +17,9 @@ namespace softlab {
 inline constexpr Measure kPhasesAfter = Measure::contacts;
 
 [[nodiscard]] std::string frame_csv_header();
+// Every measure of a frame is a number, so a CSV cell is never empty for want of one: the first
+// that is not throws a SimulationError naming the frame and the measure (a blow-up, exit 3).
+void require_finite(const FrameStats& s, long long frame);
 [[nodiscard]] std::string frame_csv_row(long long frame, const FrameStats& s, const PhaseTimes& t);
 
 // What a run's frames add up to: each measure's first, last, smallest and largest value.

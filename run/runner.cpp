@@ -1,5 +1,6 @@
 #include "run/runner.hpp"
 
+#include "core/activity.hpp"
 #include "run/budget_table.hpp"
 #include "run/csv.hpp"
 #include "run/run_loop.hpp"
@@ -148,16 +149,6 @@ files::Output output_of(const RunOptions& o, const std::filesystem::path& p) {
   return files::Output::in(files::Folder::user(p.parent_path()), p.filename().string());
 }
 
-// Every measure of a frame is a number: a CSV cell is never empty for want of one. The first that
-// is not stops the run as a blow-up, naming it.
-void check_finite(const FrameStats& s, long long frame) {
-  for (std::size_t m = 0; m < kMeasureCount; ++m)
-    if (!std::isfinite(s.values[m]))
-      throw SimulationError("frame " + std::to_string(frame) + ": the measure " + std::string(kMeasures[m].name) +
-                            " is " + (std::isnan(s.values[m]) ? "NaN" : "infinite") +
-                            " (the state overflowed: reduce dt or the stiffness, or check the scene's scales)");
-}
-
 void check_outputs(const Scene& scene, const RunOptions& o) {
   files::IoPlan plan;
   for (const auto& [file, what] : scene_inputs(scene)) plan.input(file, what);
@@ -177,7 +168,7 @@ RunResult run(const Scene& scene, const RunOptions& o, std::ostream& log) {
 
   World<Real> world(scene);
   const FrameStats initial = world.stats();
-  check_finite(initial, 0);  // a scene whose start overflows writes nothing
+  require_finite(initial, 0);  // a scene whose start overflows writes nothing
   std::optional<ForceBudget<Real>> budget;  // measured before the sinks see a frame
   std::optional<BudgetTable> budget_table;
   if (!o.force_budget.empty()) {
@@ -197,13 +188,14 @@ RunResult run(const Scene& scene, const RunOptions& o, std::ostream& log) {
   result.measures.add(initial);
   describe(log, scene, world, frames, o.single_precision);
 
+  const Activity doing("running scene '" + scene.name + "'");
   const LoopOutcome loop = run_loop(world, frames, Advance::frame, o.stop_on_signal, [&](long long frame) {
     if (budget) {
       budget->measure(world);
       budget_table->add(world, *budget, frame, world.frame_times());
     }
     const FrameStats s = world.stats();
-    check_finite(s, frame);
+    require_finite(s, frame);
     result.measures.add(s);
     for (auto& sink : sinks) sink->frame(world, static_cast<int>(frame), s);
   });

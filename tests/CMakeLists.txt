@@ -31,7 +31,7 @@ softlab_test(solver_tests
   solver/large_step_test.cpp
   solver/body_collision_test.cpp)
 softlab_test(poisoned_heap_tests solver/poisoned_heap_test.cpp)  # its own binary: it replaces operator new
-softlab_test(run_tests run/vtk_test.cpp run/budget_table_test.cpp)
+softlab_test(run_tests run/vtk_test.cpp run/budget_table_test.cpp run/frame_table_test.cpp)
 softlab_test(lab_tests lab/accuracy_test.cpp lab/sweep_test.cpp)
 target_link_libraries(lab_tests PRIVATE softlab_lab)
 # The seed's findings: minutes of simulation, so not under the sanitizers (label experiments).

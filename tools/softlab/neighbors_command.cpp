@@ -1,6 +1,7 @@
 // softlab neighbors: every pair within a radius in the user's own points, with one backend or
 // all of them side by side (each checked against brute force).
 #include "commands.hpp"
+#include "core/activity.hpp"
 #include "core/files.hpp"
 #include "neighbors/neighbor_search.hpp"
 #include "run/search_timing.hpp"
@@ -35,6 +36,7 @@ struct BackendRun {
 
 template <class Real>
 BackendRun run_backend(std::string_view name, std::span<const Vec3<Real>> pts, Real radius, int repeat) {
+  const Activity doing("searching " + std::to_string(pts.size()) + " points with " + std::string(name));
   BackendRun r;
   r.name = std::string(name);
   auto search = neighbors::make_neighbor_search<Real>(name);

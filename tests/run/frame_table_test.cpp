@@ -1,0 +1,45 @@
+// A frame's measures are numbers or the run stops: no CSV cell is ever empty for want of one.
+#include "core/errors.hpp"
+#include "run/frame_table.hpp"
+#include "run/run_loop.hpp"
+#include "solver/scene/library.hpp"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <string>
+
+namespace softlab {
+namespace {
+
+TEST(FrameTable, AMeasureThatIsNotANumberStopsTheRunNamingIt) {
+  FrameStats s;
+  EXPECT_NO_THROW(require_finite(s, 3));
+  s[Measure::kinetic_energy] = std::numeric_limits<double>::infinity();
+  try {
+    require_finite(s, 7);
+    FAIL() << "an infinite kinetic energy passed";
+  } catch (const SimulationError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("frame 7: the measure kinetic_energy is infinite", 0), 0u) << e.what();
+  }
+  s[Measure::kinetic_energy] = 0;
+  s[Measure::undulation] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(require_finite(s, 1), SimulationError);
+}
+
+// The loop counts a frame whose measures failed as not done: no sink saw it.
+TEST(RunLoop, AFrameWhoseMeasuresFailIsABlowUpAndNotCounted) {
+  World<double> w(one_body_scene("t", blob_body({})));
+  int seen = 0;
+  const LoopOutcome o = run_loop(w, 10, Advance::step, false, [&](long long done) {
+    if (done == 4) throw SimulationError("frame 4: the measure com_y is NaN");
+    ++seen;
+  });
+  EXPECT_TRUE(o.blew_up);
+  EXPECT_EQ(o.done, 3);
+  EXPECT_EQ(seen, 3);
+  EXPECT_EQ(o.error, "frame 4: the measure com_y is NaN");
+}
+
+}  // namespace
+}  // namespace softlab
