@@ -1,5 +1,6 @@
 #include "solver/soft_body.hpp"
 
+#include "core/activity.hpp"
 #include "solver/mesh/generators.hpp"
 #include "solver/mesh/mesh_io.hpp"
 #include "solver/mesh/point_order.hpp"
@@ -73,6 +74,7 @@ void share_identical_topologies(std::vector<SoftBody<Real>>& bodies) {
 template <class Real>
 SoftBody<Real> make_soft_body(const BodySpec& spec, std::string_view backend,
                               const neighbors::BackendOptions& options) {
+  const Activity doing("building body '" + spec.name + "'");  // named if memory runs out
   return make_soft_body<Real>(spec, build_mesh(spec.mesh, spec.scale, spec.translate), backend,
                               options);
 }

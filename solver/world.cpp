@@ -1,6 +1,5 @@
 #include "solver/world.hpp"
 
-#include "core/activity.hpp"
 #include "core/errors.hpp"
 #include "core/hash.hpp"
 #include "solver/gravity_force.hpp"
@@ -90,10 +89,7 @@ template <class Real>
 World<Real>::World(const Scene& scene)
     : scene_(scene),
       gravity_(scene.gravity.cast<Real>()) {
-  for (const BodySpec& spec : scene.bodies) {
-    const Activity doing("building body '" + spec.name + "'");  // named if memory runs out
-    bodies_.push_back(make_soft_body<Real>(spec, scene.backend));
-  }
+  for (const BodySpec& spec : scene.bodies) bodies_.push_back(make_soft_body<Real>(spec, scene.backend));
   share_identical_topologies(bodies_);
   for (const ColliderSpec& c : scene.colliders) colliders_.emplace_back(c);
   init_controls();
