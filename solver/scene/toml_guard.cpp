@@ -4,6 +4,7 @@
 #include "core/limits.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -56,14 +57,22 @@ void check_toml_nesting(std::string_view text, std::string_view name, int limit)
                        std::to_string(depth) + " deep here; at most " + std::to_string(max) + " (" +
                        limit_hint(LimitKind::key_depth) + ")");
   };
+  // Only these bytes change the state; strcspn (vectorised in the C library) steps over the rest.
+  // It stops at a NUL too, which the text may hold: a NUL is skipped as one ordinary byte.
+  const std::string copy(text);
+  constexpr const char* kSpecial = "\"'#\n[]{},.=";
   for (std::size_t i = 0; i < text.size(); ++i) {
+    i += std::strcspn(copy.c_str() + i, kSpecial);
+    if (i >= text.size()) break;
     const char c = text[i];
+    if (c == '\0') continue;
     if (c == '"' || c == '\'') {
       i = skip_string(text, i, line) - 1;
       continue;
     }
     if (c == '#') {  // a comment, to the end of the line
-      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+      const void* end = std::memchr(copy.data() + i, '\n', text.size() - i);
+      i = end ? static_cast<std::size_t>(static_cast<const char*>(end) - copy.data()) - 1 : text.size();
       continue;
     }
     if (c == '\n') {
