@@ -3,7 +3,7 @@
 // (identical input would flatter branchy code).
 #pragma once
 
-#include "solver/types.hpp"
+#include "core/types.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -15,7 +15,7 @@
 #include "run/thread_limit.hpp"
 #include "solver/mesh/generators.hpp"
 #include "solver/scene/scene.hpp"
-#include "solver/world.hpp"
+#include "solver/world/world.hpp"
 
 #include <benchmark/benchmark.h>
 

@@ -23,10 +23,10 @@
 #include "core/files.hpp"
 #include "run/csv.hpp"
 #include "run/thread_limit.hpp"
-#include "solver/integrator.hpp"
+#include "solver/integrators/integrator.hpp"
 #include "solver/mesh/generators.hpp"
 #include "solver/scene/library.hpp"
-#include "solver/world.hpp"
+#include "solver/world/world.hpp"
 
 #include <algorithm>
 #include <chrono>

@@ -10,7 +10,7 @@
 // work": a deliberate change of the answer shows as a changed hash beside the counts.
 //
 // Paths are relative to the repository root, where the gate runs every workload (with
-// SOFTLAB_MESH_DIR=solver/meshes), so that the checkout's location cannot move a count.
+// SOFTLAB_MESH_DIR=data/meshes), so that the checkout's location cannot move a count.
 //
 // Built portable (-DSOFTLAB_NATIVE=OFF, the `counts` preset), because Valgrind 3.19 does not
 // decode AVX-512.
@@ -19,7 +19,7 @@
 #include "run/thread_limit.hpp"
 #include "solver/scene/library.hpp"
 #include "solver/scene/scene.hpp"
-#include "solver/world.hpp"
+#include "solver/world/world.hpp"
 
 #include <cstdint>
 #include <cstdio>
@@ -67,7 +67,7 @@ Scene builtin(const char* name, const char* integrator = nullptr) {
 std::uint64_t scene_reads() {
   std::uint64_t h = kSeed;
   for (int k = 0; k < 20; ++k) {
-    const Scene s = load_scene("solver/scenes/wine_glass.toml");
+    const Scene s = load_scene("data/scenes/wine_glass.toml");
     h = mix(h, s.bodies.size() + 16 * s.colliders.size());
   }
   return h;

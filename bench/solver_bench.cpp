@@ -23,7 +23,7 @@
 #include "solver/scene/builtin_scenes.hpp"
 #include "solver/scene/library.hpp"
 #include "solver/scene/scene.hpp"
-#include "solver/world.hpp"
+#include "solver/world/world.hpp"
 
 #include <benchmark/benchmark.h>
 

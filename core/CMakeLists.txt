@@ -3,4 +3,4 @@
 file(GLOB softlab_core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(softlab_core ${softlab_core_sources})
 softlab_expose_headers(softlab_core PUBLIC core)
-target_link_libraries(softlab_core PUBLIC softlab_options)
+target_link_libraries(softlab_core PUBLIC softlab_options Eigen3::Eigen)

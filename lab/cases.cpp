@@ -1,8 +1,9 @@
 #include "lab/cases.hpp"
 
-#include "solver/pressure_force.hpp"
+#include "solver/forces/pressure_force.hpp"
+#include "solver/forces/spring_force.hpp"
 #include "solver/scene/scene.hpp"
-#include "solver/spring_force.hpp"
+#include "solver/world/make_body.hpp"
 
 #include <cmath>
 #include <numbers>

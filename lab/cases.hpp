@@ -3,7 +3,7 @@
 #pragma once
 
 #include "solver/scene/library.hpp"  // blob_body, one_body_scene
-#include "solver/world.hpp"
+#include "solver/world/world.hpp"
 
 #include <string>
 #include <vector>

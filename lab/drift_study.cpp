@@ -9,7 +9,7 @@
 #include "lab/run_util.hpp"
 #include "lab/studies.hpp"
 #include "run/csv.hpp"
-#include "solver/pressure_force.hpp"
+#include "solver/forces/pressure_force.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -9,9 +9,9 @@
 #include "lab/sweep_pool.hpp"
 #include "run/csv.hpp"
 #include "run/stop_signal.hpp"
-#include "solver/pressure_force.hpp"
+#include "solver/forces/pressure_force.hpp"
 #include "solver/scene/builtin_scenes.hpp"
-#include "solver/world.hpp"
+#include "solver/world/world.hpp"
 
 #include <tbb/task_arena.h>
 

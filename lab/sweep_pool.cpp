@@ -2,7 +2,7 @@
 
 #include "core/files.hpp"
 #include "core/locks.hpp"
-#include "neighbors/types.hpp"
+#include "core/types.hpp"
 
 #if SOFTLAB_HAVE_MPI
 #include <mpi.h>

@@ -4,8 +4,8 @@
 #include "lab/run_util.hpp"
 #include "lab/studies.hpp"
 #include "run/csv.hpp"
-#include "solver/pressure_force.hpp"
-#include "solver/sph_force.hpp"
+#include "solver/forces/pressure_force.hpp"
+#include "solver/forces/sph_force.hpp"
 
 #include <cmath>
 #include <cstdio>

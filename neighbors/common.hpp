@@ -1,8 +1,8 @@
 // Helpers the backends share: bounds of a point array and cell coordinates.
 #pragma once
 
+#include "core/types.hpp"
 #include "neighbors/sort_kernels.hpp"  // sort_list
-#include "neighbors/types.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>

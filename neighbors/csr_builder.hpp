@@ -15,8 +15,8 @@
 //     slots stay in its core's cache.
 #pragma once
 
+#include "core/types.hpp"
 #include "neighbors/sort_kernels.hpp"
-#include "neighbors/types.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>

@@ -12,7 +12,7 @@
 // `out` must have room for (end − begin) + 16 indices: the SIMD path stores whole vectors.
 #pragma once
 
-#include "neighbors/types.hpp"
+#include "core/types.hpp"
 
 #include <cstddef>
 

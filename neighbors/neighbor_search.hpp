@@ -18,8 +18,8 @@
 //  * Errors: a radius <= 0 or NaN, or a non-finite point, is refused with InputError.
 #pragma once
 
-#include "neighbors/factory_table.hpp"
-#include "neighbors/types.hpp"
+#include "core/factory_table.hpp"
+#include "core/types.hpp"
 
 #include <memory>
 #include <string>

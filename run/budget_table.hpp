@@ -1,6 +1,6 @@
 // A run's force budget as a CSV (--force-budget FILE) and its closing summary.
 //
-// One row per measured frame, body and term of solver/force_budget.hpp:
+// One row per measured frame, body and term of solver/world/force_budget.hpp:
 //   frame,time,body,term,weight,rms,max,net_x,net_y,net_z
 // (forces in N; rms and max over the body's points). Frame 0 is the initial state, whose
 // collision term is zero. The summary gives each term's mean share of the terms' summed RMS
@@ -9,7 +9,7 @@
 #pragma once
 
 #include "run/csv.hpp"
-#include "solver/force_budget.hpp"
+#include "solver/world/force_budget.hpp"
 
 #include <array>
 #include <filesystem>

@@ -5,7 +5,7 @@
 #pragma once
 
 #include "core/files.hpp"
-#include "solver/types.hpp"
+#include "core/types.hpp"
 
 #include <cmath>
 #include <cstdio>

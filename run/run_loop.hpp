@@ -6,7 +6,7 @@
 
 #include "core/errors.hpp"
 #include "run/stop_signal.hpp"
-#include "solver/world.hpp"
+#include "solver/world/world.hpp"
 
 #include <chrono>
 #include <string>

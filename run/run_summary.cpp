@@ -20,7 +20,7 @@ void write_run_summary(const files::Output& file, const Scene& scene, const RunR
   j["wall_seconds"] = r.wall_seconds;
   j["state_hash"] = hash;
   j["error"] = r.error;
-  for (const RunResult::Fluid& f : r.fluid)  // solver/fluid_strength.hpp
+  for (const RunResult::Fluid& f : r.fluid)  // solver/forces/fluid_strength.hpp
     j["fluid"].push_back({{"body", f.body}, {"strength", f.strength}, {"k", f.k}});
   // Replacement characters for bytes that are not UTF-8 (a scene name from a hostile file).
   file.write_atomic(j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");

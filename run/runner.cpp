@@ -135,7 +135,7 @@ void describe(std::ostream& log, const Scene& scene, const World<Real>& world, i
   log << "softlab: scene '" << scene.name << "': " << world.bodies().size() << " body(ies), " << points
       << " points, " << frames << " frames of " << scene.substeps << " x " << scene.dt << " s, integrator "
       << scene.integrator << ", backend " << scene.backend << ", " << (single ? "float" : "double") << "\n";
-  for (const auto& b : world.bodies())  // solver/fluid_strength.hpp
+  for (const auto& b : world.bodies())  // solver/forces/fluid_strength.hpp
     if (b.spec.weights.beta > 0)
       log << "softlab: body '" << b.spec.name << "': fluid strength S = " << b.fluid_strength << " (k = " << b.spec.sph_k
           << (b.spec.sph_strength ? ", from the scene's S" : "") << "); weighted fluid/body "

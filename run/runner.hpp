@@ -4,8 +4,8 @@
 #pragma once
 
 #include "run/frame_table.hpp"
-#include "solver/force_budget.hpp"
 #include "solver/scene/scene.hpp"
+#include "solver/world/force_budget.hpp"
 
 #include <array>
 #include <cstdint>

@@ -1,6 +1,6 @@
 #include "run/vtk_files.hpp"
 
-#include "neighbors/types.hpp"
+#include "core/types.hpp"
 #include "solver/mesh/mesh_io.hpp"
 
 #include <bit>

@@ -18,8 +18,8 @@
 #pragma once
 
 #include "run/vtk_files.hpp"
-#include "solver/force_budget.hpp"
-#include "solver/world.hpp"
+#include "solver/world/force_budget.hpp"
+#include "solver/world/world.hpp"
 
 #include <filesystem>
 #include <vector>

@@ -1,7 +1,7 @@
 // Helpers shared by the test binaries.
 #pragma once
 
-#include "solver/types.hpp"
+#include "core/types.hpp"
 
 #include <gtest/gtest.h>
 

@@ -28,6 +28,11 @@ ALLOWED = {
     "tools": {"core", "neighbors", "solver", "run", "lab"},
 }
 LAYERS = set(ALLOWED) | {"tests"}
+# The rooms of solver/, lowest first: a file may include its own room and those below it. A room
+# above may reach a room's names through its table alone (TABLES): the scene reader checks an
+# integrator's name, never builds one.
+ROOMS = ("kernels", "mesh", "scene", "model", "forces", "collision", "integrators", "measures", "world")
+TABLES = {"solver/integrators/table.hpp"}
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]([^">]+)[">]')
 SOURCES = (".cpp", ".hpp", ".h", ".cc", ".in")
 
@@ -45,6 +50,9 @@ def violations(root):
         for path in sorted((root / folder).rglob("*")):
             if path.suffix not in SOURCES or not path.is_file():
                 continue
+            rel = path.relative_to(root)
+            if folder == "solver" and (len(rel.parts) < 3 or rel.parts[1] not in ROOMS):
+                found.append(f"{rel}: a file outside solver/'s rooms ({', '.join(ROOMS)})")
             for number, line in enumerate(path.read_text(errors="replace").splitlines(), 1):
                 m = INCLUDE.match(line)
                 if not m:
@@ -56,7 +64,23 @@ def violations(root):
                     found.append(f"{where}: climbs out of its folder with '..'")
                 elif len(parts) > 1 and parts[0] in LAYERS and parts[0] != folder and parts[0] not in allowed:
                     found.append(f"{where}: {folder}/ may not include {parts[0]}/ (a layer above it)")
+                elif folder == "solver" and parts[0] == "solver":
+                    found += room_violation(path.relative_to(root), number, target)
     return found
+
+
+def room_violation(rel, number, target):
+    """An include from one room of solver/ into a room above it (not through its table)."""
+    here = rel.parts[1] if len(rel.parts) > 2 else None
+    there = pathlib.PurePosixPath(target).parts
+    where = f"{rel}:{number}: #include \"{target}\""
+    if here not in ROOMS:
+        return []  # the file itself is reported
+    if len(there) < 3 or there[1] not in ROOMS:
+        return [f"{where}: names no room of solver/"]
+    if ROOMS.index(there[1]) > ROOMS.index(here) and target not in TABLES:
+        return [f"{where}: solver/{here}/ may not include solver/{there[1]}/ (a room above it)"]
+    return []
 
 
 def function_lengths(lines):
@@ -109,14 +133,22 @@ def self_test():
         root = pathlib.Path(d)
         for folder in ALLOWED:
             (root / folder).mkdir()
-        (root / "solver" / "ok.hpp").write_text('#include "neighbors/types.hpp"\n#include <vector>\n')
-        (root / "run" / "ok.cpp").write_text('#include "solver/world.hpp"\n#include "run/csv.hpp"\n')
+        (root / "solver" / "mesh").mkdir()
+        (root / "solver" / "mesh" / "ok.hpp").write_text('#include "neighbors/types.hpp"\n#include <vector>\n')
+        (root / "run" / "ok.cpp").write_text('#include "solver/world/world.hpp"\n#include "run/csv.hpp"\n')
         assert violations(root) == [], violations(root)
         (root / "neighbors" / "bad.hpp").write_text('#include <cstdint>\n#include "solver/types.hpp"\n')
         (root / "core" / "bad.hpp").write_text('#include "neighbors/types.hpp"\n')
         (root / "solver" / "bad.cpp").write_text('  #  include "lab/studies.hpp"\n#include "../run/x.hpp"\n')
+        (root / "solver" / "model").mkdir(exist_ok=True)
+        (root / "solver" / "scene").mkdir()
+        (root / "solver" / "model" / "ok.hpp").write_text('#include "solver/scene/scene.hpp"\n')
+        (root / "solver" / "scene" / "ok.cpp").write_text('#include "solver/integrators/table.hpp"\n')
+        (root / "solver" / "scene" / "bad.cpp").write_text('#include "solver/forces/spring_force.hpp"\n')
         found = violations(root)
-        assert len(found) == 4, found
+        assert len(found) == 6, found
+        assert any(f.startswith("solver/scene/bad.cpp:1:") and "room above" in f for f in found), found
+        assert any(f.startswith("solver/bad.cpp: a file outside") for f in found), found
         assert any(f.startswith("core/bad.hpp:1:") and "neighbors/" in f for f in found), found
         assert any(f.startswith("neighbors/bad.hpp:2:") and "solver/" in f for f in found), found
         assert any("solver/bad.cpp:1:" in f and "lab/" in f for f in found), found
@@ -126,7 +158,7 @@ def self_test():
         (root / "run" / "reasoned.cpp").write_text("// long: a table\n" + long_body + "\n")
         found = oversized(root)
         assert len(found) == 1 and found[0].startswith("run/long.cpp:1:"), found
-    print("check_structure self-test: clean trees pass; 4 planted layer violations and 1 long function found")
+    print("check_structure self-test: clean trees pass; 4 planted layer violations, 2 room violations and 1 long function found")
 
 
 def main():

@@ -42,7 +42,7 @@ CACHES = ["--I1=32768,8,64", "--D1=32768,8,64", "--LL=8388608,16,64"]
 # Every workload runs from the repository root with this environment and the binary named
 # relative to it, so neither the checkout's path nor the caller's environment (both copied onto
 # the client's stack, both walked by the loader and by path code) moves a count.
-ENVIRONMENT = {"PATH": "/usr/bin:/bin", "LC_ALL": "C", "SOFTLAB_MESH_DIR": "solver/meshes"}
+ENVIRONMENT = {"PATH": "/usr/bin:/bin", "LC_ALL": "C", "SOFTLAB_MESH_DIR": "data/meshes"}
 FUNCTION_SHARE = 0.001  # per-function counts kept in the JSON: those >= 0.1 % of the workload
 
 

@@ -3,7 +3,7 @@
 
 For the wine-glass blob (Table 5-1's weights, alpha = gamma = delta = 1) and the face (Table
 5-2's, gamma = 0.005, no gravity), every beta in {0, 0.5, 1, 2, 5} times every fluid strength S
-(body.sph.strength, solver/fluid_strength.hpp) over three decades, in both SPH pressure forms
+(body.sph.strength, solver/forces/fluid_strength.hpp) over three decades, in both SPH pressure forms
 (symmetric, seed_difference):
   - a run at the scene's step (wine glass 3,000 frames = 1.5 s, face 2,000 frames = 1 s):
     undulation, wavelength, roughness, shape change and volume at its end, the cost per frame;

@@ -25,9 +25,9 @@ corpus_from() {  # target, then source files
     head -c 131072 "$f" > "$dir/$(basename "$f")"
   done
 }
-corpus_from fuzz_obj tests/data/*.obj tests/fuzz/seeds/*.obj solver/meshes/goblet.obj
+corpus_from fuzz_obj tests/data/*.obj tests/fuzz/seeds/*.obj data/meshes/goblet.obj
 corpus_from fuzz_ply tests/data/*.ply tests/fuzz/seeds/*.ply
-corpus_from fuzz_scene solver/scenes/*.toml tests/data/*.toml tests/fuzz/seeds/*.toml
+corpus_from fuzz_scene data/scenes/*.toml tests/data/*.toml tests/fuzz/seeds/*.toml
 corpus_from fuzz_points tests/data/*.csv tests/fuzz/seeds/*.csv
 corpus_from fuzz_vtp tests/fuzz/seeds/*.vtp tests/fuzz/seeds/*.pvd
 corpus_from fuzz_set tests/fuzz/seeds/*.set

@@ -2,7 +2,7 @@
 // become springs, and per-point incidence in CSR form.
 #pragma once
 
-#include "solver/types.hpp"
+#include "core/types.hpp"
 
 #include <array>
 #include <string>

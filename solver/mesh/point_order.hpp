@@ -1,5 +1,5 @@
 // The order a body's points and triangles are stored in. The kernels gather each point's springs
-// and triangles (solver/spring_force.hpp, solver/pressure_force.hpp), so a point's neighbours in
+// and triangles (solver/spring_force.hpp, solver/forces/pressure_force.hpp), so a point's neighbours in
 // the mesh should be its neighbours in memory: a generated icosphere numbers its points level by
 // level, and half its springs join points more than 30,000 indices apart at 163,842 points.
 //

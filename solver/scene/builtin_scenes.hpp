@@ -1,4 +1,4 @@
-// Scene files compiled into the binary (generated from solver/scenes/*.toml at configure time),
+// Scene files compiled into the binary (generated from data/scenes/*.toml at configure time),
 // so `softlab run` works with no file at hand.
 #pragma once
 

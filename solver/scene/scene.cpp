@@ -8,7 +8,7 @@
 #include "solver/scene/toml_guard.hpp"
 
 #ifndef SOFTLAB_MESH_DIR
-#define SOFTLAB_MESH_DIR "solver/meshes"
+#define SOFTLAB_MESH_DIR "data/meshes"
 #endif
 
 namespace softlab {

@@ -1,9 +1,9 @@
 // A scene: soft bodies, rigid colliders and the simulation settings, as read from a TOML file
-// (see solver/scenes/*.toml for commented examples). All values are SI units; y is up.
+// (see data/scenes/*.toml for commented examples). All values are SI units; y is up.
 #pragma once
 
+#include "core/types.hpp"
 #include "solver/mesh/generators.hpp"  // MeshSource
-#include "solver/types.hpp"
 
 #include <array>
 
@@ -49,7 +49,7 @@ struct BodySpec {
   // SPH on the surface points (3.52–3.56).
   double sph_h = 0.1;                 // support radius h_w in m
   double sph_k = 1.0;                 // gas constant k of eq. 3.53
-  std::optional<double> sph_strength; // fluid strength S (solver/fluid_strength.hpp): sets k at load
+  std::optional<double> sph_strength; // fluid strength S (solver/forces/fluid_strength.hpp): sets k at load
   std::optional<double> sph_rho0;     // rest density; omitted: each point's initial density
   double sph_mu = 0.0;                // viscosity μ
   SphPressureForm sph_form = SphPressureForm::symmetric;
@@ -64,7 +64,7 @@ struct BodySpec {
     double n_min = 0, n_max = 0;
     std::uint64_t seed = 1;
   } breathing;
-  // The lungs' pressure–volume constraint (seed chapter 6; solver/gas_control.hpp).
+  // The lungs' pressure–volume constraint (seed chapter 6; solver/world/gas_control.hpp).
   struct Lung {
     bool on = false;
     double a = 1.0, b = 1.0, d = 4.0;         // V/V_rest = a + b / (1 + e^{−(P − c)/d})
@@ -76,7 +76,7 @@ struct BodySpec {
   } lung;
 };
 
-// How a mesh collider meets soft points (solver/mesh_collider.hpp): the seed's vertex points,
+// How a mesh collider meets soft points (solver/collision/mesh_collider.hpp): the seed's vertex points,
 // or the exact solid of its triangles.
 enum class MeshColliderMode { points, triangles };
 
@@ -90,7 +90,7 @@ struct ColliderSpec {
   double radius = 1.0;            // sphere
   Vec3d radii = Vec3d::Zero();    // sphere: semi-axes of an ellipsoid (zero: radius on every axis)
   bool inside = false;            // sphere: bodies stay inside it (a rib cage) instead of outside
-  // mesh (solver/mesh_collider.hpp): a rigid triangle mesh, placed by scale then translate.
+  // mesh (solver/collision/mesh_collider.hpp): a rigid triangle mesh, placed by scale then translate.
   std::filesystem::path file;
   double scale = 1.0;
   Vec3d translate = Vec3d::Zero();
@@ -107,12 +107,12 @@ struct Scene {
   double dt = 1e-3;          // time step in s
   int frames = 1000;         // frames to run
   int substeps = 1;          // time steps per frame
-  std::string integrator = "symplectic_euler";  // a name of integrators() (solver/integrator.hpp)
+  std::string integrator = "symplectic_euler";  // a name of integrators() (solver/integrators/integrator.hpp)
   std::string backend = "brute";  // neighbour search for SPH: a name of neighbors::backends()
   Vec3d gravity{0.0, -9.81, 0.0};
   double max_speed = 1e3;    // a point faster than this (m/s) stops the run as a blow-up
   double min_volume = 0.0;   // a body enclosing less than this fraction of its rest volume stops the run (0: off)
-  // Contacts between bodies (solver/body_collision.hpp): 0 turns them off.
+  // Contacts between bodies (solver/collision/body_collision.hpp): 0 turns them off.
   double contact_distance = 0;
   double contact_restitution = 0.2;
   std::string contact_backend = "dynamic_grid";

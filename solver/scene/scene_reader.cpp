@@ -5,7 +5,7 @@
 
 #include "core/limits.hpp"
 #include "neighbors/neighbor_search.hpp"
-#include "solver/integrator.hpp"
+#include "solver/integrators/table.hpp"
 #include "solver/scene/schema_keys.hpp"
 
 namespace softlab {

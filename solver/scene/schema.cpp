@@ -2,7 +2,7 @@
 #include "solver/scene/schema.hpp"
 
 #include "neighbors/neighbor_search.hpp"
-#include "solver/integrator.hpp"
+#include "solver/integrators/table.hpp"
 #include "solver/scene/schema_keys.hpp"
 
 #include <vector>

@@ -1,6 +1,6 @@
 // The scene schema as data: one declaration per key (path, --set name, type, unit, check,
 // default, doc) in solver/scene/schema.cpp drives the scene reader, the `--set` short names,
-// the help text, `softlab list --keys`, and the comments of solver/scenes/default.toml (a test
+// the help text, `softlab list --keys`, and the comments of data/scenes/default.toml (a test
 // checks they agree). Adding a scene key is its line there and the field it sets.
 #pragma once
 

@@ -190,7 +190,7 @@ inline constexpr std::array kBodyKeys{
 };
 inline constexpr std::array kMeshKeys{
     key<&MeshSource::generator>("generator", "", "", C::generator, "a generated mesh (or give file)"),
-    key<&MeshSource::file>("file", "", "", C::none, "OBJ or PLY, beside the scene file or in solver/meshes"),
+    key<&MeshSource::file>("file", "", "", C::none, "OBJ or PLY, beside the scene file or in data/meshes"),
     key<&MeshSource::segments>("segments", "", "", C::none, "uv_sphere, lung: meridians"),
     key<&MeshSource::rings>("rings", "", "", C::none, "uv_sphere, lung: latitude bands"),
     key<&MeshSource::subdivisions>("subdivisions", "", "", C::none, "icosphere: subdivisions"),
@@ -213,7 +213,7 @@ inline constexpr std::array kSpringKeys{
 inline constexpr std::array kSphKeys{
     key<&BodySpec::sph_h>("h", "h", "m", C::positive, "support radius"),
     key<&BodySpec::sph_k>("k", "k", "", C::non_negative, "gas constant of eq. 3.53"),
-    key<&BodySpec::sph_strength>("strength", "strength", "", C::non_negative, "fluid strength S, SPH against springs (solver/fluid_strength.hpp); sets k"),
+    key<&BodySpec::sph_strength>("strength", "strength", "", C::non_negative, "fluid strength S, SPH against springs (solver/forces/fluid_strength.hpp); sets k"),
     key<&BodySpec::sph_rho0>("rho0", "rho0", "", C::non_negative, "rest density; omitted: each point's own initial density"),
     key<&BodySpec::sph_mu>("mu", "mu", "", C::non_negative, "viscosity"),
     key<&BodySpec::sph_form>("pressure_form", "pressure_form", "", C::none, "SPH pressure force", kSphForm),

@@ -3,7 +3,7 @@
 // ignored); every failure names the file, line and field: "FILE:LINE: body[0].spring.ks: ...".
 #pragma once
 
-#include "solver/types.hpp"
+#include "core/types.hpp"
 
 #include <toml++/toml.h>
 

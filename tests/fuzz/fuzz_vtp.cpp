@@ -1,6 +1,6 @@
 // Fuzz target: the .vtp and .pvd readers (softlab view reads them) must answer any bytes with a
 // result or an InputError, never a crash, a hang or a sanitizer report.
-#include "neighbors/types.hpp"
+#include "core/types.hpp"
 #include "run/vtk_files.hpp"
 
 #include <cstddef>

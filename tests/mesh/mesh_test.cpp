@@ -2,7 +2,7 @@
 #include "solver/mesh/mesh.hpp"
 #include "solver/mesh/mesh_io.hpp"
 #include "solver/mesh/point_order.hpp"
-#include "solver/soft_body.hpp"
+#include "solver/model/soft_body.hpp"
 #include "test_util.hpp"
 
 #include <cmath>
@@ -151,7 +151,7 @@ TEST(Topology, TheSpringGatherRowsAreEachPointsSpringsInIncidenceOrder) {
       ASSERT_EQ(joined, std::vector<Index>(incident.begin(), incident.end())) << name << " point " << i;
     }
   };
-  const Mesh head = read_mesh(std::string(SOFTLAB_SOURCE_DIR) + "/solver/meshes/mannequin_head_4700.obj");
+  const Mesh head = read_mesh(std::string(SOFTLAB_SOURCE_DIR) + "/data/meshes/mannequin_head_4700.obj");
   for (const auto& [name, mesh] : {std::pair{"uv sphere", uv_sphere(32, 63, 0.5)}, {"icosphere", icosphere(4, 0.5)},
                                    {"open head", head}}) {
     check(*share_topology(mesh.triangles, build_topology(mesh), {}), name);
@@ -209,7 +209,7 @@ class RealMeshes : public ::testing::TestWithParam<RealMesh> {};
 
 TEST_P(RealMeshes, LoadWithTheirDocumentedCounts) {
   const RealMesh& r = GetParam();
-  Mesh m = read_mesh(std::filesystem::path(SOFTLAB_SOURCE_DIR) / "solver/meshes" / r.file);
+  Mesh m = read_mesh(std::filesystem::path(SOFTLAB_SOURCE_DIR) / "data/meshes" / r.file);
   remove_unreferenced_points(m);
   EXPECT_EQ(m.points.size(), r.points);
   EXPECT_EQ(m.triangles.size(), r.triangles);
@@ -228,7 +228,7 @@ INSTANTIATE_TEST_SUITE_P(Shipped, RealMeshes,
                                            RealMesh{"head_cgal_sqrt3.obj", 4405, 8754, false}));
 
 TEST(RealMeshesTopology, TheHeadHasOneBoundaryLoopAtTheNeck) {
-  const Mesh m = read_mesh(std::filesystem::path(SOFTLAB_SOURCE_DIR) / "solver/meshes/mannequin_head_4700.obj");
+  const Mesh m = read_mesh(std::filesystem::path(SOFTLAB_SOURCE_DIR) / "data/meshes/mannequin_head_4700.obj");
   EXPECT_EQ(boundary_loops(m).size(), 1u);
 }
 

@@ -5,9 +5,9 @@
 #include "neighbors/cell_list.hpp"
 #include "solver/mesh/generators.hpp"
 #include "solver/mesh/point_order.hpp"
+#include "solver/model/soft_body.hpp"
 #include "solver/scene/library.hpp"
-#include "solver/soft_body.hpp"
-#include "solver/world.hpp"
+#include "solver/world/world.hpp"
 #include "test_util.hpp"
 
 #include <algorithm>

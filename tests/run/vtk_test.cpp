@@ -3,6 +3,7 @@
 #include "run/vtk_files.hpp"
 #include "run/vtk_frames.hpp"
 #include "solver/scene/builtin_scenes.hpp"
+#include "solver/world/make_body.hpp"
 #include "test_util.hpp"
 
 #include <cstring>

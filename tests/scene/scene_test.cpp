@@ -292,7 +292,7 @@ std::string comment_of(const std::string& line, std::size_t from = 0) {
 }
 
 TEST(Schema, DefaultTomlCommentsAreTheSchemasOwn) {
-  const std::string text = test::read_text(std::string(SOFTLAB_SOURCE_DIR) + "/solver/scenes/default.toml");
+  const std::string text = test::read_text(std::string(SOFTLAB_SOURCE_DIR) + "/data/scenes/default.toml");
   std::istringstream in(text);
   std::string section, line;
   int keys = 0;

@@ -1,9 +1,9 @@
 // The solver against analytic answers, each with its tolerance stated.
-#include "solver/integrator.hpp"
-#include "solver/pressure_force.hpp"
+#include "solver/forces/pressure_force.hpp"
+#include "solver/forces/spring_force.hpp"
+#include "solver/integrators/integrator.hpp"
 #include "solver/scene/library.hpp"
-#include "solver/spring_force.hpp"
-#include "solver/world.hpp"
+#include "solver/world/world.hpp"
 #include "test_util.hpp"
 
 #include <cmath>

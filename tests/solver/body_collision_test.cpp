@@ -1,9 +1,9 @@
 // Contacts between bodies: the broad phase (only points inside another body's grown box are
 // searched) against an all-pairs reference written out here, bit for bit, with every backend.
 #include "run/thread_limit.hpp"
-#include "solver/body_collision.hpp"
+#include "solver/collision/body_collision.hpp"
 #include "solver/scene/library.hpp"
-#include "solver/world.hpp"
+#include "solver/world/world.hpp"
 #include "test_util.hpp"
 
 #include <gtest/gtest.h>
@@ -14,7 +14,7 @@ namespace softlab {
 namespace {
 
 // Every point of every body against every point of every other body, partners in global order
-// (bodies in order, then points): the response of solver/body_collision.hpp.
+// (bodies in order, then points): the response of solver/collision/body_collision.hpp.
 std::size_t all_pairs(std::vector<SoftBody<double>>& bodies, double d, double e) {
   struct P { Vec3d x, v; double m; std::size_t body, point; };
   std::vector<P> all;

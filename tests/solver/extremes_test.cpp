@@ -3,7 +3,7 @@
 #include "core/errors.hpp"
 #include "run/runner.hpp"
 #include "solver/scene/library.hpp"
-#include "solver/world.hpp"
+#include "solver/world/world.hpp"
 #include "test_util.hpp"
 
 #include <fstream>

@@ -1,11 +1,12 @@
-// The fluid strength S (solver/fluid_strength.hpp): the closed form against a finite-difference
+// The fluid strength S (solver/forces/fluid_strength.hpp): the closed form against a finite-difference
 // probe of the real force kernels on three meshes, a scene's strength setting k, and the SPH
 // search's answer to a blown-up point.
 #include "core/errors.hpp"
-#include "solver/fluid_strength.hpp"
+#include "solver/forces/fluid_strength.hpp"
+#include "solver/forces/sph_force.hpp"
+#include "solver/forces/spring_force.hpp"
 #include "solver/scene/builtin_scenes.hpp"
-#include "solver/sph_force.hpp"
-#include "solver/spring_force.hpp"
+#include "solver/world/make_body.hpp"
 #include "test_util.hpp"
 
 namespace softlab {
@@ -104,7 +105,7 @@ TEST(FluidStrength, ABodyWithoutFluidHasNone) {
   EXPECT_TRUE(std::isnan(make_soft_body<double>(spec, "grid").fluid_strength));
 }
 
-// The gas constant given as a fluid strength (solver/fluid_strength.hpp): one of the two, and an
+// The gas constant given as a fluid strength (solver/forces/fluid_strength.hpp): one of the two, and an
 // override of either replaces the other.
 TEST(SceneValidation, KAndStrengthAreTwoWaysToSayOneThing) {
   const std::string body = "[[body]]\nmesh = { generator = \"icosphere\" }\n[body.sph]\n";

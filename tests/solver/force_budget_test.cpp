@@ -1,8 +1,8 @@
-// The force budget (solver/force_budget.hpp): a term with weight zero is zero, the internal
+// The force budget (solver/world/force_budget.hpp): a term with weight zero is zero, the internal
 // terms net to zero (Newton's third law), a body resting on a floor is held by it as statics
 // says, and measuring never changes the trajectory.
-#include "solver/force_budget.hpp"
 #include "solver/scene/builtin_scenes.hpp"
+#include "solver/world/force_budget.hpp"
 #include "test_util.hpp"
 
 namespace softlab {

@@ -1,11 +1,11 @@
 #include "core/errors.hpp"
-#include "solver/gravity_force.hpp"
+#include "solver/forces/gravity_force.hpp"
+#include "solver/forces/pressure_force.hpp"
+#include "solver/forces/sph_force.hpp"
+#include "solver/forces/spring_force.hpp"
 #include "solver/mesh/generators.hpp"
-#include "solver/pressure_force.hpp"
 #include "solver/scene/library.hpp"
-#include "solver/sph_force.hpp"
-#include "solver/spring_force.hpp"
-#include "solver/world.hpp"
+#include "solver/world/world.hpp"
 #include "test_util.hpp"
 
 #include <random>

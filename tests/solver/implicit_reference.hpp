@@ -6,7 +6,7 @@
 // E = Σ_e ½ k (|x_b − x_a| − l0_e)², L the springs' graph Laplacian.
 #pragma once
 
-#include "solver/soft_body.hpp"
+#include "solver/model/soft_body.hpp"
 
 #include <Eigen/Dense>
 

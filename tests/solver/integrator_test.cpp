@@ -1,11 +1,12 @@
 // Each integrator reproduces its formula on a two-point, one-spring system, for two steps
 // (the second step exercises the schemes that remember the previous Δv).
-#include "solver/backward_euler.hpp"
-#include "solver/conjugate_gradient.hpp"
-#include "solver/integrator.hpp"
+#include "solver/forces/spring_force.hpp"
+#include "solver/integrators/backward_euler.hpp"
+#include "solver/integrators/conjugate_gradient.hpp"
+#include "solver/integrators/integrator.hpp"
 #include "solver/mesh/generators.hpp"
 #include "solver/scene/library.hpp"
-#include "solver/spring_force.hpp"
+#include "solver/world/make_body.hpp"
 #include "test_util.hpp"
 
 #include <Eigen/Dense>

@@ -3,16 +3,16 @@
 // sums its springs' and triangles' terms itself. Three meshes (a UV sphere, an icosphere, an
 // open head with its caps), both damping forms, deformed and moving states.
 #include "run/thread_limit.hpp"
+#include "solver/forces/pressure_force.hpp"
+#include "solver/forces/sph_force.hpp"
+#include "solver/forces/spring_force.hpp"
+#include "solver/kernels/parallel.hpp"
+#include "solver/kernels/point_simd.hpp"
+#include "solver/kernels/scans.hpp"
 #include "solver/mesh/generators.hpp"
 #include "solver/mesh/mesh_io.hpp"
-#include "solver/parallel.hpp"
-#include "solver/point_simd.hpp"
-#include "solver/pressure_force.hpp"
 #include "solver/scene/library.hpp"
-#include "solver/sph_force.hpp"
-#include "solver/spring_force.hpp"
-#include "solver/sweep.hpp"
-#include "solver/world.hpp"
+#include "solver/world/world.hpp"
 #include "test_util.hpp"
 
 #include <iostream>
@@ -99,7 +99,7 @@ double relative_difference(const std::vector<Vec3<Real>>& a, const std::vector<V
 }
 
 std::vector<std::pair<std::string, Mesh>> meshes() {
-  Mesh head = read_mesh(std::string(SOFTLAB_SOURCE_DIR) + "/solver/meshes/mannequin_head_4700.obj");
+  Mesh head = read_mesh(std::string(SOFTLAB_SOURCE_DIR) + "/data/meshes/mannequin_head_4700.obj");
   return {{"uv_sphere", uv_sphere(32, 63, 0.5)}, {"icosphere", icosphere(4, 0.5)}, {"open head", head}};
 }
 
@@ -263,7 +263,7 @@ TEST(Kernels, TheSpringKernelTwinsGiveTheSameBits) {
 #endif
 }
 
-// The bounds of a block of points (solver/sweep.hpp), where built: exactly each component's
+// The bounds of a block of points (solver/kernels/scans.hpp), where built: exactly each component's
 // least and greatest position and largest speed magnitude, for every block length around the
 // pass's 8-point vectors and with negative coordinates; not finite when one coordinate is NaN or
 // infinite, wherever it sits.
@@ -306,7 +306,7 @@ TEST(Kernels, ThePointBoxIsTheExactBoundsOfItsBlock) {
 #endif
 }
 
-// The AVX-512 paths of the spring and pressure kernels (solver/point_simd.hpp), where built,
+// The AVX-512 paths of the spring and pressure kernels (solver/kernels/point_simd.hpp), where built,
 // against their scalar twins: the same forces to the bit, on every mesh, damping form and
 // variant (overwrite or accumulate, a constant added or not, enclosed or bounding-box volume),
 // and the same trajectories.

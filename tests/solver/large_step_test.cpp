@@ -1,10 +1,11 @@
 // The large-step schemes against closed forms and against the implicit Euler step they
-// approach: XPBD (solver/xpbd.hpp) and fast mass-spring (solver/fast_mass_spring.hpp).
+// approach: XPBD (solver/integrators/xpbd.hpp) and fast mass-spring (solver/integrators/fast_mass_spring.hpp).
 #include "implicit_reference.hpp"
-#include "solver/fast_mass_spring.hpp"
+#include "solver/integrators/fast_mass_spring.hpp"
+#include "solver/integrators/xpbd.hpp"
 #include "solver/mesh/generators.hpp"
 #include "solver/scene/library.hpp"
-#include "solver/xpbd.hpp"
+#include "solver/world/make_body.hpp"
 #include "test_util.hpp"
 
 #include <random>

@@ -3,9 +3,9 @@
 // (an Eigen vector is not zeroed by its default constructor, nor by std::map's operator[])
 // poisons the result instead of reading the zeros a fresh page happens to hold.
 #include "run/thread_limit.hpp"
+#include "solver/collision/mesh_collider.hpp"
 #include "solver/mesh/mesh_io.hpp"
-#include "solver/mesh_collider.hpp"
-#include "solver/world.hpp"
+#include "solver/world/world.hpp"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 // trajectories (a new force form, say) updates these files in the same commit and says why.
 #include "run/runner.hpp"
 #include "run/thread_limit.hpp"
-#include "solver/world.hpp"
+#include "solver/world/world.hpp"
 #include "test_util.hpp"
 
 #include <gtest/gtest.h>

@@ -1,12 +1,12 @@
 // The pieces the seed's experiments add to the solver: mesh colliders, the caps of open
 // meshes, contacts between bodies, breathing and the lung constraint.
-#include "solver/gas_control.hpp"
-#include "solver/measures.hpp"
+#include "solver/collision/mesh_collider.hpp"
+#include "solver/forces/pressure_force.hpp"
+#include "solver/measures/measures.hpp"
 #include "solver/mesh/generators.hpp"
-#include "solver/mesh_collider.hpp"
-#include "solver/pressure_force.hpp"
 #include "solver/scene/library.hpp"
-#include "solver/world.hpp"
+#include "solver/world/gas_control.hpp"
+#include "solver/world/world.hpp"
 #include "test_util.hpp"
 
 #include <cmath>

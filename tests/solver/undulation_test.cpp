@@ -1,9 +1,10 @@
-// The undulation measure (solver/measures.hpp) on analytic shapes of an icosphere: nothing at
+// The undulation measure (solver/measures/measures.hpp) on analytic shapes of an icosphere: nothing at
 // rest or under a shift, a scaling or a stretch into an ellipsoid (degree <= 2 is removed);
 // for a zonal wave R (1 + A P_l(cos theta)), the RMS A / sqrt(2l + 1) and the wavelength
 // 2 pi R / (l + 1/2) between the wave's zero circles.
-#include "solver/measures.hpp"
+#include "solver/measures/measures.hpp"
 #include "solver/mesh/generators.hpp"
+#include "solver/world/make_body.hpp"
 #include "test_util.hpp"
 
 #include <cmath>

@@ -8,7 +8,7 @@
 // share a tile (the two lungs).
 #include "core/exit_status.hpp"
 #include "core/files.hpp"
-#include "solver/collision.hpp"
+#include "solver/collision/collision.hpp"
 #include "solver/mesh/mesh_io.hpp"
 #include "solver/scene/scene.hpp"
 

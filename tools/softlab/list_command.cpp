@@ -2,9 +2,9 @@
 #include "commands.hpp"
 #include "lab/studies.hpp"
 #include "neighbors/neighbor_search.hpp"
-#include "solver/frame_stats.hpp"
-#include "solver/integrator.hpp"
-#include "solver/phase_times.hpp"
+#include "solver/integrators/integrator.hpp"
+#include "solver/measures/frame_stats.hpp"
+#include "solver/measures/phase_times.hpp"
 #include "solver/scene/builtin_scenes.hpp"
 #include "solver/scene/schema.hpp"
 

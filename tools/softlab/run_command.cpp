@@ -3,7 +3,7 @@
 #include "core/files.hpp"
 #include "neighbors/neighbor_search.hpp"
 #include "run/runner.hpp"
-#include "solver/integrator.hpp"
+#include "solver/integrators/integrator.hpp"
 #include "solver/scene/schema.hpp"
 
 #include <cstdio>

@@ -1,8 +1,8 @@
 // softlab view: the browser page of a run's frames or a sweep's output (view_page.hpp), and
 // --serve PORT to look at it from another machine.
 #include "commands.hpp"
+#include "core/types.hpp"
 #include "http_serve.hpp"
-#include "neighbors/types.hpp"
 #include "view_page.hpp"
 
 #include <cstdio>

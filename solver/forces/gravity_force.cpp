@@ -1,0 +1,17 @@
+#include "solver/forces/gravity_force.hpp"
+
+#include "solver/kernels/parallel.hpp"
+
+namespace softlab {
+
+template <class Real>
+void accumulate_gravity_forces(const SoftBody<Real>& body, const Vec3<Real>& g, Real weight,
+                               std::span<Vec3<Real>> f) {
+  const Vec3<Real> fg = gravity_force(body, g, weight);
+  parallel_for_points(f.size(), [&](std::size_t i) { f[i] += fg; });
+}
+
+template void accumulate_gravity_forces<float>(const SoftBody<float>&, const Vec3<float>&, float, std::span<Vec3<float>>);
+template void accumulate_gravity_forces<double>(const SoftBody<double>&, const Vec3<double>&, double, std::span<Vec3<double>>);
+
+}  // namespace softlab

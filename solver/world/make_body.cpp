@@ -1,0 +1,141 @@
+#include "solver/world/make_body.hpp"
+
+#include "core/activity.hpp"
+#include "solver/forces/fluid_strength.hpp"
+#include "solver/forces/pressure_force.hpp"
+#include "solver/forces/sph_force.hpp"
+#include "solver/mesh/generators.hpp"
+#include "solver/mesh/mesh_io.hpp"
+#include "solver/mesh/point_order.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <string>
+
+namespace softlab {
+
+Mesh build_mesh(const MeshSource& s, double scale_factor, const Vec3d& offset) {
+  Mesh m = s.generator.empty() ? read_mesh(s.file) : find_generator(s.generator).build(s);
+  scale(m, scale_factor);
+  translate(m, offset);
+  return m;
+}
+
+template <class Real>
+SoftBody<Real> make_soft_body(const BodySpec& spec, std::string_view backend,
+                              const neighbors::BackendOptions& options) {
+  const Activity doing("building body '" + spec.name + "'");  // named if memory runs out
+  return make_soft_body<Real>(spec, build_mesh(spec.mesh, spec.scale, spec.translate), backend,
+                              options);
+}
+
+namespace {
+
+// State, masses, rest lengths and rest densities of a body whose topology is set.
+template <class Real>
+void init_body(SoftBody<Real>& b, const std::vector<Vec3d>& points, std::string_view backend,
+               const neighbors::BackendOptions& options) {
+  const BodySpec& spec = b.spec;
+  const std::size_t n = points.size();
+  b.x.resize(n);
+  for (std::size_t i = 0; i < n; ++i) b.x[i] = points[i].cast<Real>();
+  b.x0 = b.x;
+  b.v.assign(n, spec.velocity.cast<Real>());
+  b.f.assign(n, Vec3<Real>::Zero());
+  b.dv_prev.assign(n, Vec3<Real>::Zero());
+  b.point_mass = static_cast<Real>(spec.mass / static_cast<double>(n));
+  b.rest_length.resize(b.topology().edges.size());
+  for (std::size_t e = 0; e < b.topology().edges.size(); ++e) {
+    const auto [i, j] = b.topology().edges[e];
+    b.rest_length[e] = (b.x[j] - b.x[i]).norm();
+  }
+  b.rest_volume = body_volume<Real>(b, b.x);
+
+  if (spec.weights.beta > 0) {
+    b.search = neighbors::make_neighbor_search<Real>(backend, options);
+    b.rest_density.assign(n, spec.sph_rho0 ? static_cast<Real>(*spec.sph_rho0) : Real(0));
+    find_sph_neighbors<Real>(b, b.x);
+    if (spec.sph_strength) {  // k from S, before the pressures use it
+      b.spec.sph_k = gas_constant_for_strength(b, *spec.sph_strength);
+      b.fluid_strength = *spec.sph_strength;
+    } else {
+      b.fluid_strength = b.spec.sph_k * fluid_strength_per_k(b);
+    }
+    compute_sph_density<Real>(b, b.x);
+    if (!spec.sph_rho0) {
+      b.rest_density = b.density;
+      b.pressure.assign(n, Real(0));  // k (ρ − ρ0) at rest: frame 0's state
+    }
+  }
+}
+
+}  // namespace
+
+template <class Real>
+SoftBody<Real> make_soft_body(const BodySpec& spec, const Mesh& mesh_in, std::string_view backend,
+                              const neighbors::BackendOptions& options) {
+  Mesh mesh = mesh_in;
+  const std::string who = "body '" + spec.name + "' (" +
+                          (spec.mesh.file.empty() ? "generator " + spec.mesh.generator : "mesh " + spec.mesh.file.string()) +
+                          ")";
+  for (std::size_t i = 0; i < mesh.points.size(); ++i)  // placed: scale and translate can carry a point off
+    if (!(mesh.points[i].cwiseAbs().maxCoeff() <= 1e6))
+      throw InputError(who + ": point " + std::to_string(i) + " lies at " + std::to_string(mesh.points[i].x()) + ", " +
+                       std::to_string(mesh.points[i].y()) + ", " + std::to_string(mesh.points[i].z()) +
+                       " m after scale and translate, outside the +-1e6 m a scene may span");
+  if (mesh.points.empty()) throw InputError(who + ": the mesh has no points (empty body)");
+  // Points no triangle uses would be free particles without springs; they are dropped.
+  remove_unreferenced_points(mesh);
+  if (mesh.points.empty()) throw InputError(who + ": the mesh has no triangles (empty body)");
+
+  SoftBody<Real> b;
+  b.spec = spec;
+  // Checked in the user's numbering, so an error names the mesh's own triangles and points.
+  const MeshTopology user_topology = build_topology(mesh);
+  if (!user_topology.consistent_winding)
+    throw InputError(who + ": triangles are not consistently wound: " + orientation_fault(mesh));
+  if (spec.weights.gamma > 0 && spec.pressure_n > 0 && user_topology.closed() && signed_volume(mesh) <= 0) {
+    const std::string fault = orientation_fault(mesh);
+    throw InputError(who + (fault.empty() ? ": the closed mesh is wound inward (negative volume); flip its faces"
+                                          : ": the closed mesh encloses no volume: " + fault));
+  }
+  // Stored so that a point's springs and triangles lie near it in memory (solver/mesh/point_order.hpp).
+  Renumbered stored = renumber(mesh, reverse_cuthill_mckee(user_topology, mesh.points));
+  MeshTopology topology = build_topology(stored.mesh);
+  std::vector<std::vector<Index>> caps;
+  if (!topology.closed()) caps = boundary_loops(stored.mesh);
+  b.shape = share_topology(stored.mesh.triangles, std::move(topology), std::move(caps), std::move(stored.point_from),
+                           std::move(stored.triangle_from));
+  init_body(b, stored.mesh.points, backend, options);
+  if (spec.weights.gamma > 0 && (spec.pressure_n > 0 || spec.lung.on || spec.breathing.period > 0) &&
+      !b.caps().empty() && !(b.rest_volume > 0))
+  {
+    std::ostringstream msg;
+    msg << who << ": the mesh, closed by its boundary caps, is flat or wound inward (volume "
+        << static_cast<double>(b.rest_volume) << " m^3); flip its faces or give it no gas";
+    throw InputError(msg.str());
+  }
+  return b;
+}
+
+template <class Real>
+SoftBody<Real> make_spring_body(const BodySpec& spec, const std::vector<Vec3d>& points,
+                                std::vector<Edge> springs, std::string_view backend,
+                                const neighbors::BackendOptions& options) {
+  if (points.empty()) throw InputError("body '" + spec.name + "': no points (empty body)");
+  SoftBody<Real> b;
+  b.spec = spec;
+  b.shape = share_topology({}, spring_topology(points.size(), std::move(springs)), {});
+  init_body(b, points, backend, options);
+  return b;
+}
+
+template SoftBody<float> make_spring_body<float>(const BodySpec&, const std::vector<Vec3d>&, std::vector<Edge>, std::string_view, const neighbors::BackendOptions&);
+template SoftBody<double> make_spring_body<double>(const BodySpec&, const std::vector<Vec3d>&, std::vector<Edge>, std::string_view, const neighbors::BackendOptions&);
+template SoftBody<float> make_soft_body<float>(const BodySpec&, std::string_view, const neighbors::BackendOptions&);
+template SoftBody<double> make_soft_body<double>(const BodySpec&, std::string_view, const neighbors::BackendOptions&);
+template SoftBody<float> make_soft_body<float>(const BodySpec&, const Mesh&, std::string_view, const neighbors::BackendOptions&);
+template SoftBody<double> make_soft_body<double>(const BodySpec&, const Mesh&, std::string_view, const neighbors::BackendOptions&);
+
+}  // namespace softlab
