@@ -28,7 +28,7 @@
 //   integrate: x, v (read + write), f (read + write) and, for the pressure's per-point gather
 //              that rides in this pass, per point its incident-triangle list
 // The symplectic Euler step of these scenes has one pass over the points, and an icosphere has
-// no caps, so the pressure's gather is inside integrate (World::step; solver/measures/phase_times.hpp).
+// no caps, so the pressure's gather is inside integrate (World::step; solver/kernels/phase_times.hpp).
 #include "bench/bench_registry.hpp"
 #include "run/thread_limit.hpp"
 #include "solver/kernels/point_simd.hpp"

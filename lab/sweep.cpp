@@ -62,8 +62,8 @@ double rest_volume_of(const Scene& scene) {
 // per frame of the phases that compute it (run/budget_table.hpp).
 std::string budget_columns() {
   std::string out;
-  for (std::string_view t : kForceTermNames) out.append(",share_").append(t);
-  for (std::string_view t : kForceTermNames) out.append(",term_ms_").append(t);
+  for (const ForceTermInfo& t : kForceTerms) out.append(",share_").append(t.name);
+  for (const ForceTermInfo& t : kForceTerms) out.append(",term_ms_").append(t.name);
   return out;
 }
 
@@ -88,8 +88,8 @@ class BudgetRollup {
     const std::vector<std::string> names = csv_fields(header);
     for (std::size_t t = 0; t < kForceTermCount; ++t) {
       const auto at = [&](const std::string& n) { return std::size_t(std::find(names.begin(), names.end(), n) - names.begin()); };
-      share_col_[t] = at("share_" + std::string(kForceTermNames[t]));
-      ms_col_[t] = at("term_ms_" + std::string(kForceTermNames[t]));
+      share_col_[t] = at("share_" + std::string(kForceTerms[t].name));
+      ms_col_[t] = at("term_ms_" + std::string(kForceTerms[t].name));
     }
   }
   void add(const std::vector<std::string>& fields) {
@@ -110,7 +110,7 @@ class BudgetRollup {
       std::sort(s.begin(), s.end());
       std::sort(m.begin(), m.end());
       const auto under = std::count_if(s.begin(), s.end(), [](double v) { return v < 0.01; });
-      std::snprintf(line, sizeof line, "  %-10s %7.2f%% (%.2f-%.2f%%) %12.3f %8td of %zu\n", std::string(kForceTermNames[t]).c_str(),
+      std::snprintf(line, sizeof line, "  %-10s %7.2f%% (%.2f-%.2f%%) %12.3f %8td of %zu\n", std::string(kForceTerms[t].name).c_str(),
                     100 * s[s.size() / 2], 100 * s.front(), 100 * s.back(), m[m.size() / 2], under, s.size());
       log << line;
     }

@@ -4,8 +4,7 @@
 #include "lab/run_util.hpp"
 #include "lab/studies.hpp"
 #include "run/csv.hpp"
-#include "solver/forces/pressure_force.hpp"
-#include "solver/forces/sph_force.hpp"
+#include "solver/forces/force_terms.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -81,9 +80,9 @@ void sph_form_variant(const Row& row) {
   const auto imbalance = [&](SphPressureForm form) {
     body.spec.sph_form = form;
     std::vector<Vec3d> f(body.size(), Vec3d::Zero());
-    find_sph_neighbors<double>(body, body.x);
-    compute_sph_density<double>(body, body.x);
-    accumulate_sph_forces<double>(body, body.x, body.v, 1.0, f);
+    PhaseTimes unused;
+    const ForceTermInfo& fluid = kForceTerms[term_index("fluid")];  // β F_fluid of eq. 3.1, at β = 1
+    fluid.pass<double>()({body, body.x, body.v, f, 1.0, w.scene().dt, Vec3d::Zero(), std::nullopt, nullptr, unused});
     Vec3d sum = Vec3d::Zero();
     double total = 0;
     for (const auto& fi : f) sum += fi, total += fi.norm();

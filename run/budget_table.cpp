@@ -28,11 +28,11 @@ void BudgetTable::add(const World<Real>& world, const ForceBudget<Real>& budget,
     const double n = double(world.bodies()[b].size());
     points += n;
     for (std::size_t t = 0; t < kForceTermCount; ++t) {
-      const TermStats& s = budget.stats(b, ForceTerm(t));
-      const std::string w = number(term_weight(spec, ForceTerm(t)));
+      const TermStats& s = budget.stats(b, t);
+      const std::string w = number(term_weight(spec, t));
       std::string row = std::to_string(frame);
       row.append(",").append(number(world.time())).append(",").append(std::to_string(b)).append(",");
-      row.append(kForceTermNames[t]).append(",").append(w);
+      row.append(kForceTerms[t].name).append(",").append(w);
       for (double v : {s.rms, s.max, s.net.x(), s.net.y(), s.net.z()}) row.append(",").append(number(v));
       csv_.row(row);
       sum2[t] += s.rms * s.rms * n;
@@ -48,7 +48,7 @@ void BudgetTable::add(const World<Real>& world, const ForceBudget<Real>& budget,
     share_[t] += total > 0 ? rms[t] / total : 0.0;
     rms_[t] += rms[t];
     max_[t] = std::max(max_[t], max[t]);
-    if (frame > 0) seconds_[t] += term_seconds(times, ForceTerm(t));
+    if (frame > 0) seconds_[t] += term_seconds(times, t);
   }
   if (frame > 0) step_seconds_ += times[Phase::step], ++timed_frames_;
   ++frames_;
@@ -78,12 +78,12 @@ std::string BudgetTable::summary() const {
   std::string small;
   for (std::size_t t = 0; t < kForceTermCount; ++t) {
     const double share = share_[t] / double(frames_);
-    std::snprintf(buf, sizeof buf, "  %-10s %8s %7.2f%% %12.4g %12.4g %10.3f\n", std::string(kForceTermNames[t]).c_str(),
+    std::snprintf(buf, sizeof buf, "  %-10s %8s %7.2f%% %12.4g %12.4g %10.3f\n", std::string(kForceTerms[t].name).c_str(),
                   weight_[t].c_str(), 100 * share, rms_[t] / double(frames_), max_[t], seconds_[t] * per_frame);
     out += buf;
-    if (share < 0.01 && weight_[t] != "0" && ForceTerm(t) != ForceTerm::collision) {
+    if (share < 0.01 && weight_[t] != "0" && t != term_index("collision")) {
       std::snprintf(buf, sizeof buf, "%s%s (%.2f%%): skipping it would save %.3f of %.3f ms/frame",
-                    small.empty() ? "" : "; ", std::string(kForceTermNames[t]).c_str(), 100 * share,
+                    small.empty() ? "" : "; ", std::string(kForceTerms[t].name).c_str(), 100 * share,
                     seconds_[t] * per_frame, step_seconds_ * per_frame);
       small += buf;
     }

@@ -1,9 +1,9 @@
 // A run's per-frame CSV and its summary, generated from the one list of measures
-// (solver/measures/frame_stats.hpp) and the one list of phases (solver/measures/phase_times.hpp).
+// (solver/measures/frame_stats.hpp) and the one list of phases (solver/kernels/phase_times.hpp).
 #pragma once
 
 #include "solver/measures/frame_stats.hpp"
-#include "solver/measures/phase_times.hpp"
+#include "solver/kernels/phase_times.hpp"
 
 #include <array>
 #include <string>

@@ -71,11 +71,11 @@ VtkPolyData body_frame(const World<Real>& world, std::size_t k, const ForceBudge
   d.point_data.push_back(VtkArray::of<std::uint8_t>("contact", contact));
   if (budget)
     for (std::size_t t = 0; t < kForceTermCount; ++t) {
-      const bool computed = ForceTerm(t) == ForceTerm::collision ? !world.colliders().empty() || world.scene().contact_distance > 0
-                                                                 : term_weight(b.spec, ForceTerm(t)) > 0;
+      const bool computed = t == term_index("collision") ? !world.colliders().empty() || world.scene().contact_distance > 0
+                                                                 : term_weight(b.spec, t) > 0;
       if (computed)
-        d.point_data.push_back(VtkArray::of<Real>("force_" + std::string(kForceTermNames[t]),
-                                                  flat(b.in_user_order(budget->force(k, ForceTerm(t)))), 3));
+        d.point_data.push_back(VtkArray::of<Real>("force_" + std::string(kForceTerms[t].name),
+                                                  flat(b.in_user_order(budget->force(k, t))), 3));
     }
   return d;
 }

@@ -14,4 +14,13 @@ void accumulate_gravity_forces(const SoftBody<Real>& body, const Vec3<Real>& g, 
 template void accumulate_gravity_forces<float>(const SoftBody<float>&, const Vec3<float>&, float, std::span<Vec3<float>>);
 template void accumulate_gravity_forces<double>(const SoftBody<double>&, const Vec3<double>&, double, std::span<Vec3<double>>);
 
+template <class Real>
+void gravity_term(const TermCall<Real>& c) {
+  ScopedTimer t(c.times, Phase::gravity);
+  accumulate_gravity_forces<Real>(c.body, c.gravity, c.weight, c.f);
+}
+
+template void gravity_term<float>(const TermCall<float>&);
+template void gravity_term<double>(const TermCall<double>&);
+
 }  // namespace softlab

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "solver/model/soft_body.hpp"
+#include "solver/forces/term_call.hpp"
 
 namespace softlab {
 
@@ -15,5 +16,14 @@ template <class Real>
 template <class Real>
 void accumulate_gravity_forces(const SoftBody<Real>& body, const Vec3<Real>& g, Real weight,
                                std::span<Vec3<Real>> f);
+
+// The gravity term of eq. 3.1 (solver/forces/force_terms.hpp): its pass of its own, f += δ m g
+// (the gravity phase), and the constant δ m g that another pass adds instead.
+template <class Real>
+void gravity_term(const TermCall<Real>& c);
+template <class Real>
+[[nodiscard]] Vec3<Real> gravity_constant(const TermCall<Real>& c) {
+  return gravity_force(c.body, c.gravity, c.weight);
+}
 
 }  // namespace softlab

@@ -310,4 +310,14 @@ SOFTLAB_INSTANTIATE(float)
 SOFTLAB_INSTANTIATE(double)
 #undef SOFTLAB_INSTANTIATE
 
+template <class Real>
+void pressure_term(const TermCall<Real>& c) {
+  ScopedTimer t(c.times, Phase::pressure);
+  if (c.deferred) *c.deferred = prepare_pressure_forces<Real>(c.body, c.x, c.weight, c.plus);
+  else accumulate_pressure_forces<Real>(c.body, c.x, c.weight, c.f, c.plus);
+}
+
+template void pressure_term<float>(const TermCall<float>&);
+template void pressure_term<double>(const TermCall<double>&);
+
 }  // namespace softlab

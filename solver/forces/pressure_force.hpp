@@ -10,6 +10,7 @@
 #pragma once
 
 #include "solver/model/soft_body.hpp"
+#include "solver/forces/term_call.hpp"
 
 #include <optional>
 #include <span>
@@ -64,5 +65,10 @@ template <class Real>
 [[nodiscard]] PressureGather<Real> prepare_pressure_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>> x,
                                                            Real weight,
                                                            const std::optional<Vec3<Real>>& plus = std::nullopt);
+
+// The volume term of eq. 3.1 (solver/forces/force_terms.hpp): f += γ F_v (+ plus), the pressure
+// phase; with c.deferred, only the pass over the triangles, its gather held there.
+template <class Real>
+void pressure_term(const TermCall<Real>& c);
 
 }  // namespace softlab

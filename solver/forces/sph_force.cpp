@@ -140,4 +140,18 @@ template void compute_sph_density<double>(SoftBody<double>&, std::span<const Vec
 template void accumulate_sph_forces<float>(const SoftBody<float>&, std::span<const Vec3<float>>, std::span<const Vec3<float>>, float, std::span<Vec3<float>>);
 template void accumulate_sph_forces<double>(const SoftBody<double>&, std::span<const Vec3<double>>, std::span<const Vec3<double>>, double, std::span<Vec3<double>>);
 
+template <class Real>
+void sph_term(const TermCall<Real>& c) {
+  {
+    ScopedTimer t(c.times, Phase::neighbors);
+    find_sph_neighbors(c.body, c.x);
+  }
+  ScopedTimer t(c.times, Phase::sph);
+  compute_sph_density(c.body, c.x);
+  accumulate_sph_forces<Real>(c.body, c.x, c.v, c.weight, c.f);
+}
+
+template void sph_term<float>(const TermCall<float>&);
+template void sph_term<double>(const TermCall<double>&);
+
 }  // namespace softlab

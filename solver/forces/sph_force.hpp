@@ -26,6 +26,7 @@
 #pragma once
 
 #include "solver/model/soft_body.hpp"
+#include "solver/forces/term_call.hpp"
 
 namespace softlab {
 
@@ -51,5 +52,10 @@ void compute_sph_density(SoftBody<Real>& body, std::span<const Vec3<Real>> x);
 template <class Real>
 void accumulate_sph_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>> x,
                            std::span<const Vec3<Real>> v, Real weight, std::span<Vec3<Real>> f);
+
+// The fluid term of eq. 3.1 (solver/forces/force_terms.hpp): the neighbour search (its own
+// phase), then the densities and f += β F_f (the SPH phase).
+template <class Real>
+void sph_term(const TermCall<Real>& c);
 
 }  // namespace softlab

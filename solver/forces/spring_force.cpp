@@ -274,4 +274,13 @@ SOFTLAB_INSTANTIATE(float)
 SOFTLAB_INSTANTIATE(double)
 #undef SOFTLAB_INSTANTIATE
 
+template <class Real>
+void spring_term(const TermCall<Real>& c) {
+  ScopedTimer t(c.times, Phase::spring);
+  set_spring_forces<Real>(c.body, c.x, c.v, c.weight, c.dt, c.f, c.plus);
+}
+
+template void spring_term<float>(const TermCall<float>&);
+template void spring_term<double>(const TermCall<double>&);
+
 }  // namespace softlab

@@ -16,6 +16,7 @@
 #pragma once
 
 #include "solver/model/soft_body.hpp"
+#include "solver/forces/term_call.hpp"
 
 #include <optional>
 #include <span>
@@ -40,5 +41,9 @@ void set_spring_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>> x
 // Σ_e ½ k_s (l − l0)² — the potential energy of the springs (unweighted).
 template <class Real>
 [[nodiscard]] double spring_energy(const SoftBody<Real>& body, std::span<const Vec3<Real>> x);
+
+// The body term of eq. 3.1 (solver/forces/force_terms.hpp): f = α F_b (+ plus), the spring phase.
+template <class Real>
+void spring_term(const TermCall<Real>& c);
 
 }  // namespace softlab

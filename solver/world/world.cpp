@@ -2,6 +2,7 @@
 
 #include "core/errors.hpp"
 #include "core/hash.hpp"
+#include "solver/forces/force_terms.hpp"
 #include "solver/forces/gravity_force.hpp"
 #include "solver/forces/pressure_force.hpp"
 #include "solver/forces/sph_force.hpp"
@@ -128,45 +129,42 @@ void World<Real>::compute_forces(SoftBody<Real>& body, std::span<const Vec3<Real
   forces_into(body, x, v, f, step_times_);
 }
 
+// F_i = α F_body + β F_fluid + γ F_volume + δ F_gravity (3.1), term by term from the table
+// (solver/forces/force_terms.hpp, which says how the passes share their work).
 template <class Real>
 void World<Real>::forces_into(SoftBody<Real>& body, std::span<const Vec3<Real>> x,
                               std::span<const Vec3<Real>> v, std::span<Vec3<Real>> f, PhaseTimes& times,
                               bool springs, PressureGather<Real>* deferred) {
-  const Weights& w = body.spec.weights;
-  const bool sph = w.beta > 0, pressure = w.gamma > 0 && body.spec.pressure_n > 0;
-  // δ F_gravity is the same at every point, so the pass that writes the forces last adds it too
-  // (the pressure gather, or the spring gather when nothing follows it), as a pass of its own
-  // would add it: the sum keeps its order and its bits, and the points are read once less.
-  std::optional<Vec3<Real>> gravity;
-  if (w.delta > 0) gravity = gravity_force<Real>(body, gravity_, static_cast<Real>(w.delta));
-  const bool gravity_in_springs = gravity && springs && !sph && !pressure;
-  const bool gravity_in_pressure = gravity && pressure && body.caps().empty();
-  // F_i = α F_body + β F_fluid + γ F_volume + δ F_gravity                        (3.1)
-  {
-    ScopedTimer t(times, Phase::spring);  // the first term overwrites f: no zeroing pass
-    if (springs)
-      set_spring_forces<Real>(body, x, v, static_cast<Real>(w.alpha), static_cast<Real>(scene_.dt), f,
-                              gravity_in_springs ? gravity : std::nullopt);
-    else parallel_for_points(f.size(), [f](std::size_t i) { f[i].setZero(); });
+  TermCall<Real> call{body, x, v, f, Real(0), static_cast<Real>(scene_.dt), gravity_, std::nullopt, deferred, times};
+  std::array<bool, kForceTermCount> runs{};
+  std::size_t last_pass = kForceTermCount, constant = kForceTermCount;
+  for (std::size_t t = 0; t < kForceTermCount; ++t) {
+    const ForceTermInfo& term = kForceTerms[t];
+    runs[t] = term.kind != TermKind::response && term.active(body.spec) && (springs || !term.owned_by_scheme);
+    if (runs[t] && term.kind == TermKind::pass) last_pass = t;
+    if (runs[t] && term.kind == TermKind::constant) constant = t;
   }
-  if (sph) {
-    {
-      ScopedTimer t(times, Phase::neighbors);
-      find_sph_neighbors(body, x);
-    }
-    ScopedTimer t(times, Phase::sph);
-    compute_sph_density(body, x);
-    accumulate_sph_forces<Real>(body, x, v, static_cast<Real>(w.beta), f);
+  const auto weight = [&](std::size_t t) { return static_cast<Real>(term_weight(body.spec, t)); };
+  std::optional<Vec3<Real>> plus;  // the constant term's force, for the last pass to add
+  if (constant < kForceTermCount) {
+    call.weight = weight(constant);
+    plus = kForceTerms[constant].template constant<Real>()(call);
   }
-  if (pressure) {
-    ScopedTimer t(times, Phase::pressure);
-    const std::optional<Vec3<Real>> plus = gravity_in_pressure ? gravity : std::nullopt;
-    if (deferred) *deferred = prepare_pressure_forces<Real>(body, x, static_cast<Real>(w.gamma), plus);
-    else accumulate_pressure_forces<Real>(body, x, static_cast<Real>(w.gamma), f, plus);
+  const bool fused = plus && last_pass < kForceTermCount && kForceTerms[last_pass].takes_constant(*body.shape);
+  if (!runs[0]) {  // the first pass, which would have overwritten f, is the scheme's own
+    ScopedTimer t(times, kForceTerms[0].phases[0]);
+    parallel_for_points(f.size(), [f](std::size_t i) { f[i].setZero(); });
   }
-  if (gravity && !gravity_in_springs && !gravity_in_pressure) {
-    ScopedTimer t(times, Phase::gravity);
-    accumulate_gravity_forces<Real>(body, gravity_, static_cast<Real>(w.delta), f);
+  for (std::size_t t = 0; t < kForceTermCount; ++t) {
+    if (!runs[t] || kForceTerms[t].kind != TermKind::pass) continue;
+    call.weight = weight(t);
+    call.plus = fused && t == last_pass ? plus : std::nullopt;
+    kForceTerms[t].template pass<Real>()(call);
+  }
+  if (plus && !fused) {
+    call.weight = weight(constant);
+    call.plus = std::nullopt;
+    kForceTerms[constant].template pass<Real>()(call);
   }
 }
 

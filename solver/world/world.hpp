@@ -7,7 +7,7 @@
 #include "solver/integrators/integrator.hpp"
 #include "solver/measures/frame_stats.hpp"
 #include "solver/measures/measures.hpp"
-#include "solver/measures/phase_times.hpp"
+#include "solver/kernels/phase_times.hpp"
 #include "solver/model/soft_body.hpp"
 #include "solver/scene/scene.hpp"
 #include "solver/world/gas_control.hpp"

@@ -31,7 +31,7 @@ TEST(BudgetTable, ARunWithABudgetHasTheSameStateAndOneRowPerFrameBodyAndTerm) {
   std::size_t rows = 0;
   while (std::getline(csv, line)) ++rows;
   EXPECT_EQ(rows, std::size_t(o.frames + 1) * kForceTermCount);
-  for (std::string_view term : kForceTermNames) EXPECT_NE(measured.force_budget.find(term), std::string::npos);
+  for (const ForceTermInfo& term : kForceTerms) EXPECT_NE(measured.force_budget.find(term.name), std::string::npos);
 }
 
 TEST(BudgetTable, VtpFramesCarryEachComputedTermsForce) {
@@ -43,9 +43,9 @@ TEST(BudgetTable, VtpFramesCarryEachComputedTermsForce) {
   budget.measure(w);
   const VtkPolyData d = body_frame(w, 0, &budget);
   EXPECT_EQ(d.point_array("force_volume"), nullptr);
-  for (ForceTerm t : {ForceTerm::body, ForceTerm::fluid, ForceTerm::gravity, ForceTerm::collision}) {
-    const VtkArray* a = d.point_array("force_" + std::string(kForceTermNames[std::size_t(t)]));
-    ASSERT_NE(a, nullptr) << kForceTermNames[std::size_t(t)];
+  for (std::size_t t : {term_index("body"), term_index("fluid"), term_index("gravity"), term_index("collision")}) {
+    const VtkArray* a = d.point_array("force_" + std::string(kForceTerms[t].name));
+    ASSERT_NE(a, nullptr) << kForceTerms[t].name;
     const auto f = w.bodies()[0].in_user_order(budget.force(0, t));  // frames use the mesh's numbering
     ASSERT_EQ(a->bytes.size(), f.size() * sizeof(f[0]));
     EXPECT_EQ(std::memcmp(a->bytes.data(), f.data(), a->bytes.size()), 0);

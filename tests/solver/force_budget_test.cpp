@@ -17,14 +17,14 @@ TEST(ForceBudget, ATermWithWeightZeroIsZeroAndTheOthersAreNot) {
     ForceBudget<double> budget(w);
     for (int k = 0; k < 30; ++k) w.advance_frame();
     budget.measure(w);
-    for (ForceTerm t : {ForceTerm::fluid, ForceTerm::volume}) {
+    for (std::size_t t : {term_index("fluid"), term_index("volume")}) {
       const double rms = budget.stats(0, t).rms;
-      if (on) EXPECT_GT(rms, 0) << kForceTermNames[std::size_t(t)];
-      else EXPECT_EQ(rms, 0) << kForceTermNames[std::size_t(t)];
+      if (on) EXPECT_GT(rms, 0) << kForceTerms[t].name;
+      else EXPECT_EQ(rms, 0) << kForceTerms[t].name;
     }
-    EXPECT_GT(budget.stats(0, ForceTerm::body).rms, 0);
-    EXPECT_NEAR(budget.stats(0, ForceTerm::gravity).net.y(), -9.81 * scene.bodies[0].mass, 1e-12);
-    EXPECT_EQ(budget.stats(0, ForceTerm::collision).rms, 0) << "still in the air";
+    EXPECT_GT(budget.stats(0, term_index("body")).rms, 0);
+    EXPECT_NEAR(budget.stats(0, term_index("gravity")).net.y(), -9.81 * scene.bodies[0].mass, 1e-12);
+    EXPECT_EQ(budget.stats(0, term_index("collision")).rms, 0) << "still in the air";
   }
 }
 
@@ -34,10 +34,10 @@ TEST(ForceBudget, InternalTermsNetToZero) {
   for (int k = 0; k < 40; ++k) w.advance_frame();
   budget.measure(w);
   const double n = double(w.bodies()[0].size());
-  for (ForceTerm t : {ForceTerm::body, ForceTerm::fluid, ForceTerm::volume}) {
+  for (std::size_t t : {term_index("body"), term_index("fluid"), term_index("volume")}) {
     const TermStats& s = budget.stats(0, t);
     ASSERT_GT(s.rms, 0);
-    EXPECT_LT(s.net.norm(), 1e-9 * s.rms * n) << kForceTermNames[std::size_t(t)];
+    EXPECT_LT(s.net.norm(), 1e-9 * s.rms * n) << kForceTerms[t].name;
   }
 }
 
@@ -60,11 +60,11 @@ TEST(ForceBudget, TheFloorCarriesTheWeightOfABodyAtRest) {
   for (int k = 0; k < 50; ++k) {
     w.advance_frame();
     budget.measure(w);
-    const TermStats &floor = budget.stats(0, ForceTerm::collision), &weight = budget.stats(0, ForceTerm::gravity);
+    const TermStats &floor = budget.stats(0, term_index("collision")), &weight = budget.stats(0, term_index("gravity"));
     ASSERT_NEAR(floor.net.y(), 9.81 * b.mass, 1e-9 * 9.81 * b.mass) << "frame " << k + 1;
     ASSERT_NEAR(weight.net.y(), -9.81 * b.mass, 1e-12);
     ASSERT_NEAR(floor.rms, weight.rms, 1e-9 * weight.rms);
-    ASSERT_LT(budget.stats(0, ForceTerm::body).rms, 1e-9 * weight.rms);
+    ASSERT_LT(budget.stats(0, term_index("body")).rms, 1e-9 * weight.rms);
   }
   EXPECT_EQ(w.stats()[Measure::lowest_y], 0.0);
 }
@@ -77,7 +77,7 @@ TEST(ForceBudget, MeasuringLeavesTheTrajectoryAsItWas) {
     plain.advance_frame();
     measured.advance_frame();
     budget.measure(measured);
-    touched = touched || budget.stats(0, ForceTerm::collision).rms > 0;
+    touched = touched || budget.stats(0, term_index("collision")).rms > 0;
   }
   EXPECT_TRUE(touched) << "no contact: the collision record was not exercised";
   EXPECT_EQ(plain.state_hash(), measured.state_hash());

@@ -2,9 +2,10 @@
 #include "commands.hpp"
 #include "lab/studies.hpp"
 #include "neighbors/neighbor_search.hpp"
+#include "solver/forces/force_terms.hpp"
 #include "solver/integrators/integrator.hpp"
 #include "solver/measures/frame_stats.hpp"
-#include "solver/measures/phase_times.hpp"
+#include "solver/kernels/phase_times.hpp"
 #include "solver/scene/builtin_scenes.hpp"
 #include "solver/scene/schema.hpp"
 
@@ -47,6 +48,7 @@ int list_all() {
     std::printf("  %-18s %-6s a=%g b=%g g=%g d=%g  on '%s': %s\n", std::string(p.name).c_str(),
                 std::string(p.section).c_str(), p.weights.alpha, p.weights.beta, p.weights.gamma,
                 p.weights.delta, std::string(p.scene).c_str(), std::string(p.model).c_str());
+  list_table("force terms (eq. 3.1, in order; --force-budget measures each)", kForceTerms);
   list_table("integrators", integrators());
   list_table("neighbour-search backends", neighbors::backends());
   list_table("mesh generators", generators());
