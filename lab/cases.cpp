@@ -99,10 +99,10 @@ template <class Real>
 double mechanical_energy(const World<Real>& w) {
   double e = 0;
   for (const auto& b : w.bodies()) {
-    for (const auto& v : b.v) e += 0.5 * static_cast<double>(b.point_mass) * static_cast<double>(v.squaredNorm());
-    e += b.spec.weights.alpha * spring_energy<Real>(b, b.x);
-    if (b.spec.weights.gamma > 0 && b.spec.pressure_n > 0 && !b.triangles().empty())
-      e -= b.spec.weights.gamma * b.spec.pressure_n *
+    for (const auto& v : b.v) e += 0.5 * static_cast<double>(b.point_mass()) * static_cast<double>(v.squaredNorm());
+    e += b.spec().weights.alpha * spring_energy<Real>(b, b.x);
+    if (b.spec().weights.gamma > 0 && b.gas_n > 0 && !b.triangles().empty())
+      e -= b.spec().weights.gamma * b.gas_n *
            std::log(static_cast<double>(enclosed_volume<Real>(b.x, b.triangles())));
   }
   return e;

@@ -56,7 +56,7 @@ void drift_study(const StudyOptions& o, std::ostream& log) {
     World<double> w = breathing_body(kind, dt);
     const auto& body = w.bodies()[0];
     const double e0 = mechanical_energy(w);
-    const double v0 = body.rest_volume;
+    const double v0 = body.rest_volume();
     double max_change = 0, e_end = e0;
     bool sampled = false;  // a run that blows up before the first sample has no energy to report
     double first_sum = 0, last_sum = 0;

@@ -54,7 +54,7 @@ std::vector<std::vector<Override>> product(const std::vector<SweepAxis>& axes) {
 double rest_volume_of(const Scene& scene) {
   World<double> w(scene);
   double v = 0;
-  for (const auto& b : w.bodies()) v += static_cast<double>(b.rest_volume);
+  for (const auto& b : w.bodies()) v += static_cast<double>(b.rest_volume());
   return v;
 }
 

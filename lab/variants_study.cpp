@@ -18,7 +18,7 @@ namespace {
 double angular_momentum_y(const World<double>& w) {
   double l = 0;
   for (const auto& b : w.bodies())
-    for (std::size_t i = 0; i < b.size(); ++i) l += b.point_mass * b.x[i].cross(b.v[i]).y();
+    for (std::size_t i = 0; i < b.size(); ++i) l += b.point_mass() * b.x[i].cross(b.v[i]).y();
   return l;
 }
 
@@ -36,7 +36,7 @@ Scene pressurised(VolumeMode volume, AreaMode area) {
   s.dt = 1e-3;
   World<double> probe(s);
   double sum_l2 = 0;
-  for (double l : probe.bodies()[0].rest_length) sum_l2 += l * l;
+  for (double l : probe.bodies()[0].rest_length()) sum_l2 += l * l;
   s.bodies[0].pressure_n = 1.1 * 0.1 * 200 * sum_l2 / 3.0;
   return s;
 }
@@ -46,7 +46,7 @@ double equilibrium_scale(Scene s, long long steps) {
   World<double> w(s);
   auto& b = w.bodies()[0];
   (void)run_steps(w, steps);
-  return std::cbrt(enclosed_volume<double>(b.x, b.triangles()) / b.rest_volume);
+  return std::cbrt(enclosed_volume<double>(b.x, b.triangles()) / b.rest_volume());
 }
 
 World<double> spinning(DampingForm form, bool spin) {
@@ -78,7 +78,7 @@ void sph_form_variant(const Row& row) {
   (void)run_steps(w, 800);  // 0.4 s: it has bounced off the floor
   auto& body = w.bodies()[0];
   const auto imbalance = [&](SphPressureForm form) {
-    body.spec.sph_form = form;
+    body.change_settings([form](BodySettings<double>& s) { s.spec.sph_form = form; });
     std::vector<Vec3d> f(body.size(), Vec3d::Zero());
     PhaseTimes unused;
     const ForceTermInfo& fluid = kForceTerms[term_index("fluid")];  // β F_fluid of eq. 3.1, at β = 1

@@ -24,7 +24,7 @@ void BudgetTable::add(const World<Real>& world, const ForceBudget<Real>& budget,
   std::array<double, kForceTermCount> sum2{}, max{};
   double points = 0;
   for (std::size_t b = 0; b < budget.bodies(); ++b) {
-    const BodySpec& spec = world.bodies()[b].spec;
+    const BodySpec& spec = world.bodies()[b].spec();
     const double n = double(world.bodies()[b].size());
     points += n;
     for (std::size_t t = 0; t < kForceTermCount; ++t) {

@@ -136,11 +136,11 @@ void describe(std::ostream& log, const Scene& scene, const World<Real>& world, i
       << " points, " << frames << " frames of " << scene.substeps << " x " << scene.dt << " s, integrator "
       << scene.integrator << ", backend " << scene.backend << ", " << (single ? "float" : "double") << "\n";
   for (const auto& b : world.bodies())  // solver/forces/fluid_strength.hpp
-    if (b.spec.weights.beta > 0)
-      log << "softlab: body '" << b.spec.name << "': fluid strength S = " << b.fluid_strength << " (k = " << b.spec.sph_k
-          << (b.spec.sph_strength ? ", from the scene's S" : "") << "); weighted fluid/body "
-          << b.spec.weights.beta * b.fluid_strength / b.spec.weights.alpha << " at beta/alpha = "
-          << b.spec.weights.beta / b.spec.weights.alpha << "\n";
+    if (b.spec().weights.beta > 0)
+      log << "softlab: body '" << b.spec().name << "': fluid strength S = " << b.fluid_strength() << " (k = " << b.spec().sph_k
+          << (b.spec().sph_strength ? ", from the scene's S" : "") << "); weighted fluid/body "
+          << b.spec().weights.beta * b.fluid_strength() / b.spec().weights.alpha << " at beta/alpha = "
+          << b.spec().weights.beta / b.spec().weights.alpha << "\n";
 }
 
 // Where an output path of the options goes (RunOptions::owned_outputs).
@@ -183,7 +183,7 @@ RunResult run(const Scene& scene, const RunOptions& o, std::ostream& log) {
   if (!o.frames_dir.empty()) sinks.push_back(std::make_unique<MeshFrameSink<Real>>(o, budget ? &*budget : nullptr));
   if (o.progress) sinks.push_back(std::make_unique<ProgressSink<Real>>(log, frames));
   for (const auto& b : world.bodies())
-    if (b.spec.weights.beta > 0) result.fluid.push_back({b.spec.name, b.fluid_strength, b.spec.sph_k});
+    if (b.spec().weights.beta > 0) result.fluid.push_back({b.spec().name, b.fluid_strength(), b.spec().sph_k});
   for (auto& s : sinks) s->start(world, initial);
   result.measures.add(initial);
   describe(log, scene, world, frames, o.single_precision);

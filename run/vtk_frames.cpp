@@ -58,7 +58,7 @@ VtkPolyData body_frame(const World<Real>& world, std::size_t k, const ForceBudge
   d.triangles.reserve(3 * b.triangles().size());
   for (const Triangle& t : b.user_triangles()) d.triangles.insert(d.triangles.end(), t.begin(), t.end());
   d.point_data.push_back(VtkArray::of<Real>("velocity", flat(b.in_user_order(b.v)), 3));
-  if (b.spec.weights.beta > 0 && b.density.size() == b.size()) {
+  if (b.spec().weights.beta > 0 && b.density.size() == b.size()) {
     d.point_data.push_back(VtkArray::of<Real>("density", std::span<const Real>(b.in_user_order(b.density))));
     d.point_data.push_back(VtkArray::of<Real>("pressure", std::span<const Real>(b.in_user_order(b.pressure))));
   }
@@ -72,7 +72,7 @@ VtkPolyData body_frame(const World<Real>& world, std::size_t k, const ForceBudge
   if (budget)
     for (std::size_t t = 0; t < kForceTermCount; ++t) {
       const bool computed = t == term_index("collision") ? !world.colliders().empty() || world.scene().contact_distance > 0
-                                                                 : term_weight(b.spec, t) > 0;
+                                                                 : term_weight(b.spec(), t) > 0;
       if (computed)
         d.point_data.push_back(VtkArray::of<Real>("force_" + std::string(kForceTerms[t].name),
                                                   flat(b.in_user_order(budget->force(k, t))), 3));
@@ -117,7 +117,7 @@ VtkSeries<Real>::VtkSeries(files::Folder dir, const World<Real>& world, const st
   for (std::size_t k = 0; k < world.bodies().size(); ++k) {
     const SoftBody<Real>& b = world.bodies()[k];
     for (const auto& p : b.x) lo = lo.cwiseMin(p.template cast<double>()), hi = hi.cwiseMax(p.template cast<double>());
-    j["bodies"].push_back({{"name", b.spec.name}, {"points", b.size()}, {"triangles", b.triangles().size()}});
+    j["bodies"].push_back({{"name", b.spec().name}, {"points", b.size()}, {"triangles", b.triangles().size()}});
   }
   if (world.bodies().empty()) lo = hi = Vec3d::Zero();
   j["colliders"] = nlohmann::ordered_json::array();

@@ -106,7 +106,7 @@ void BodyCollision<Real>::broad_phase(const std::vector<SoftBody<Real>>& bodies)
       if (!kept[i]) continue;
       x_[at] = body.x[i];
       v_[at] = body.v[i];
-      mass_[at] = body.point_mass;
+      mass_[at] = body.point_mass();
       body_of_[at] = static_cast<Index>(b);
       point_of_[at] = static_cast<Index>(i);
       ++at;
@@ -167,9 +167,9 @@ void BodyCollision<Real>::check_apart(const std::vector<SoftBody<Real>>& bodies)
       if (body_of_[j] == body_of_[i] || !(len < distance_)) continue;
       const SoftBody<Real>&a = bodies[body_of_[i]], &b = bodies[body_of_[j]];
       std::ostringstream msg;
-      msg << "bodies '" << a.spec.name << "' and '" << b.spec.name << "' start in contact: point "
-          << a.user_point(point_of_[i]) << " of '" << a.spec.name << "' is " << len << " m from point "
-          << b.user_point(point_of_[j]) << " of '" << b.spec.name << "', closer than contact_distance " << distance_
+      msg << "bodies '" << a.spec().name << "' and '" << b.spec().name << "' start in contact: point "
+          << a.user_point(point_of_[i]) << " of '" << a.spec().name << "' is " << len << " m from point "
+          << b.user_point(point_of_[j]) << " of '" << b.spec().name << "', closer than contact_distance " << distance_
           << " m; move them apart (translate, spacing) or set contact_distance = 0";
       throw InputError(msg.str());
     }

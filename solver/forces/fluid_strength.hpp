@@ -29,9 +29,9 @@
 
 namespace softlab {
 
-// S / k from the rest shape body.x0 and body.neighbors, which must be the rest shape's neighbour
+// S / k from the rest shape body.x0() and body.neighbors, which must be the rest shape's neighbour
 // lists (make_soft_body calls this before the first step, when β > 0, and keeps the result in
-// body.fluid_strength). Infinite when the body has no springs or k_s = 0.
+// body.fluid_strength()). Infinite when the body has no springs or k_s = 0.
 template <class Real>
 [[nodiscard]] double fluid_strength_per_k(const SoftBody<Real>& body);
 

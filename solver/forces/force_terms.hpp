@@ -37,7 +37,7 @@ struct ForceTermInfo {
   std::array<Phase, 2> phases;        // the phases that compute it (the second: Phase::step for none)
   double Weights::*weight;            // its weight in eq. 3.1; null for the response (weight 1)
   bool owned_by_scheme;               // an integrator that owns the springs leaves it out
-  bool (*active)(const BodySpec&);    // whether a body computes it at all
+  bool (*active)(const BodySpec&, double gas_n);  // whether a body computes it, given its gas amount now
   bool (*takes_constant)(const BodyTopology&);  // whether its pass can add a constant at every point
   TermPass<float> pass_float;
   TermPass<double> pass_double;
@@ -57,7 +57,7 @@ struct ForceTermInfo {
 };
 
 namespace terms {
-constexpr bool always(const BodySpec&) { return true; }
+constexpr bool always(const BodySpec&, double) { return true; }
 constexpr bool never(const BodyTopology&) { return false; }
 constexpr bool any(const BodyTopology&) { return true; }
 }  // namespace terms
@@ -68,15 +68,15 @@ inline constexpr std::array kForceTerms{
                   &Weights::alpha, true, terms::always, terms::any, spring_term<float>, spring_term<double>, nullptr, nullptr},
     ForceTermInfo{"fluid", "beta F_fluid: SPH between the surface points (eqs. 3.52-3.56)", TermKind::pass,
                   {Phase::neighbors, Phase::sph}, &Weights::beta, false,
-                  [](const BodySpec& s) { return s.weights.beta > 0; }, terms::never, sph_term<float>, sph_term<double>,
+                  [](const BodySpec& s, double) { return s.weights.beta > 0; }, terms::never, sph_term<float>, sph_term<double>,
                   nullptr, nullptr},
     ForceTermInfo{"volume", "gamma F_volume: the ideal gas inside, P = N / V (eq. 3.57)", TermKind::pass,
                   {Phase::pressure, Phase::step}, &Weights::gamma, false,
-                  [](const BodySpec& s) { return s.weights.gamma > 0 && s.pressure_n > 0; },
+                  [](const BodySpec& s, double gas) { return s.weights.gamma > 0 && gas > 0; },
                   [](const BodyTopology& t) { return t.caps.empty(); }, pressure_term<float>, pressure_term<double>,
                   nullptr, nullptr},
     ForceTermInfo{"gravity", "delta F_gravity: m g (eq. 3.58)", TermKind::constant, {Phase::gravity, Phase::step},
-                  &Weights::delta, false, [](const BodySpec& s) { return s.weights.delta > 0; }, terms::never,
+                  &Weights::delta, false, [](const BodySpec& s, double) { return s.weights.delta > 0; }, terms::never,
                   gravity_term<float>, gravity_term<double>, gravity_constant<float>, gravity_constant<double>},
     ForceTermInfo{"collision", "the colliders' and the other bodies' response, m dv / dt of the collision phase",
                   TermKind::response, {Phase::collide, Phase::step}, nullptr, false, terms::always, terms::never,

@@ -9,7 +9,7 @@ namespace softlab {
 // weight · m_i g: the same for every point (SoftBody has one point mass).
 template <class Real>
 [[nodiscard]] Vec3<Real> gravity_force(const SoftBody<Real>& body, const Vec3<Real>& g, Real weight) {
-  return weight * (body.point_mass * g);  // 3.58, weighted by δ (3.1)
+  return weight * (body.point_mass() * g);  // 3.58, weighted by δ (3.1)
 }
 
 // f[i] += weight · m_i g.

@@ -171,7 +171,7 @@ Real body_volume(const SoftBody<Real>& body, std::span<const Vec3<Real>> x) {
 
 template <class Real>
 Real pressure_volume(const SoftBody<Real>& body, std::span<const Vec3<Real>> x) {
-  return body.spec.volume == VolumeMode::enclosed ? body_volume<Real>(body, x)
+  return body.spec().volume == VolumeMode::enclosed ? body_volume<Real>(body, x)
                                                   : bounding_box_volume<Real>(x);
 }
 
@@ -241,21 +241,21 @@ PressureGather<Real> triangles_then_gather(const SoftBody<Real>& body, std::span
   std::vector<Vec3<Real>>& normal = body.triangle_normal;
   normal.resize(tris.size() + 1);  // one spare after the last: the gather reads four lanes
   const Real volume =
-      body.spec.volume == VolumeMode::enclosed
+      body.spec().volume == VolumeMode::enclosed
           ? body_volume_from(body, x, triangle_pass<Real, true, true>(x, tris, normal.data()) / Real(6))
           : (triangle_pass<Real, true, false>(x, tris, normal.data()), bounding_box_volume<Real>(x));
   // Flat to rounding (a billionth of the rest volume) counts as flat: N/V would be noise.
-  const Real flat = std::max(std::numeric_limits<Real>::min(), Real(1e-9) * std::abs(body.rest_volume));
+  const Real flat = std::max(std::numeric_limits<Real>::min(), Real(1e-9) * std::abs(body.rest_volume()));
   if (!(volume > flat))
   {
     std::ostringstream msg;
-    msg << "body '" << body.spec.name << "': "
-        << (body.spec.volume == VolumeMode::enclosed ? "enclosed" : "bounding-box") << " volume is "
+    msg << "body '" << body.spec().name << "': "
+        << (body.spec().volume == VolumeMode::enclosed ? "enclosed" : "bounding-box") << " volume is "
         << volume << " m^3 (flat or inside-out body), so the gas pressure N/V is undefined";
     throw SimulationError(msg.str());
   }
-  const Real p = static_cast<Real>(body.spec.pressure_n) / volume;            // P = N / V
-  const Real corner = body.spec.area == AreaMode::third ? Real(1) / Real(3) : Real(1);
+  const Real p = static_cast<Real>(body.gas_n) / volume;            // P = N / V
+  const Real corner = body.spec().area == AreaMode::third ? Real(1) / Real(3) : Real(1);
   // a_t n̂_t = ½ (p1 − p0) × (p2 − p0); the same expression for all three corners.
   return {&body.topology().point_triangles, normal.data(), weight * p * corner * Real(0.5), plus};
 }

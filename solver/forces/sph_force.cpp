@@ -9,36 +9,28 @@
 
 namespace softlab {
 
-template <class Real>
-SphKernels<Real>::SphKernels(Real support) : h(support), h2(support * support) {
-  const Real pi = std::numbers::pi_v<Real>;
-  const Real h3 = h * h * h, h6 = h3 * h3, h9 = h6 * h3;
-  poly6 = Real(315) / (Real(64) * pi * h9);
-  spiky_grad = Real(45) / (pi * h6);
-  visc_lap = Real(45) / (pi * h6);
-}
 
 template <class Real>
 void find_sph_neighbors(SoftBody<Real>& body, std::span<const Vec3<Real>> x) {
   try {
-    body.search->build(x, static_cast<Real>(body.spec.sph_h));
+    body.search->build(x, static_cast<Real>(body.spec().sph_h));
   } catch (const InputError& e) {  // a point gone to NaN or infinity mid-step (an RK4 stage): a blow-up
-    throw SimulationError("body '" + body.spec.name + "': SPH neighbour search: " + e.what());
+    throw SimulationError("body '" + body.spec().name + "': SPH neighbour search: " + e.what());
   }
   body.search->query_all(body.neighbors);
 }
 
 template <class Real>
 void compute_sph_density(SoftBody<Real>& body, std::span<const Vec3<Real>> x) {
-  const SphKernels<Real> kern(static_cast<Real>(body.spec.sph_h));
-  const Real m = body.point_mass, k = static_cast<Real>(body.spec.sph_k);
+  const SphKernels<Real> kern = body.sph();  // a copy: stores to the arrays cannot alias it
+  const Real m = body.point_mass(), k = static_cast<Real>(body.spec().sph_k);
   body.density.resize(x.size());
   body.pressure.resize(x.size());
   parallel_for_points(x.size(), [&](std::size_t i) {
     Real rho = m * kern.w_poly6(Real(0));  // j = i
     for (Index j : body.neighbors.row(i)) rho += m * kern.w_poly6(neighbors::distance2(x[i], x[j]));
     body.density[i] = rho;                                     // 3.52
-    body.pressure[i] = k * (rho - body.rest_density[i]);          // 3.53
+    body.pressure[i] = k * (rho - body.rest_density()[i]);          // 3.53
   });
 }
 
@@ -78,9 +70,9 @@ template <class Real>
 template <class Real>
 void accumulate_sph_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>> x,
                            std::span<const Vec3<Real>> v, Real weight, std::span<Vec3<Real>> f) {
-  const SphKernels<Real> kern(static_cast<Real>(body.spec.sph_h));
-  const Real m = body.point_mass, mu = static_cast<Real>(body.spec.sph_mu);
-  const Real sign = body.spec.sph_form == SphPressureForm::symmetric ? Real(1) : Real(-1);
+  const SphKernels<Real> kern = body.sph();  // a copy: stores to the arrays cannot alias it
+  const Real m = body.point_mass(), mu = static_cast<Real>(body.spec().sph_mu);
+  const Real sign = body.spec().sph_form == SphPressureForm::symmetric ? Real(1) : Real(-1);
   const Real* px = scalars(x);
   const Real* pv = scalars(v);
   const Real* rho = body.density.data();
@@ -131,8 +123,6 @@ void accumulate_sph_forces(const SoftBody<Real>& body, std::span<const Vec3<Real
   });
 }
 
-template struct SphKernels<float>;
-template struct SphKernels<double>;
 template void find_sph_neighbors<float>(SoftBody<float>&, std::span<const Vec3<float>>);
 template void find_sph_neighbors<double>(SoftBody<double>&, std::span<const Vec3<double>>);
 template void compute_sph_density<float>(SoftBody<float>&, std::span<const Vec3<float>>);

@@ -8,9 +8,8 @@
 //   F_v,i = μ Σ_j m_j (v_j − v_i) / ρ_j ∇²W_visc(r_ij)                   (3.55)
 //   F_f,i = F_p,i + F_v,i                                                (3.56)
 //
-//   W_poly6(r)    = 315 / (64 π h⁹) (h² − r²)³
-//   ∇W_spiky(r)   = −45 / (π h⁶) (h − |r|)² r/|r|
-//   ∇²W_visc(r)   = 45 / (π h⁶) (h − r)
+// with the kernels W_poly6, ∇W_spiky and ∇²W_visc of solver/model/sph_kernels.hpp, computed
+// once per body (BodySettings::sph).
 //
 // Including j = i in the density keeps an isolated point's ρ at m W(0) > 0, so no division by
 // zero. The printed difference form gives no force between two isolated points (their densities
@@ -30,15 +29,6 @@
 
 namespace softlab {
 
-template <class Real>
-struct SphKernels {
-  Real h, h2, poly6, spiky_grad, visc_lap;
-  explicit SphKernels(Real support);
-  [[nodiscard]] Real w_poly6(Real r2) const {
-    const Real d = h2 - r2;
-    return poly6 * d * d * d;
-  }
-};
 
 // Builds the body's neighbour search on x and fills body.neighbors.
 template <class Real>

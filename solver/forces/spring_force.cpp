@@ -127,11 +127,11 @@ template <class Real, DampingForm Damping>
 void spring_forces_per_edge(const SoftBody<Real>& body, std::span<const Vec3<Real>> x,
                             std::span<const Vec3<Real>> v, Real dt, std::span<Vec3<Real>> out) {
   SpringArgs<Real> p;
-  p.ks = static_cast<Real>(body.spec.ks);
-  p.kd = static_cast<Real>(body.spec.kd);
+  p.ks = static_cast<Real>(body.spec().ks);
+  p.kd = static_cast<Real>(body.spec().kd);
   p.kd_dt = p.kd * dt;
   p.ends = scalars(std::span<const Edge>(body.topology().edges));
-  p.rest = body.rest_length.data();
+  p.rest = body.rest_length().data();
   p.x = scalars(x);
   p.v = scalars(v);
   p.points = x.size();
@@ -228,7 +228,7 @@ void spring_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>> x, st
   // One spare force after the last: the gather reads each force as four lanes.
   body.edge_force.resize(body.topology().edges.size() + 1);
   const std::span<Vec3<Real>> per_edge = std::span(body.edge_force).first(body.topology().edges.size());
-  if (body.spec.damping == DampingForm::axial)
+  if (body.spec().damping == DampingForm::axial)
     spring_forces_per_edge<Real, DampingForm::axial>(body, x, v, dt, per_edge);
   else
     spring_forces_per_edge<Real, DampingForm::isotropic>(body, x, v, dt, per_edge);
@@ -254,10 +254,10 @@ void set_spring_forces(const SoftBody<Real>& body, std::span<const Vec3<Real>> x
 
 template <class Real>
 double spring_energy(const SoftBody<Real>& body, std::span<const Vec3<Real>> x) {
-  const double ks = body.spec.ks;
+  const double ks = body.spec().ks;
   return deterministic_sum(body.topology().edges.size(), 0.0, [&](std::size_t e) {
     const auto [a, b] = body.topology().edges[e];
-    const double stretch = static_cast<double>((x[b] - x[a]).norm() - body.rest_length[e]);
+    const double stretch = static_cast<double>((x[b] - x[a]).norm() - body.rest_length()[e]);
     return 0.5 * ks * stretch * stretch;
   });
 }

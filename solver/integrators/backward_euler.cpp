@@ -56,15 +56,15 @@ typename BackwardEulerSystem<Real>::Vector BackwardEulerSystem<Real>::assemble(c
   const std::vector<Edge>& edges = body.topology().edges;
   if (n != points_ || edges != edges_) build_pattern(n, edges);
 
-  const Real alpha = static_cast<Real>(body.spec.weights.alpha);
-  const Real ks = alpha * static_cast<Real>(body.spec.ks);
-  const Real kd = alpha * static_cast<Real>(body.spec.kd);
-  const bool axial = body.spec.damping == DampingForm::axial;
+  const Real alpha = static_cast<Real>(body.spec().weights.alpha);
+  const Real ks = alpha * static_cast<Real>(body.spec().ks);
+  const Real kd = alpha * static_cast<Real>(body.spec().kd);
+  const bool axial = body.spec().damping == DampingForm::axial;
 
   Real* values = a_.valuePtr();
   std::fill(values, values + a_.nonZeros(), Real(0));
   for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t c = 0; c < 3; ++c) values[diagonal_[i][c] + Eigen::Index(c)] += body.point_mass;
+    for (std::size_t c = 0; c < 3; ++c) values[diagonal_[i][c] + Eigen::Index(c)] += body.point_mass();
   const auto add = [values](const BlockAt& at, const Matrix3& m) {
     for (int j = 0; j < 3; ++j)
       for (int i = 0; i < 3; ++i) values[at[static_cast<std::size_t>(j)] + i] += m(i, j);
@@ -78,7 +78,7 @@ typename BackwardEulerSystem<Real>::Vector BackwardEulerSystem<Real>::assemble(c
     if (len > Real(0)) {
       const Vec3<Real> u = d / len;
       const Matrix3 uu = u * u.transpose();
-      const Real transverse = std::max(Real(0), Real(1) - body.rest_length[e] / len);
+      const Real transverse = std::max(Real(0), Real(1) - body.rest_length()[e] / len);
       ke = ks * (uu + transverse * (Matrix3::Identity() - uu));
       if (axial) de = kd * uu;
     }

@@ -13,7 +13,7 @@ namespace softlab {
 template <class Real>
 void FastMassSpring<Real>::factor(const SoftBody<Real>& body, double dt, double k, double c) {
   const auto n = static_cast<Eigen::Index>(body.size());
-  const double m = static_cast<double>(body.point_mass), s = dt * dt * k + dt * c;
+  const double m = static_cast<double>(body.point_mass()), s = dt * dt * k + dt * c;
   std::vector<Eigen::Triplet<double>> entries;
   entries.reserve(4 * body.topology().edges.size() + body.size());
   for (Eigen::Index i = 0; i < n; ++i) entries.emplace_back(i, i, m);
@@ -28,7 +28,7 @@ void FastMassSpring<Real>::factor(const SoftBody<Real>& body, double dt, double 
   const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(system);
   if (ldlt.info() != Eigen::Success)
     throw SimulationError("fast_mass_spring: the factorisation of M + (h^2 k + h c) L failed for body '" +
-                          body.spec.name + "'");
+                          body.spec().name + "'");
   const auto l_view = ldlt.matrixL();
   const Eigen::SparseMatrix<double>& l = l_view.nestedExpression();  // unit lower: no diagonal stored
   const auto& p = ldlt.permutationP().indices();
@@ -65,16 +65,16 @@ void FastMassSpring<Real>::advance(SoftBody<Real>& body, Real dt, const ForceEva
   const std::size_t n = body.size();
   const std::vector<Edge>& edges = body.topology().edges;
   const double h = static_cast<double>(dt);
-  const double alpha = body.spec.weights.alpha;
-  const double k = alpha * body.spec.ks;
-  double c = alpha * body.spec.kd;
-  if (body.spec.damping == DampingForm::isotropic) c *= h;
+  const double alpha = body.spec().weights.alpha;
+  const double k = alpha * body.spec().ks;
+  double c = alpha * body.spec().kd;
+  if (body.spec().damping == DampingForm::isotropic) c *= h;
   if (factored_ != body.shape.get() || h != dt_ || k != k_ || c != c_ ||
-      static_cast<double>(body.point_mass) != mass_)
+      static_cast<double>(body.point_mass()) != mass_)
     factor(body, h, k, c);
 
   eval(body.x, body.v, body.f);  // everything but the springs
-  const double m = static_cast<double>(body.point_mass);
+  const double m = static_cast<double>(body.point_mass());
   const Csr& ends = body.shape->spring_ends;
   // Σ over point i's springs of ±q_e (+ where i is the spring's second end), in incidence order.
   const auto gather = [&ends](std::size_t i, const auto& q) {
@@ -105,7 +105,7 @@ void FastMassSpring<Real>::advance(SoftBody<Real>& body, Real dt, const ForceEva
       for (std::size_t e = begin; e < end; ++e) {
         const V3 diff = x_[edges[e][1]] - x_[edges[e][0]];
         const double len = diff.norm();
-        dir_[e] = len > 0 ? V3(static_cast<double>(body.rest_length[e]) / len * diff) : V3::Zero();
+        dir_[e] = len > 0 ? V3(static_cast<double>(body.rest_length()[e]) / len * diff) : V3::Zero();
       }
     });
     parallel_for_points(n, [&](std::size_t i) {  // + h² k J d, gathered

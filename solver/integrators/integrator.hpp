@@ -59,7 +59,7 @@ template <class Real>
 // by α in eq. 3.1).
 template <class Real>
 [[nodiscard]] inline Real effective_stiffness(const SoftBody<Real>& body) {
-  return static_cast<Real>(body.spec.weights.alpha * body.spec.ks);
+  return static_cast<Real>(body.spec().weights.alpha * body.spec().ks);
 }
 
 }  // namespace softlab

@@ -7,7 +7,7 @@ namespace softlab {
 template <class Real>
 void KangDesbrun<Real>::advance(SoftBody<Real>& body, Real dt, const ForceEval<Real>& eval) {
   eval(body.x, body.v, body.f);
-  const Real k = effective_stiffness(body), m = body.point_mass;
+  const Real k = effective_stiffness(body), m = body.point_mass();
   const Real kh2 = k * dt * dt;
   dv_.resize(body.size());
   parallel_for_points(body.size(), [&](std::size_t i) {

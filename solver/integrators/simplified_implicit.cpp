@@ -7,7 +7,7 @@ namespace softlab {
 template <class Real>
 void SimplifiedImplicit<Real>::advance(SoftBody<Real>& body, Real dt, const ForceEval<Real>& eval) {
   eval(body.x, body.v, body.f);
-  const Real k = effective_stiffness(body), m = body.point_mass;
+  const Real k = effective_stiffness(body), m = body.point_mass();
   parallel_for_points(body.size(), [&](std::size_t i) {
     const Real fn = body.f[i].norm();
     Vec3<Real> dv = Vec3<Real>::Zero();

@@ -23,7 +23,7 @@ template <class Real>
 void SymplecticEuler<Real>::advance_then(SoftBody<Real>& body, Real dt, const ForceEval<Real>& eval,
                                          const PointBlock& then, const PointBlock& finish) {
   eval(body.x, body.v, body.f);
-  const Real inv_m = Real(1) / body.point_mass;
+  const Real inv_m = Real(1) / body.point_mass();
   const Real h_over_m = dt * inv_m;
   Real* x = scalars(std::span(body.x));
   Real* v = scalars(std::span(body.v));

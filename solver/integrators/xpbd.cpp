@@ -53,17 +53,17 @@ void Xpbd<Real>::advance(SoftBody<Real>& body, Real dt, const ForceEval<Real>& e
     coloured_ = body.shape.get();
   }
   eval(body.x, body.v, body.f);  // everything but the springs
-  const Real w = Real(1) / body.point_mass;
+  const Real w = Real(1) / body.point_mass();
   p_.resize(n);
   parallel_for_points(n, [&](std::size_t i) {
     body.v[i] += dt * w * body.f[i];
     p_[i] = body.x[i] + dt * body.v[i];
   });
 
-  const Real alpha = static_cast<Real>(body.spec.weights.alpha);
-  const Real ks = alpha * static_cast<Real>(body.spec.ks);
-  Real c = alpha * static_cast<Real>(body.spec.kd);
-  if (body.spec.damping == DampingForm::isotropic) c *= dt;
+  const Real alpha = static_cast<Real>(body.spec().weights.alpha);
+  const Real ks = alpha * static_cast<Real>(body.spec().ks);
+  Real c = alpha * static_cast<Real>(body.spec().kd);
+  if (body.spec().damping == DampingForm::isotropic) c *= dt;
   if (ks > Real(0)) {
     // Per spring in colour order: its rest length, its span at the start of the step (so that
     // ∇C·(p − x) = n̂·((p_b − p_a) − (x_b − x_a)) reads only the two moving ends) and λ. The
@@ -75,7 +75,7 @@ void Xpbd<Real>::advance(SoftBody<Real>& body, Real dt, const ForceEval<Real>& e
     parallel_for_blocks(m, [&](std::size_t begin, std::size_t end) {
       for (std::size_t k = begin; k < end; ++k) {
         span_[k] = body.x[order_[k].b] - body.x[order_[k].a];
-        rest_[k] = body.rest_length[order_[k].edge];
+        rest_[k] = body.rest_length()[order_[k].edge];
       }
     });
     const Real compliance = Real(1) / (ks * dt * dt);  // α̃

@@ -42,13 +42,13 @@ double surface_roughness(const SoftBody<Real>& body) {
 template <class Real>
 double shape_change(const SoftBody<Real>& body) {
   const std::size_t n = body.size();
-  if (n == 0 || body.x0.size() != n) return 0;
+  if (n == 0 || body.x0().size() != n) return 0;
   const Vec3d c = deterministic_sum(n, Vec3d(Vec3d::Zero()), [&](std::size_t i) { return Vec3d(body.x[i].template cast<double>()); }) / double(n);
-  const Vec3d c0 = deterministic_sum(n, Vec3d(Vec3d::Zero()), [&](std::size_t i) { return Vec3d(body.x0[i].template cast<double>()); }) / double(n);
+  const Vec3d c0 = deterministic_sum(n, Vec3d(Vec3d::Zero()), [&](std::size_t i) { return Vec3d(body.x0()[i].template cast<double>()); }) / double(n);
   const double moved = deterministic_sum(n, 0.0, [&](std::size_t i) {
-    return (body.x[i].template cast<double>() - c - (body.x0[i].template cast<double>() - c0)).squaredNorm();
+    return (body.x[i].template cast<double>() - c - (body.x0()[i].template cast<double>() - c0)).squaredNorm();
   });
-  const double size = deterministic_sum(n, 0.0, [&](std::size_t i) { return (body.x0[i].template cast<double>() - c0).squaredNorm(); });
+  const double size = deterministic_sum(n, 0.0, [&](std::size_t i) { return (body.x0()[i].template cast<double>() - c0).squaredNorm(); });
   return size > 0 ? std::sqrt(moved / size) : 0.0;
 }
 
@@ -92,14 +92,14 @@ Vec3d point(const std::vector<Vec3<Real>>& x, std::size_t i) {
 template <class Real>
 RestHarmonics rest_harmonics(const SoftBody<Real>& body) {
   RestHarmonics rest;
-  const std::size_t n = body.x0.size();
+  const std::size_t n = body.x0().size();
   if (n < 10) return rest;
-  rest.center = block_sum(n, Vec3d(Vec3d::Zero()), [&](std::size_t i) { return point(body.x0, i); }) / double(n);
-  rest.mean_radius = block_sum(n, 0.0, [&](std::size_t i) { return (point(body.x0, i) - rest.center).norm(); }) / double(n);
+  rest.center = block_sum(n, Vec3d(Vec3d::Zero()), [&](std::size_t i) { return point(body.x0(), i); }) / double(n);
+  rest.mean_radius = block_sum(n, 0.0, [&](std::size_t i) { return (point(body.x0(), i) - rest.center).norm(); }) / double(n);
   Eigen::Matrix<double, 9, 9> ata = Eigen::Matrix<double, 9, 9>::Zero();
   rest.rest_part = Harmonics::Zero();
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec3d d = point(body.x0, i) - rest.center;
+    const Vec3d d = point(body.x0(), i) - rest.center;
     const double r = d.norm();
     const Harmonics y = harmonics(r > 0 ? Vec3d(d / r) : Vec3d::UnitY());
     ata.noalias() += y * y.transpose();
@@ -117,7 +117,7 @@ RestHarmonics rest_harmonics(const SoftBody<Real>& body) {
 template <class Real>
 Undulation undulation(const SoftBody<Real>& body, const RestHarmonics& rest) {
   const std::size_t n = body.size();
-  if (rest.mean_radius == 0 || body.x0.size() != n) return {};
+  if (rest.mean_radius == 0 || body.x0().size() != n) return {};
   const Vec3d c = block_sum(n, Vec3d(Vec3d::Zero()), [&](std::size_t i) { return point(body.x, i); }) / double(n);
   // δ_i = r_i / r̄ − r0_i / r̄0, so Σ y_i δ_i = (Σ y_i r_i) / r̄ − rest_part: one pass gives r̄ and the fit.
   struct Sums {
@@ -128,7 +128,7 @@ Undulation undulation(const SoftBody<Real>& body, const RestHarmonics& rest) {
   };
   std::vector<double> delta(n);  // r_i, then δ_i, then its residual
   const Sums sums = block_sum(n, Sums{}, [&](std::size_t i) {
-    const Vec3d d0 = point(body.x0, i) - rest.center;
+    const Vec3d d0 = point(body.x0(), i) - rest.center;
     const double r0 = d0.norm();
     delta[i] = (point(body.x, i) - c).norm();
     return Sums{delta[i], harmonics(r0 > 0 ? Vec3d(d0 / r0) : Vec3d::UnitY()) * delta[i]};
@@ -138,7 +138,7 @@ Undulation undulation(const SoftBody<Real>& body, const RestHarmonics& rest) {
   const Harmonics a = rest.normal_inverse * (sums.yr / mean_r - rest.rest_part);
   Undulation u;
   u.amplitude = std::sqrt(block_sum(n, 0.0, [&](std::size_t i) {
-                            const Vec3d d0 = point(body.x0, i) - rest.center;
+                            const Vec3d d0 = point(body.x0(), i) - rest.center;
                             const double r0 = d0.norm();
                             const Harmonics y = harmonics(r0 > 0 ? Vec3d(d0 / r0) : Vec3d::UnitY());
                             delta[i] = delta[i] / mean_r - r0 / rest.mean_radius - y.dot(a);

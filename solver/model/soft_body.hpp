@@ -1,9 +1,11 @@
-// One soft body: its surface mesh (shared topology), its parameters, and its per-point state.
+// One soft body: its surface mesh (shared topology), its settings (immutable, shared), and its
+// per-point state.
 // Hot per-point arrays are contiguous Vec3 arrays (structure of arrays by quantity).
 #pragma once
 
 #include "neighbors/neighbor_search.hpp"
 #include "solver/mesh/mesh.hpp"
+#include "solver/model/sph_kernels.hpp"
 #include "solver/scene/scene.hpp"
 
 #include <limits>
@@ -52,23 +54,35 @@ struct BodyTopology {
                                                                  std::vector<Index> user_point = {},
                                                                  std::vector<Index> user_triangle = {});
 
+// What a body is made of, once built: the scene's settings for it (with the gas constant k
+// resolved from the fluid strength), the SPH kernels at its radius and its rest state. Immutable,
+// and shared by every body that measures it (the force budget's shadows), as Jolt keeps a soft
+// body's shared and creation settings apart from its motion properties: a copy of a body's state
+// never copies these field by field.
+template <class Real>
+struct BodySettings {
+  using V3 = Vec3<Real>;
+  BodySpec spec;
+  SphKernels<Real> sph;            // at spec.sph_h (eqs. 2.21-2.27)
+  std::vector<Real> rest_length;   // per edge, l0_ij of eq. 3.50
+  Real point_mass = 0;             // m_i: spec.mass shared equally
+  std::vector<Real> rest_density;  // ρ0 of eq. 3.53, per point (see make_soft_body)
+  Real rest_volume = 0;            // enclosed volume at rest (open meshes: with their caps)
+  // Fluid strength S of the rest shape at spec.sph_k (solver/forces/fluid_strength.hpp); NaN when β = 0.
+  double fluid_strength = std::numeric_limits<double>::quiet_NaN();
+  std::vector<V3> x0;              // rest positions (the shape-change measure)
+};
+
 template <class Real>
 struct SoftBody {
   using V3 = Vec3<Real>;
 
-  // Topology (shared between identical bodies) and rest state (set once).
-  BodySpec spec;
+  // What the body is made of (immutable, shared) and its topology (shared between identical bodies).
+  std::shared_ptr<const BodySettings<Real>> settings = std::make_shared<const BodySettings<Real>>();
   std::shared_ptr<const BodyTopology> shape = std::make_shared<const BodyTopology>();
-  std::vector<Real> rest_length;  // per edge, l0_ij of eq. 3.50
-  Real point_mass = 0;            // m_i: spec.mass shared equally
-  std::vector<Real> rest_density;  // ρ0 of eq. 3.53, per point (see make_soft_body)
-  Real rest_volume = 0;           // enclosed volume at rest (open meshes: with their caps)
-  // Fluid strength S of the rest shape at spec.sph_k (solver/forces/fluid_strength.hpp); NaN when β = 0.
-  double fluid_strength = std::numeric_limits<double>::quiet_NaN();
-
-  std::vector<V3> x0;              // rest positions (the shape-change measure)
 
   // State.
+  double gas_n = 0;      // the gas amount N of eq. 3.57 now (spec().pressure_n at the start; breathing and lungs change it)
   std::vector<V3> x, v;  // positions, velocities
   std::vector<V3> f;     // forces of the latest evaluation
   std::vector<V3> dv_prev;  // previous step's Δv (Kang/Desbrun 3.70, simplified implicit 3.74)
@@ -81,6 +95,22 @@ struct SoftBody {
   std::unique_ptr<neighbors::NeighborSearch<Real>> search;
   Csr neighbors;
   std::vector<Real> density, pressure;
+
+  [[nodiscard]] const BodySpec& spec() const { return settings->spec; }
+  [[nodiscard]] const SphKernels<Real>& sph() const { return settings->sph; }
+  [[nodiscard]] const std::vector<Real>& rest_length() const { return settings->rest_length; }
+  [[nodiscard]] Real point_mass() const { return settings->point_mass; }
+  [[nodiscard]] const std::vector<Real>& rest_density() const { return settings->rest_density; }
+  [[nodiscard]] Real rest_volume() const { return settings->rest_volume; }
+  [[nodiscard]] double fluid_strength() const { return settings->fluid_strength; }
+  [[nodiscard]] const std::vector<V3>& x0() const { return settings->x0; }
+  // This body alone with changed settings (a study's variant, a test): a copy of them, changed.
+  template <class Change>
+  void change_settings(Change&& change) {
+    auto copy = std::make_shared<BodySettings<Real>>(*settings);
+    change(*copy);
+    settings = std::move(copy);
+  }
 
   [[nodiscard]] const MeshTopology& topology() const { return shape->mesh; }
   [[nodiscard]] const std::vector<Triangle>& triangles() const { return shape->triangles; }

@@ -11,14 +11,9 @@ ForceBudget<Real>::ForceBudget(World<Real>& world) {
   world.record_collision_response(true);
   for (const SoftBody<Real>& b : world.bodies()) {
     Shadow s;
-    s.body.spec = b.spec;
+    s.body.settings = b.settings;  // immutable, shared: only the state is copied, in measure()
     s.body.shape = b.shape;
-    s.body.rest_length = b.rest_length;
-    s.body.point_mass = b.point_mass;
-    s.body.rest_density = b.rest_density;
-    s.body.rest_volume = b.rest_volume;
-    s.body.x0 = b.x0;
-    if (b.spec.weights.beta > 0) s.body.search = neighbors::make_neighbor_search<Real>(world.scene().backend);
+    if (b.spec().weights.beta > 0) s.body.search = neighbors::make_neighbor_search<Real>(world.scene().backend);
     shadows_.push_back(std::move(s));
   }
 }
@@ -32,15 +27,15 @@ void ForceBudget<Real>::measure(const World<Real>& world) {
     const SoftBody<Real>& b = world.bodies()[k];
     Shadow& s = shadows_[k];
     SoftBody<Real>& sb = s.body;
-    sb.spec = b.spec;  // the gas amount changes while breathing
+    sb.gas_n = b.gas_n;  // the state: the gas amount (breathing changes it), positions, velocities
     sb.x = b.x;
     sb.v = b.v;
     for (auto& f : s.f) f.assign(b.size(), V3::Zero());
     PhaseTimes unused;  // the budget's evaluations are not the step's
     for (std::size_t t = 0; t < kForceTermCount; ++t) {
       const ForceTermInfo& term = kForceTerms[t];
-      if (term.kind == TermKind::response || !term.active(b.spec)) continue;
-      const TermCall<Real> call{sb, sb.x, sb.v, s.f[t], static_cast<Real>(term_weight(b.spec, t)), dt, g,
+      if (term.kind == TermKind::response || !term.active(b.spec(), b.gas_n)) continue;
+      const TermCall<Real> call{sb, sb.x, sb.v, s.f[t], static_cast<Real>(term_weight(b.spec(), t)), dt, g,
                                 std::nullopt, nullptr, unused};
       try {
         term.template pass<Real>()(call);
@@ -49,7 +44,7 @@ void ForceBudget<Real>::measure(const World<Real>& world) {
     }
     const std::span<const V3> dv = world.collision_dv(k);
     std::vector<V3>& fc = s.f[term_index("collision")];
-    for (std::size_t i = 0; i < dv.size() && i < fc.size(); ++i) fc[i] = b.point_mass * dv[i] / dt;
+    for (std::size_t i = 0; i < dv.size() && i < fc.size(); ++i) fc[i] = b.point_mass() * dv[i] / dt;
     for (std::size_t t = 0; t < kForceTermCount; ++t) {
       TermStats st;
       double sum2 = 0;

@@ -40,7 +40,7 @@ struct LungState {
 };
 
 // Advances the lung of `body` by one frame (frame numbers from 1): updates P, the target and
-// body.spec.pressure_n. `volume`: the body's enclosed volume now.
+// body.gas_n. `volume`: the body's enclosed volume now.
 template <class Real>
 void advance_lung(SoftBody<Real>& body, LungState& state, long long frame, double volume);
 

@@ -33,38 +33,44 @@ SoftBody<Real> make_soft_body(const BodySpec& spec, std::string_view backend,
 namespace {
 
 // State, masses, rest lengths and rest densities of a body whose topology is set.
+// The settings are filled here, the one place they change: through `s` while the body, which
+// already reads them, is measured at rest; frozen once this returns (no one else holds `s`).
 template <class Real>
-void init_body(SoftBody<Real>& b, const std::vector<Vec3d>& points, std::string_view backend,
+void init_body(SoftBody<Real>& b, const BodySpec& spec, const std::vector<Vec3d>& points, std::string_view backend,
                const neighbors::BackendOptions& options) {
-  const BodySpec& spec = b.spec;
+  const auto s = std::make_shared<BodySettings<Real>>();
+  s->spec = spec;
+  s->sph = SphKernels<Real>(static_cast<Real>(spec.sph_h));
+  b.settings = s;
+  b.gas_n = spec.pressure_n;
   const std::size_t n = points.size();
   b.x.resize(n);
   for (std::size_t i = 0; i < n; ++i) b.x[i] = points[i].cast<Real>();
-  b.x0 = b.x;
+  s->x0 = b.x;
   b.v.assign(n, spec.velocity.cast<Real>());
   b.f.assign(n, Vec3<Real>::Zero());
   b.dv_prev.assign(n, Vec3<Real>::Zero());
-  b.point_mass = static_cast<Real>(spec.mass / static_cast<double>(n));
-  b.rest_length.resize(b.topology().edges.size());
+  s->point_mass = static_cast<Real>(spec.mass / static_cast<double>(n));
+  s->rest_length.resize(b.topology().edges.size());
   for (std::size_t e = 0; e < b.topology().edges.size(); ++e) {
     const auto [i, j] = b.topology().edges[e];
-    b.rest_length[e] = (b.x[j] - b.x[i]).norm();
+    s->rest_length[e] = (b.x[j] - b.x[i]).norm();
   }
-  b.rest_volume = body_volume<Real>(b, b.x);
+  s->rest_volume = body_volume<Real>(b, b.x);
 
   if (spec.weights.beta > 0) {
     b.search = neighbors::make_neighbor_search<Real>(backend, options);
-    b.rest_density.assign(n, spec.sph_rho0 ? static_cast<Real>(*spec.sph_rho0) : Real(0));
+    s->rest_density.assign(n, spec.sph_rho0 ? static_cast<Real>(*spec.sph_rho0) : Real(0));
     find_sph_neighbors<Real>(b, b.x);
-    if (spec.sph_strength) {  // k from S, before the pressures use it
-      b.spec.sph_k = gas_constant_for_strength(b, *spec.sph_strength);
-      b.fluid_strength = *spec.sph_strength;
+    if (spec.sph_strength) {  // k from S, resolved once, before the pressures use it
+      s->spec.sph_k = gas_constant_for_strength(b, *spec.sph_strength);
+      s->fluid_strength = *spec.sph_strength;
     } else {
-      b.fluid_strength = b.spec.sph_k * fluid_strength_per_k(b);
+      s->fluid_strength = spec.sph_k * fluid_strength_per_k(b);
     }
     compute_sph_density<Real>(b, b.x);
     if (!spec.sph_rho0) {
-      b.rest_density = b.density;
+      s->rest_density = b.density;
       b.pressure.assign(n, Real(0));  // k (ρ − ρ0) at rest: frame 0's state
     }
   }
@@ -90,7 +96,6 @@ SoftBody<Real> make_soft_body(const BodySpec& spec, const Mesh& mesh_in, std::st
   if (mesh.points.empty()) throw InputError(who + ": the mesh has no triangles (empty body)");
 
   SoftBody<Real> b;
-  b.spec = spec;
   // Checked in the user's numbering, so an error names the mesh's own triangles and points.
   const MeshTopology user_topology = build_topology(mesh);
   if (!user_topology.consistent_winding)
@@ -107,13 +112,13 @@ SoftBody<Real> make_soft_body(const BodySpec& spec, const Mesh& mesh_in, std::st
   if (!topology.closed()) caps = boundary_loops(stored.mesh);
   b.shape = share_topology(stored.mesh.triangles, std::move(topology), std::move(caps), std::move(stored.point_from),
                            std::move(stored.triangle_from));
-  init_body(b, stored.mesh.points, backend, options);
+  init_body(b, spec, stored.mesh.points, backend, options);
   if (spec.weights.gamma > 0 && (spec.pressure_n > 0 || spec.lung.on || spec.breathing.period > 0) &&
-      !b.caps().empty() && !(b.rest_volume > 0))
+      !b.caps().empty() && !(b.rest_volume() > 0))
   {
     std::ostringstream msg;
     msg << who << ": the mesh, closed by its boundary caps, is flat or wound inward (volume "
-        << static_cast<double>(b.rest_volume) << " m^3); flip its faces or give it no gas";
+        << static_cast<double>(b.rest_volume()) << " m^3); flip its faces or give it no gas";
     throw InputError(msg.str());
   }
   return b;
@@ -125,9 +130,8 @@ SoftBody<Real> make_spring_body(const BodySpec& spec, const std::vector<Vec3d>& 
                                 const neighbors::BackendOptions& options) {
   if (points.empty()) throw InputError("body '" + spec.name + "': no points (empty body)");
   SoftBody<Real> b;
-  b.spec = spec;
   b.shape = share_topology({}, spring_topology(points.size(), std::move(springs)), {});
-  init_body(b, points, backend, options);
+  init_body(b, spec, points, backend, options);
   return b;
 }
 

@@ -118,8 +118,8 @@ void World<Real>::init_controls() {
   for (const SoftBody<Real>& b : bodies_) rest_harmonics_.push_back(rest_harmonics<Real>(b));
   for (std::size_t k = 0; k < bodies_.size(); ++k) {
     SoftBody<Real>& b = bodies_[k];
-    if (b.spec.lung.on) b.spec.pressure_n = 0;  // set every frame by advance_lung
-    b.spec.pressure_n = breathing_gas(b.spec.breathing, k, 0.0, b.spec.pressure_n);
+    if (b.spec().lung.on) b.gas_n = 0;  // set every frame by advance_lung
+    b.gas_n = breathing_gas(b.spec().breathing, k, 0.0, b.gas_n);
   }
 }
 
@@ -140,11 +140,11 @@ void World<Real>::forces_into(SoftBody<Real>& body, std::span<const Vec3<Real>> 
   std::size_t last_pass = kForceTermCount, constant = kForceTermCount;
   for (std::size_t t = 0; t < kForceTermCount; ++t) {
     const ForceTermInfo& term = kForceTerms[t];
-    runs[t] = term.kind != TermKind::response && term.active(body.spec) && (springs || !term.owned_by_scheme);
+    runs[t] = term.kind != TermKind::response && term.active(body.spec(), body.gas_n) && (springs || !term.owned_by_scheme);
     if (runs[t] && term.kind == TermKind::pass) last_pass = t;
     if (runs[t] && term.kind == TermKind::constant) constant = t;
   }
-  const auto weight = [&](std::size_t t) { return static_cast<Real>(term_weight(body.spec, t)); };
+  const auto weight = [&](std::size_t t) { return static_cast<Real>(term_weight(body.spec(), t)); };
   std::optional<Vec3<Real>> plus;  // the constant term's force, for the last pass to add
   if (constant < kForceTermCount) {
     call.weight = weight(constant);
@@ -195,7 +195,7 @@ void World<Real>::step() {
   const auto advance_body = [&](std::size_t k) {
     SoftBody<Real>& body = bodies_[k];
     PhaseTimes& times = body_times_[k];
-    body.spec.pressure_n = breathing_gas(body.spec.breathing, k, time_, body.spec.pressure_n);
+    body.gas_n = breathing_gas(body.spec().breathing, k, time_, body.gas_n);
     Integrator<Real>& integrator = *integrators_[k];
     const bool springs = !integrator.owns_springs();
     PressureGather<Real> pressure_gather;  // a scheme with one point pass runs it there (forces_into)
@@ -265,7 +265,7 @@ template <class Real>
 void World<Real>::advance_frame() {
   frame_times_ = {};
   for (std::size_t k = 0; k < bodies_.size(); ++k)
-    if (bodies_[k].spec.lung.on)
+    if (bodies_[k].spec().lung.on)
       advance_lung(bodies_[k], lungs_[k], frames_ + 1, static_cast<double>(body_volume<Real>(bodies_[k], bodies_[k].x)));
   for (int s = 0; s < scene_.substeps; ++s) step();
   ++frames_;
@@ -277,11 +277,11 @@ void World<Real>::advance_frame() {
 template <class Real>
 void World<Real>::check_collapse() const {
   for (const SoftBody<Real>& b : bodies_) {
-    if (!(b.rest_volume > 0)) continue;  // a flat sheet has no volume to lose
-    const double ratio = static_cast<double>(body_volume<Real>(b, b.x)) / static_cast<double>(b.rest_volume);
+    if (!(b.rest_volume() > 0)) continue;  // a flat sheet has no volume to lose
+    const double ratio = static_cast<double>(body_volume<Real>(b, b.x)) / static_cast<double>(b.rest_volume());
     if (ratio >= scene_.min_volume) continue;
     std::ostringstream msg;
-    msg << "collapse at frame " << frames_ << " (step " << steps_ << ", t = " << time_ << " s): body '" << b.spec.name
+    msg << "collapse at frame " << frames_ << " (step " << steps_ << ", t = " << time_ << " s): body '" << b.spec().name
         << "' encloses " << ratio << " of its rest volume, below simulation.min_volume = " << scene_.min_volume;
     throw SimulationError(msg.str());
   }
@@ -312,7 +312,7 @@ void World<Real>::report_bad_point() const {
     std::ostringstream msg;
     // The point by the mesh's own number: the body is stored renumbered.
     msg << "blow-up at frame " << frames_ + 1 << " (step " << steps_ << ", t = " << time_
-        << " s): body '" << b.spec.name << "' point " << b.user_point(bad) << ": ";
+        << " s): body '" << b.spec().name << "' point " << b.user_point(bad) << ": ";
     if (!b.x[bad].allFinite()) msg << "position is not finite (" << b.x[bad].transpose() << ")";
     else if (!b.v[bad].allFinite()) msg << "velocity is not finite (" << b.v[bad].transpose() << ")";
     else
@@ -331,7 +331,7 @@ FrameStats World<Real>::stats() const {
   Vec3d com = Vec3d::Zero();
   std::size_t inside = 0, leaked = 0;
   for (const SoftBody<Real>& b : bodies_) {
-    const double m = b.point_mass;
+    const double m = b.point_mass();
     kinetic += 0.5 * m * deterministic_sum(b.size(), 0.0, [&](std::size_t i) {
       return static_cast<double>(b.v[i].squaredNorm());
     });
@@ -350,10 +350,10 @@ FrameStats World<Real>::stats() const {
     if (u.wavelength > 0) wave_length += u.wavelength, ++waving;
     inside += points_inside_walls<Real>(b, colliders_);
     leaked += points_leaked<Real>(b, colliders_);
-    gas += b.spec.pressure_n;
+    gas += b.gas_n;
   }
   for (std::size_t k = 0; k < bodies_.size(); ++k)
-    if (bodies_[k].spec.lung.on) target += lungs_[k].target * static_cast<double>(bodies_[k].rest_volume);
+    if (bodies_[k].spec().lung.on) target += lungs_[k].target * static_cast<double>(bodies_[k].rest_volume());
   if (mass > 0) com /= mass;
   FrameStats s;
   s[Measure::time] = time_;

@@ -45,7 +45,7 @@ TEST(Lab, MechanicalEnergyIsConservedByTheForcesThemselves) {
   // pressurised sphere must keep E = kinetic + spring − γ N ln V to high accuracy.
   Case c = error_cases(false)[1];
   World<double> w = make_case_world<double>(c, "rk4", 1e-4);
-  for (auto& b : w.bodies()) b.spec.kd = 0;
+  for (auto& b : w.bodies()) b.change_settings([](auto& s) { s.spec.kd = 0; });
   const double e0 = mechanical_energy(w);
   ASSERT_FALSE(run_steps(w, 500).blew_up);
   EXPECT_NEAR(mechanical_energy(w), e0, 1e-7 * std::abs(e0));

@@ -71,7 +71,7 @@ TEST(VtkFrames, FrameZeroHasTheRestDensityAndNoPressure) {
   const World<double> w(load_scene("default"));
   const VtkPolyData d = body_frame(w, 0);
   const SoftBody<double>& b = w.bodies()[0];
-  EXPECT_TRUE((same_bits<double>(*d.point_array("density"), b.in_user_order(b.rest_density))));
+  EXPECT_TRUE((same_bits<double>(*d.point_array("density"), b.in_user_order(b.rest_density()))));
   for (double p : d.point_array("pressure")->as_doubles()) ASSERT_EQ(p, 0.0);
   // The body is stored renumbered, but frame 0 lists the mesh's own points in its own order.
   const Mesh mesh = build_mesh(w.scene().bodies[0].mesh, w.scene().bodies[0].scale, w.scene().bodies[0].translate);

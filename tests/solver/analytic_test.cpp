@@ -117,12 +117,12 @@ TEST(Analytic, PressurisedSphereSettlesAtTheIdealGasEquilibriumRadius) {
   {
     World<double> probe(scene);
     double sum_l2 = 0;
-    for (double l : probe.bodies()[0].rest_length) sum_l2 += l * l;
+    for (double l : probe.bodies()[0].rest_length()) sum_l2 += l * l;
     scene.bodies[0].pressure_n = 1.1 * 0.1 * ks * sum_l2 / 3.0;
   }
   World<double> w(scene);
   auto& b = w.bodies()[0];
-  const double v0 = b.rest_volume;
+  const double v0 = b.rest_volume();
   for (int n = 0; n < 600; ++n) w.step();
   const double s = std::cbrt(enclosed_volume<double>(b.x, b.triangles()) / v0);
   EXPECT_NEAR(s, 1.1, 0.005 * 1.1);  // the icosphere is not perfectly uniform: 0.14 % seen

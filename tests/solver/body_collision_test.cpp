@@ -19,7 +19,7 @@ std::size_t all_pairs(std::vector<SoftBody<double>>& bodies, double d, double e)
   struct P { Vec3d x, v; double m; std::size_t body, point; };
   std::vector<P> all;
   for (std::size_t b = 0; b < bodies.size(); ++b)
-    for (std::size_t i = 0; i < bodies[b].size(); ++i) all.push_back({bodies[b].x[i], bodies[b].v[i], bodies[b].point_mass, b, i});
+    for (std::size_t i = 0; i < bodies[b].size(); ++i) all.push_back({bodies[b].x[i], bodies[b].v[i], bodies[b].point_mass(), b, i});
   std::size_t touching = 0;
   std::vector<Vec3d> dx(all.size(), Vec3d::Zero()), dv(all.size(), Vec3d::Zero());
   for (std::size_t i = 0; i < all.size(); ++i) {
@@ -114,11 +114,13 @@ TEST(BodyCollision, BodiesWhoseBoxesDoNotMeetAreNotSearched) {
 // Bodies made at one place with contacts on once rose by d/2 a step forever; they are refused at
 // the start, naming both bodies and the nearest pair's points. Apart, they are accepted.
 TEST(BodyCollision, BodiesThatStartInContactAreRefused) {
-  Scene scene = icosphere_scene(1, 0.2, springs_only(100, 0.1, 1.0));
+  BodySpec a = springs_only(100, 0.1, 1.0), b = a;
+  a.name = "a";
+  b.name = "b";
+  Scene scene = icosphere_scene(1, 0.2, a);
   scene.contact_distance = 0.01;
-  scene.bodies.push_back(scene.bodies[0]);
-  scene.bodies[0].name = "a";
-  scene.bodies[1].name = "b";
+  b.mesh = scene.bodies[0].mesh;
+  scene.bodies.push_back(b);
   test::expect_input_error([&] { World<double> w(scene); }, {"bodies 'a' and 'b' start in contact", "contact_distance 0.01"});
   scene.bodies[1].translate = Vec3d(0.405, 0, 0);  // 0.005 apart: still closer than 0.01
   test::expect_input_error([&] { World<double> w(scene); }, {"start in contact"});

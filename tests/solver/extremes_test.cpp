@@ -179,7 +179,7 @@ TEST(Extremes, ACollapseBelowMinVolumeStopsTheRunAndSaysWhere) {
   ASSERT_FALSE(free.failed) << free.error;
   World<double> probe(s);
   for (int f = 0; f < 1200; ++f) probe.advance_frame();
-  const double end = probe.stats()[Measure::enclosed_volume] / double(probe.bodies()[0].rest_volume);
+  const double end = probe.stats()[Measure::enclosed_volume] / double(probe.bodies()[0].rest_volume());
   ASSERT_LT(end, 0.9) << "the blob must lose volume for the test to mean anything";
   s.min_volume = 0.5 * (1.0 + end);  // between where it ends and where it starts
   const RunResult stopped = run_checked(s, 1200);

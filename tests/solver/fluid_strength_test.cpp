@@ -18,13 +18,13 @@ enum class Term { springs, fluid };
 // (springs: eq. 3.50; fluid: the neighbour search, 3.52–3.54 in the symmetric form), unweighted.
 double restoring_work(SoftBody<double>& b, Term term, double eps) {
   Vec3<double> c = Vec3<double>::Zero();
-  for (const auto& p : b.x0) c += p;
+  for (const auto& p : b.x0()) c += p;
   c /= double(b.size());
   std::vector<Vec3<double>> x(b.size()), dx(b.size()), v(b.size(), Vec3<double>::Zero()),
       f(b.size(), Vec3<double>::Zero());
   for (std::size_t i = 0; i < b.size(); ++i) {
-    dx[i] = -eps * (b.x0[i] - c);
-    x[i] = b.x0[i] + dx[i];
+    dx[i] = -eps * (b.x0()[i] - c);
+    x[i] = b.x0()[i] + dx[i];
   }
   if (term == Term::springs) {
     accumulate_spring_forces<double>(b, x, v, 1.0, 1e-3, f);
@@ -72,10 +72,10 @@ std::vector<BodySpec> three_bodies() {
 TEST(FluidStrength, TheClosedFormEqualsAFiniteDifferenceProbeOfTheKernels) {
   for (const BodySpec& spec : three_bodies()) {
     SoftBody<double> b = make_soft_body<double>(spec, "grid");
-    ASSERT_GT(b.fluid_strength, 0) << spec.name;
-    EXPECT_EQ(b.fluid_strength, spec.sph_k * fluid_strength_per_k(b)) << "linear in k";
+    ASSERT_GT(b.fluid_strength(), 0) << spec.name;
+    EXPECT_EQ(b.fluid_strength(), spec.sph_k * fluid_strength_per_k(b)) << "linear in k";
     const double probe = probed_strength(b);  // leaves the compressed shape's neighbour lists
-    EXPECT_NEAR(b.fluid_strength / probe, 1.0, 1e-6) << spec.name << ": S " << b.fluid_strength << ", probe " << probe;
+    EXPECT_NEAR(b.fluid_strength() / probe, 1.0, 1e-6) << spec.name << ": S " << b.fluid_strength() << ", probe " << probe;
   }
 }
 
@@ -84,8 +84,8 @@ TEST(FluidStrength, AStrengthInTheSceneSetsTheGasConstant) {
     BodySpec spec = sphere_spec("uv_sphere", 0.2);
     spec.sph_strength = wanted;
     SoftBody<double> b = make_soft_body<double>(spec, "grid");
-    EXPECT_EQ(b.fluid_strength, wanted);
-    EXPECT_NEAR(b.spec.sph_k * fluid_strength_per_k(b), wanted, 1e-12 * wanted);
+    EXPECT_EQ(b.fluid_strength(), wanted);
+    EXPECT_NEAR(b.spec().sph_k * fluid_strength_per_k(b), wanted, 1e-12 * wanted);
     EXPECT_NEAR(probed_strength(b) / wanted, 1.0, 1e-6);
   }
 }
@@ -93,7 +93,7 @@ TEST(FluidStrength, AStrengthInTheSceneSetsTheGasConstant) {
 TEST(FluidStrength, NoSpringsToCompareWithIsAClearError) {
   BodySpec spec = sphere_spec("icosphere", 0.3);
   spec.ks = 0;
-  EXPECT_TRUE(std::isinf(make_soft_body<double>(spec, "grid").fluid_strength)) << "k given: reported, not refused";
+  EXPECT_TRUE(std::isinf(make_soft_body<double>(spec, "grid").fluid_strength())) << "k given: reported, not refused";
   spec.sph_strength = 1.0;
   test::expect_input_error([&] { (void)make_soft_body<double>(spec, "grid"); },
                            {"body 'icosphere'", "body.sph.strength", "ks > 0"});
@@ -102,7 +102,7 @@ TEST(FluidStrength, NoSpringsToCompareWithIsAClearError) {
 TEST(FluidStrength, ABodyWithoutFluidHasNone) {
   BodySpec spec = sphere_spec("icosphere", 0.3);
   spec.weights.beta = 0;
-  EXPECT_TRUE(std::isnan(make_soft_body<double>(spec, "grid").fluid_strength));
+  EXPECT_TRUE(std::isnan(make_soft_body<double>(spec, "grid").fluid_strength()));
 }
 
 // The gas constant given as a fluid strength (solver/forces/fluid_strength.hpp): one of the two, and an

@@ -109,7 +109,7 @@ TEST(Pressure, TotalNormalForceIsPressureTimesArea) {
     area += 0.5 * (b.x[t[1]] - b.x[t[0]]).cross(b.x[t[2]] - b.x[t[0]]).norm();
   const double pressure = 2.0 / enclosed_volume<double>(b.x, b.triangles());
   for (auto [mode, factor] : {std::pair{AreaMode::third, 1.0}, std::pair{AreaMode::full, 3.0}}) {
-    b.spec.area = mode;
+    b.change_settings([mode](auto& s) { s.spec.area = mode; });
     std::vector<Vec3d> f(b.size(), Vec3d::Zero());
     accumulate_pressure_forces<double>(b, b.x, 1.0, f);
     double normal = 0;
@@ -193,7 +193,7 @@ TEST(Sph, TwoPointsUnderPositivePressureRepel) {
   EXPECT_GT(f[0].dot(away), 0.999 * f[0].norm());
   EXPECT_NEAR((f[0] + f[1]).norm(), 0.0, 1e-12 * f[0].norm());
   // The seed's printed difference form gives no force at all between two equal points.
-  b.spec.sph_form = SphPressureForm::seed_difference;
+  b.change_settings([](auto& s) { s.spec.sph_form = SphPressureForm::seed_difference; });
   std::vector<Vec3d> g(2, Vec3d::Zero());
   accumulate_sph_forces<double>(b, b.x, b.v, 1.0, g);
   EXPECT_EQ(g[0], Vec3d::Zero());

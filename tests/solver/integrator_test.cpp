@@ -151,15 +151,15 @@ std::pair<Eigen::MatrixXd, Eigen::VectorXd> dense_system(const SoftBody<double>&
     const double l = d.norm();
     const Eigen::Matrix3d uu = (d / l) * (d / l).transpose();
     const Eigen::Matrix3d ke =
-        b.spec.ks * (uu + std::max(0.0, 1 - b.rest_length[e] / l) * (Eigen::Matrix3d::Identity() - uu));
+        b.spec().ks * (uu + std::max(0.0, 1 - b.rest_length()[e] / l) * (Eigen::Matrix3d::Identity() - uu));
     const Eigen::Matrix3d de =
-        b.spec.damping == DampingForm::axial ? Eigen::Matrix3d(b.spec.kd * uu) : Eigen::Matrix3d(b.spec.kd * dt * Eigen::Matrix3d::Identity());
+        b.spec().damping == DampingForm::axial ? Eigen::Matrix3d(b.spec().kd * uu) : Eigen::Matrix3d(b.spec().kd * dt * Eigen::Matrix3d::Identity());
     for (const auto& [r, c, sign] : {std::tuple{i, i, -1.0}, {j, j, -1.0}, {i, j, 1.0}, {j, i, 1.0}}) {
       K.block<3, 3>(3 * r, 3 * c) += sign * ke;
       D.block<3, 3>(3 * r, 3 * c) += sign * de;
     }
   }
-  const Eigen::MatrixXd A = b.point_mass * Eigen::MatrixXd::Identity(dim, dim) - dt * D - dt * dt * K;
+  const Eigen::MatrixXd A = b.point_mass() * Eigen::MatrixXd::Identity(dim, dim) - dt * D - dt * dt * K;
   const Eigen::Map<const Eigen::VectorXd> f(b.f[0].data(), dim), v(b.v[0].data(), dim);
   return {A, dt * (f + dt * K * v)};
 }
@@ -258,7 +258,7 @@ TEST(Integrators, PreconditionedCgGivesTheSameStepInFewerIterations) {
     EXPECT_LT(n_block, n_jacobi) << "dt " << dt;
     EXPECT_LT(n_ic, n_block) << "dt " << dt;
     // The same step within the tolerance: ‖x − x_plain‖ ≤ ‖A⁻¹‖ ‖r‖, bounded by the mass.
-    const double bound = 2 * tol * rhs.norm() / b.point_mass;
+    const double bound = 2 * tol * rhs.norm() / b.point_mass();
     for (const Eigen::VectorXd* x : {&jacobi, &block, &ic}) EXPECT_LT((*x - plain).norm(), bound) << "dt " << dt;
     // Warm: from the answer, no iteration; from a nearby guess (the last step's), fewer.
     Eigen::VectorXd from_answer = plain;

@@ -23,7 +23,7 @@ namespace {
 
 template <class Real>
 std::vector<Vec3<Real>> reference_springs(const SoftBody<Real>& b, Real dt) {
-  const Real ks = static_cast<Real>(b.spec.ks), kd = static_cast<Real>(b.spec.kd);
+  const Real ks = static_cast<Real>(b.spec().ks), kd = static_cast<Real>(b.spec().kd);
   std::vector<Vec3<Real>> f(b.size(), Vec3<Real>::Zero());
   for (std::size_t i = 0; i < b.size(); ++i)
     for (Index e : b.topology().point_edges.row(i)) {
@@ -33,17 +33,17 @@ std::vector<Vec3<Real>> reference_springs(const SoftBody<Real>& b, Real dt) {
       const Real len = d.norm();
       if (len > 0) {
         const Vec3<Real> dir = d / len;
-        f[i] += ks * (len - b.rest_length[e]) * dir;                           // 3.50
-        if (b.spec.damping == DampingForm::axial) f[i] += kd * dv.dot(dir) * dir;  // 2.4
+        f[i] += ks * (len - b.rest_length()[e]) * dir;                           // 3.50
+        if (b.spec().damping == DampingForm::axial) f[i] += kd * dv.dot(dir) * dir;  // 2.4
       }
-      if (b.spec.damping == DampingForm::isotropic) f[i] += kd * dt * dv;       // 3.51
+      if (b.spec().damping == DampingForm::isotropic) f[i] += kd * dt * dv;       // 3.51
     }
   return f;
 }
 
 template <class Real>
 std::vector<Vec3<Real>> reference_pressure(const SoftBody<Real>& b) {
-  const Real p = static_cast<Real>(b.spec.pressure_n) / body_volume<Real>(b, b.x);
+  const Real p = static_cast<Real>(b.gas_n) / body_volume<Real>(b, b.x);
   std::vector<Vec3<Real>> f(b.size(), Vec3<Real>::Zero());
   for (std::size_t i = 0; i < b.size(); ++i)
     for (Index t : b.topology().point_triangles.row(i)) {
@@ -56,15 +56,15 @@ std::vector<Vec3<Real>> reference_pressure(const SoftBody<Real>& b) {
 // The SPH force of eqs. 3.54–3.56 as one loop per point over its neighbour list.
 template <class Real>
 std::vector<Vec3<Real>> reference_sph(const SoftBody<Real>& b) {
-  const SphKernels<Real> kern(static_cast<Real>(b.spec.sph_h));
-  const Real m = b.point_mass, mu = static_cast<Real>(b.spec.sph_mu);
+  const SphKernels<Real> kern(static_cast<Real>(b.spec().sph_h));
+  const Real m = b.point_mass(), mu = static_cast<Real>(b.spec().sph_mu);
   std::vector<Vec3<Real>> f(b.size(), Vec3<Real>::Zero());
   for (std::size_t i = 0; i < b.size(); ++i) {
     Vec3<Real> fp = Vec3<Real>::Zero(), fv = Vec3<Real>::Zero();
     for (Index j : b.neighbors.row(i)) {
       const Vec3<Real> r = b.x[i] - b.x[j];
       const Real len = r.norm(), q = kern.h - len;
-      const Real pl = b.spec.sph_form == SphPressureForm::symmetric ? b.pressure[i] + b.pressure[j]
+      const Real pl = b.spec().sph_form == SphPressureForm::symmetric ? b.pressure[i] + b.pressure[j]
                                                                     : b.pressure[i] - b.pressure[j];
       if (len > 0) fp += m * pl / (2 * b.density[j]) * kern.spiky_grad * q * q / len * r;
       fv += mu * m / b.density[j] * kern.visc_lap * q * (b.v[j] - b.v[i]);
@@ -326,7 +326,7 @@ TEST(Kernels, TheSimdPathsGiveTheScalarTwinsBits) {
       for (VolumeMode volume : {VolumeMode::enclosed, VolumeMode::bounding_box}) {
         SCOPED_TRACE(name + (volume == VolumeMode::enclosed ? " enclosed" : " bounding box"));
         SoftBody<double> b = moving_body<double>(mesh, damping, 9);
-        b.spec.volume = volume;  // bounding box: the normals' pass without the volume sum
+        b.change_settings([volume](auto& s) { s.spec.volume = volume; });  // bounding box: the normals' pass without the volume sum
         const auto& edges = b.topology().edges;
         for (std::size_t e : {std::size_t{0}, edges.size() / 2}) b.x[edges[e][1]] = b.x[edges[e][0]];  // no direction
         const auto simd = forces(b);

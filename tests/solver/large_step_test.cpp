@@ -35,7 +35,7 @@ Case chain_case(double ks, double kd, DampingForm damping, unsigned seed) {
 
 ForceEval<double> gravity_only(const Case& c) {
   return [&c](std::span<const Vec3d>, std::span<const Vec3d>, std::span<Vec3d> f) {
-    for (auto& fi : f) fi = c.body.point_mass * c.gravity;
+    for (auto& fi : f) fi = c.body.point_mass() * c.gravity;
   };
 }
 
@@ -43,12 +43,12 @@ test::SpringSystem system_of(const Case& c, double h, double damping) {
   test::SpringSystem s;
   s.x = c.body.x;
   s.v = c.body.v;
-  s.force.assign(c.body.size(), c.body.point_mass * c.gravity);
+  s.force.assign(c.body.size(), c.body.point_mass() * c.gravity);
   s.springs = c.body.topology().edges;
-  s.rest = c.body.rest_length;
-  s.k = c.body.spec.ks;
+  s.rest = c.body.rest_length();
+  s.k = c.body.spec().ks;
   s.c = damping;
-  s.mass = c.body.point_mass;
+  s.mass = c.body.point_mass();
   s.h = h;
   return s;
 }
@@ -184,7 +184,7 @@ TEST(FastMassSpring, FirstIterationIsTheLocalGlobalStepByHand) {
     Eigen::Matrix<double, 2, 3> d;
     for (int e = 0; e < 2; ++e) {
       const Eigen::RowVector3d diff = y.row(e + 1) - y.row(e);
-      d.row(e) = b.rest_length[std::size_t(e)] * diff / diff.norm();
+      d.row(e) = b.rest_length()[std::size_t(e)] * diff / diff.norm();
     }
     Eigen::Matrix<double, 3, 3> jd;  // J d: −d_e at the first end, +d_e at the second
     jd.row(0) = -d.row(0);
@@ -195,7 +195,7 @@ TEST(FastMassSpring, FirstIterationIsTheLocalGlobalStepByHand) {
 
     FastMassSpring<double> fms(with_iterations(1));
     fms.advance(b, h, [&](std::span<const Vec3d>, std::span<const Vec3d>, std::span<Vec3d> f) {
-      for (auto& fi : f) fi = b.point_mass * g;
+      for (auto& fi : f) fi = b.point_mass() * g;
     });
     for (int i = 0; i < 3; ++i) {
       EXPECT_LT((b.x[std::size_t(i)] - want.row(i).transpose()).norm(), 1e-12) << i;
@@ -223,7 +223,7 @@ TEST(FastMassSpring, FactorsOncePerTopologyAndStep) {
   EXPECT_EQ(fms.factorisations(), 1);
   fms.advance(c.body, 0.005, gravity_only(c));  // a new step: a new factor
   EXPECT_EQ(fms.factorisations(), 2);
-  c.body.spec.ks *= 2;  // a new stiffness (a study changing ks): a new factor
+  c.body.change_settings([](auto& s) { s.spec.ks *= 2; });  // a new stiffness (a study changing ks): a new factor
   fms.advance(c.body, 0.005, gravity_only(c));
   EXPECT_EQ(fms.factorisations(), 3);
 }

@@ -146,7 +146,7 @@ TEST(BodyContacts, ConserveMomentumAndKeepBodiesApart) {
   const auto momentum = [&] {
     Vec3d p = Vec3d::Zero();
     for (const auto& body : w.bodies())
-      for (const auto& v : body.v) p += body.point_mass * v;
+      for (const auto& v : body.v) p += body.point_mass() * v;
     return p;
   };
   const Vec3d p0 = momentum();
@@ -195,13 +195,13 @@ TEST(LungConstraint, FollowsTheSigmoidPressureVolumeCurve) {
   LungState s;
   const auto curve = [&](double p, double c) { return spec.lung.a + spec.lung.b / (1 + std::exp(-(p - c) / spec.lung.d)); };
   for (long long f = 1; f <= 40; ++f) {
-    advance_lung(body, s, f, static_cast<double>(body.rest_volume) * 1.0);
+    advance_lung(body, s, f, static_cast<double>(body.rest_volume()) * 1.0);
     const bool inhaling = ((f - 1) / 10) % 2 == 0;
     EXPECT_EQ(s.inhaling, inhaling) << f;
     const double p = inhaling ? 4.0 * double((f - 1) % 10 + 1) : 40.0 - 4.0 * double((f - 1) % 10 + 1);
     EXPECT_NEAR(s.pressure, p, 1e-12) << f;
     EXPECT_NEAR(s.target, curve(p, inhaling ? 20.0 : 10.0), 1e-12) << f;
-    EXPECT_GE(body.spec.pressure_n, 0.0);
+    EXPECT_GE(body.gas_n, 0.0);
   }
 }
 
