@@ -13,7 +13,8 @@ ForceBudget<Real>::ForceBudget(World<Real>& world) {
     Shadow s;
     s.body.settings = b.settings;  // immutable, shared: only the state is copied, in measure()
     s.body.shape = b.shape;
-    if (b.spec().weights.beta > 0) s.body.search = neighbors::make_neighbor_search<Real>(world.scene().backend);
+    if (b.spec().weights.beta > 0)  // the body's own search: its backend and its options
+      s.body.search = neighbors::make_neighbor_search<Real>(b.settings->backend, b.settings->search_options);
     shadows_.push_back(std::move(s));
   }
 }

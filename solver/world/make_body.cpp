@@ -41,6 +41,8 @@ void init_body(SoftBody<Real>& b, const BodySpec& spec, const std::vector<Vec3d>
   const auto s = std::make_shared<BodySettings<Real>>();
   s->spec = spec;
   s->sph = SphKernels<Real>(static_cast<Real>(spec.sph_h));
+  s->backend = std::string(backend);
+  s->search_options = options;
   b.settings = s;
   b.gas_n = spec.pressure_n;
   const std::size_t n = points.size();

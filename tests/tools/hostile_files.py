@@ -159,7 +159,7 @@ def case_resume_identity():
     out = os.path.join(d, "out")
     expect(["sweep", scene, "--set", "alpha=1,2", "--frames", "10", "--out", out], 0)
     expect(["sweep", scene, "--set", "alpha=1,2", "--frames", "12", "--resume", out], 1, "is of another sweep",
-           "# frames: 10")
+           "# set: frames=10")
     expect(["sweep", scene, "--set", "alpha=1,2", "--frames", "10", "--precision", "float", "--resume", out], 1,
            "# precision: double")
     write(scene, TINY.replace("dt = 0.001", "dt = 0.002"))

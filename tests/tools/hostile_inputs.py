@@ -122,7 +122,7 @@ def case_exit_codes():
     d = fresh("codes")
     expect(["run", "--no-such-option"], 2)
     expect(["run", "default", "--frames", "-1"], 2)
-    expect(["run", "default", "--backend", "nope"], 2, "--backend")
+    expect(["run", "default", "--backend", "nope"], 1, "simulation.backend", "backend 'nope'", "(with backend=nope)")
     expect(["frobnicate"], 2)
     expect([], 2)
     expect(["sweep", "default", "--set", "alpha=1", "--shard", "1/1"], 2, "--shard")

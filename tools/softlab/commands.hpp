@@ -28,8 +28,15 @@ Handler add_sweep(CLI::App& sub);
 Handler add_accuracy(CLI::App& sub);
 Handler add_view(CLI::App& sub);
 
-// --preset NAME and --set KEY=VALUE, in the order they apply.
-[[nodiscard]] std::vector<Override> overrides_of(const std::vector<std::string>& set, const std::string& preset);
+// The options that change a scene, as the --set assignments they stand for, in the order they
+// apply: --preset NAME, then the shorthands (--backend, --integrator, --frames), then each --set.
+// They are applied to the scene's text before it is validated, so every refusal reads alike.
+struct SceneShorthands {
+  std::string backend, integrator;
+  int frames = -1;  // -1: not given
+};
+[[nodiscard]] std::vector<Override> overrides_of(const std::vector<std::string>& set, const std::string& preset,
+                                                 const SceneShorthands& shorthands = {});
 
 // The --threads option every command that computes takes.
 void add_threads_option(CLI::App& sub, int& threads);

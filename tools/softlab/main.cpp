@@ -27,9 +27,13 @@ constexpr std::array<Command, 6> kCommands{{
 
 }  // namespace
 
-std::vector<Override> overrides_of(const std::vector<std::string>& set, const std::string& preset) {
+std::vector<Override> overrides_of(const std::vector<std::string>& set, const std::string& preset,
+                                   const SceneShorthands& shorthands) {
   std::vector<Override> out;
   if (!preset.empty()) out.push_back({"preset", preset});
+  if (!shorthands.backend.empty()) out.push_back({"backend", shorthands.backend});
+  if (!shorthands.integrator.empty()) out.push_back({"integrator", shorthands.integrator});
+  if (shorthands.frames >= 0) out.push_back({"frames", std::to_string(shorthands.frames)});
   for (const std::string& s : set) out.push_back(parse_override(s));
   return out;
 }

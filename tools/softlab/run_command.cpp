@@ -1,9 +1,7 @@
 // softlab run: one scene, its CSV, summary and mesh frames.
 #include "commands.hpp"
 #include "core/files.hpp"
-#include "neighbors/neighbor_search.hpp"
 #include "run/runner.hpp"
-#include "solver/integrators/integrator.hpp"
 #include "solver/scene/schema.hpp"
 
 #include <cstdio>
@@ -40,7 +38,6 @@ std::string default_csv(const RunArgs& a, const Scene& scene) {
 
 RunOptions options_of(const RunArgs& a, const Scene& scene) {
   RunOptions o;
-  o.frames = a.frames;
   o.threads = a.threads;
   o.single_precision = a.precision == "float";
   if (!a.no_csv) o.csv = a.csv.empty() ? default_csv(a, scene) : a.csv;
@@ -54,16 +51,7 @@ RunOptions options_of(const RunArgs& a, const Scene& scene) {
 }
 
 int run_command(const RunArgs& a) {
-  Scene scene = load_scene(a.scene, overrides_of(a.set, a.preset));
-  const auto option = [](const char* name, auto&& find) {  // the option's name in front of the table's message
-    try {
-      return std::string(find().name);
-    } catch (const InputError& e) {
-      throw UsageError(std::string(name) + ": " + e.what());
-    }
-  };
-  if (!a.backend.empty()) scene.backend = option("--backend", [&] { return neighbors::find_backend(a.backend); });
-  if (!a.integrator.empty()) scene.integrator = option("--integrator", [&] { return find_integrator(a.integrator); });
+  const Scene scene = load_scene(a.scene, overrides_of(a.set, a.preset, {a.backend, a.integrator, a.frames}));
   const RunOptions o = options_of(a, scene);
   const RunResult r = run_scene(scene, o, std::cerr);
   std::printf("frames: %d\nwall time: %.3f s (%.3f ms/frame)\nstate hash: %016llx\n", r.frames_done,
@@ -91,7 +79,7 @@ int run_command(const RunArgs& a) {
 Handler add_run(CLI::App& sub) {
   auto a = std::make_shared<RunArgs>();
   sub.add_option("scene", a->scene, "Scene file (.toml) or built-in scene name")->capture_default_str();
-  sub.add_option("--frames", a->frames, "Frames to run (default: the scene's)")->check(CLI::NonNegativeNumber);
+  sub.add_option("--frames", a->frames, "Frames to run (default: the scene's; --set frames=N)")->check(CLI::NonNegativeNumber);
   add_threads_option(sub, a->threads);
   sub.add_option("--csv", a->csv, "Per-frame CSV output (default: SCENE_NAME.csv; softlab list --columns)");
   sub.add_flag("--no-csv", a->no_csv, "Do not write a CSV");
@@ -100,8 +88,8 @@ Handler add_run(CLI::App& sub) {
   sub.add_option("--format", a->format, "Mesh frame format: obj, ply, or vtp (ParaView, softlab view)")
       ->capture_default_str()
       ->check(CLI::IsMember({"obj", "ply", "vtp"}));
-  sub.add_option("--backend", a->backend, "Neighbour-search backend (overrides the scene; softlab list)");
-  sub.add_option("--integrator", a->integrator, "Integrator (overrides the scene; softlab list)");
+  sub.add_option("--backend", a->backend, "Neighbour-search backend: --set backend=NAME (softlab list)");
+  sub.add_option("--integrator", a->integrator, "Integrator: --set integrator=NAME (softlab list)");
   add_precision_option(sub, a->precision);
   sub.add_option("--force-budget", a->force_budget,
                  "Each term of eq. 3.1 and the collision response per frame and body (CSV: rms, max, net), "

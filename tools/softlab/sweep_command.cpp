@@ -44,6 +44,8 @@ lab::SweepOptions options_of(const SweepArgs& a) {
     o.axes.push_back({o.fixed.back().key, {o.fixed.back().value}});
     o.fixed.pop_back();
   }
+  // --frames N is --set frames=N, applied first: a swept or fixed frames count wins over it.
+  if (a.frames >= 0) o.fixed.insert(o.fixed.begin(), Override{"frames", std::to_string(a.frames)});
   o.out = a.out.empty() ? std::filesystem::path("results/sweep") / std::filesystem::path(a.scene).stem()
                         : std::filesystem::path(a.out);
   if (!a.resume.empty()) {
@@ -54,7 +56,6 @@ lab::SweepOptions options_of(const SweepArgs& a) {
   }
   if (!a.shard.empty()) lab::parse_shard(a.shard, o);
   o.jobs = a.jobs;
-  o.frames = a.frames;
   o.single_precision = a.precision == "float";
   o.frames_dir = a.frames_out;
   o.every = a.every;
@@ -111,7 +112,7 @@ Handler add_sweep(CLI::App& sub) {
   sub.add_option("--fix", a->fixed, "KEY=VALUE applied to every run (repeatable)");
   sub.add_option("--out", a->out, "Output folder (default: results/sweep/SCENE)");
   sub.add_option("--jobs", a->jobs, "Runs at once (0 = one per core)")->check(CLI::NonNegativeNumber);
-  sub.add_option("--frames", a->frames, "Frames per run (default: the scene's)")->check(CLI::NonNegativeNumber);
+  sub.add_option("--frames", a->frames, "Frames per run (default: the scene's; --set frames=N)")->check(CLI::NonNegativeNumber);
   add_precision_option(sub, a->precision);
   sub.add_option("--frames-out", a->frames_out, "Folder for mesh frames (one subfolder per run)");
   sub.add_option("--every", a->every, "Write a mesh frame every K frames")->capture_default_str()->check(CLI::PositiveNumber);
