@@ -58,7 +58,7 @@ void springs_in_blocks(const SpringArgs<Real>& p, std::size_t begin, std::size_t
       fx = has_dir ? fx : Real(0);
       fy = has_dir ? fy : Real(0);
       fz = has_dir ? fz : Real(0);
-      if constexpr (Damping == DampingForm::isotropic) {                   // 3.51: k_d h Δv
+      if constexpr (Damping == DampingForm::isotropic) {                   // 3.51: k_d dt Δv
         fx += p.kd_dt * dvx[k];
         fy += p.kd_dt * dvy[k];
         fz += p.kd_dt * dvz[k];

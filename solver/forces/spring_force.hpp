@@ -3,10 +3,11 @@
 //   F_b,i = F_s,i + F_d,i                                               (3.49)
 //   F_s,i = Σ_j k_s (|p_j − p_i| − l0_ij) (p_j − p_i) / |p_j − p_i|       (3.50)
 //   F_d,i = Σ_j k_d ((v_j − v_i)·d̂) d̂            axial form, eq. 2.4 (default)
-//   F_d,i = Σ_j k_d h (v_j − v_i)                  isotropic form, eq. 3.51
+//   F_d,i = Σ_j k_d dt (v_j − v_i)                 isotropic form, eq. 3.51
 //
-// The seed prints 3.51 as k_d h (v_i − v_j), which would push velocities apart; we use the sign
-// that opposes the relative velocity, and keep its factor h (the time step) as printed.
+// dt is the time step (the seed writes it h, which here names only the SPH radius). The seed
+// prints 3.51 as k_d h (v_i − v_j), which would push velocities apart; we use the sign that
+// opposes the relative velocity, and keep its factor, the time step, as printed.
 //
 // Each spring is evaluated once, on its first end (edge e = (a, b): d = p_b − p_a), into a
 // per-spring buffer; then each point gathers its springs' forces in its incidence order, adding

@@ -84,7 +84,7 @@ typename BackwardEulerSystem<Real>::Vector BackwardEulerSystem<Real>::assemble(c
     }
     if (!axial) de = kd * dt * Matrix3::Identity();
     // ∂F_a/∂x_b = K_e, ∂F_a/∂x_a = −K_e (and the same for b); likewise for damping.
-    const Matrix3 s = dt * de + dt * dt * ke;  // block of −(h D + h² K) on the diagonal
+    const Matrix3 s = dt * de + dt * dt * ke;  // block of −(dt D + dt² K) on the diagonal
     add(diagonal_[a], s);
     add(diagonal_[b], s);
     add(off_[e][0], -s);

@@ -1,5 +1,5 @@
 // Linearised backward Euler (Baraff & Witkin 1998), the implicit reference:
-//   (M − h ∂F/∂v − h² ∂F/∂x) Δv = h (F(t) + h ∂F/∂x v(t)),   v ← v + Δv, p ← p + h v,
+//   (M − dt ∂F/∂v − dt² ∂F/∂x) Δv = dt (F(t) + dt ∂F/∂x v(t)),   v ← v + Δv, p ← p + dt v,
 // solved by conjugate gradient (solver/integrators/conjugate_gradient.hpp): by default block-Jacobi
 // preconditioned and started from the last step's Δv (simulation.cg_preconditioner,
 // simulation.cg_warm_start); the `solver_iterations` column reports its iterations per step.
@@ -29,8 +29,8 @@ class BackwardEulerSystem {
  public:
   using Vector = Eigen::Matrix<Real, Eigen::Dynamic, 1>;
 
-  // Fills A = M − h D − h² K for the body's current positions (rebuilding the pattern only
-  // when the body's springs differ from the last call's) and returns h (F + h K v).
+  // Fills A = M − dt D − dt² K for the body's current positions (rebuilding the pattern only
+  // when the body's springs differ from the last call's) and returns dt (F + dt K v).
   Vector assemble(const SoftBody<Real>& body, Real dt);
 
   [[nodiscard]] const Eigen::SparseMatrix<Real>& matrix() const { return a_; }

@@ -27,7 +27,7 @@ void FastMassSpring<Real>::factor(const SoftBody<Real>& body, double dt, double 
   system.setFromTriplets(entries.begin(), entries.end());
   const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(system);
   if (ldlt.info() != Eigen::Success)
-    throw SimulationError("fast_mass_spring: the factorisation of M + (h^2 k + h c) L failed for body '" +
+    throw SimulationError("fast_mass_spring: the factorisation of M + (dt^2 k + dt c) L failed for body '" +
                           body.spec().name + "'");
   const auto l_view = ldlt.matrixL();
   const Eigen::SparseMatrix<double>& l = l_view.nestedExpression();  // unit lower: no diagonal stored
@@ -64,14 +64,14 @@ template <class Real>
 void FastMassSpring<Real>::advance(SoftBody<Real>& body, Real dt, const ForceEval<Real>& eval) {
   const std::size_t n = body.size();
   const std::vector<Edge>& edges = body.topology().edges;
-  const double h = static_cast<double>(dt);
+  const double step = static_cast<double>(dt);  // dt, in double
   const double alpha = body.spec().weights.alpha;
   const double k = alpha * body.spec().ks;
   double c = alpha * body.spec().kd;
-  if (body.spec().damping == DampingForm::isotropic) c *= h;
-  if (factored_ != body.shape.get() || h != dt_ || k != k_ || c != c_ ||
+  if (body.spec().damping == DampingForm::isotropic) c *= step;
+  if (factored_ != body.shape.get() || step != dt_ || k != k_ || c != c_ ||
       static_cast<double>(body.point_mass()) != mass_)
-    factor(body, h, k, c);
+    factor(body, step, k, c);
 
   eval(body.x, body.v, body.f);  // everything but the springs
   const double m = static_cast<double>(body.point_mass());
@@ -93,12 +93,12 @@ void FastMassSpring<Real>::advance(SoftBody<Real>& body, Real dt, const ForceEva
   dir_.resize(edges.size());
   parallel_for_points(n, [&](std::size_t i) {
     xn_[i] = body.x[i].template cast<double>();
-    x_[i] = xn_[i] + h * body.v[i].template cast<double>() + (h * h / m) * body.f[i].template cast<double>();  // y
+    x_[i] = xn_[i] + step * body.v[i].template cast<double>() + (step * step / m) * body.f[i].template cast<double>();  // y
   });
-  // M y + h c L x_n, with (L x)_i = Σ ±(x_b − x_a) over i's springs = Σ_j (x_i − x_j).
+  // M y + dt c L x_n, with (L x)_i = Σ ±(x_b − x_a) over i's springs = Σ_j (x_i − x_j).
   parallel_for_points(n, [&](std::size_t i) {
     const V3 lx = gather(i, [&](Index e) { return V3(xn_[edges[e][1]] - xn_[edges[e][0]]); });
-    fixed_[i] = m * x_[i] + (h * c) * lx;
+    fixed_[i] = m * x_[i] + (step * c) * lx;
   });
   for (int it = 0; it < iterations_; ++it) {
     parallel_for_blocks(edges.size(), [&](std::size_t begin, std::size_t end) {  // local
@@ -108,15 +108,15 @@ void FastMassSpring<Real>::advance(SoftBody<Real>& body, Real dt, const ForceEva
         dir_[e] = len > 0 ? V3(static_cast<double>(body.rest_length()[e]) / len * diff) : V3::Zero();
       }
     });
-    parallel_for_points(n, [&](std::size_t i) {  // + h² k J d, gathered
-      rhs_[i] = fixed_[i] + (h * h * k) * gather(i, [&](Index e) { return dir_[e]; });
+    parallel_for_points(n, [&](std::size_t i) {  // + dt² k J d, gathered
+      rhs_[i] = fixed_[i] + (step * step * k) * gather(i, [&](Index e) { return dir_[e]; });
     });
     solve(rhs_);  // global
     x_.swap(rhs_);
   }
-  const double inv_h = 1.0 / h;
+  const double inv_dt = 1.0 / step;
   parallel_for_points(n, [&](std::size_t i) {
-    body.v[i] = ((x_[i] - xn_[i]) * inv_h).template cast<Real>();
+    body.v[i] = ((x_[i] - xn_[i]) * inv_dt).template cast<Real>();
     body.x[i] = x_[i].template cast<Real>();
   });
 }

@@ -2,25 +2,25 @@
 // Systems"): implicit Euler for the springs as a local/global alternation, the rest of eq. 3.1
 // (SPH, gas pressure, gravity) explicit. One step minimises
 //
-//   g(x) = ½ (x − y)ᵀ M (x − y) + h² Σ_e ½ k (|x_b − x_a| − l0_e)² + ½ h c (x − x_n)ᵀ L (x − x_n),
-//   y = x_n + h v_n + h² M⁻¹ F_other(x_n, v_n),       k = α k_s,
+//   g(x) = ½ (x − y)ᵀ M (x − y) + dt² Σ_e ½ k (|x_b − x_a| − l0_e)² + ½ dt c (x − x_n)ᵀ L (x − x_n),
+//   y = x_n + dt v_n + dt² M⁻¹ F_other(x_n, v_n),       k = α k_s,
 //
 // whose stationary point is the implicit Euler step. Liu et al. write each spring's energy as
 // min over |d_e| = l0_e of ½ k |(x_b − x_a) − d_e|², and alternate:
 //
 //   local   d_e = l0_e (x_b − x_a) / |x_b − x_a|                       (their eq. 13)
-//   global  (M + (h² k + h c) L) x = M y + h² k J d + h c L x_n          (their eq. 12)
+//   global  (M + (dt² k + dt c) L) x = M y + dt² k J d + dt c L x_n          (their eq. 12)
 //
 // L = Σ_e (e_b − e_a)(e_b − e_a)ᵀ is the springs' graph Laplacian and (J d)_i = Σ ±d_e, + where
 // i is the spring's second end. The matrix is one n × n matrix for all three coordinates and
 // does not change between steps: it is factored once per topology, step and stiffness (Eigen's
 // SimplicialLDLT, fill-reducing AMD order), and each iteration is a local pass and one pair of
 // triangular solves that carries the three coordinates together (each factor entry is read once
-// for all three). Starting guess x = y; v ← (x − x_n)/h after `iterations` alternations.
+// for all three). Starting guess x = y; v ← (x − x_n)/dt after `iterations` alternations.
 //
 // Damping: a constant matrix needs damping that does not turn with the springs, so the scheme
 // damps each spring's relative velocity in full (the Laplacian term, c = α k_d; for the isotropic
-// form 3.51, c = α k_d h). For the axial form (2.4) this adds the part across the spring.
+// form 3.51, c = α k_d dt). For the axial form (2.4) this adds the part across the spring.
 #pragma once
 
 #include "solver/integrators/integrator.hpp"

@@ -1,4 +1,4 @@
-// Explicit (forward) Euler: p ← p + h v(t), then v ← v + h F(t)/m.
+// Explicit (forward) Euler: p ← p + dt v(t), then v ← v + dt F(t)/m.
 #pragma once
 
 #include "solver/integrators/integrator.hpp"

@@ -1,7 +1,7 @@
 // Kang/Desbrun approximate implicit Euler, eq. 3.70:
-//   Δv_i = (F_i h + k h² Σ_{j∈N(i)} Δv_j) / (m_i + k h² n_i),
+//   Δv_i = (F_i dt + k dt² Σ_{j∈N(i)} Δv_j) / (m_i + k dt² n_i),
 // where N(i) are the points sharing a spring with i, n_i their number, k = α·k_s, and the
-// neighbours' Δv_j are those of the previous step. Then v ← v + Δv, p ← p + h v.
+// neighbours' Δv_j are those of the previous step. Then v ← v + Δv, p ← p + dt v.
 #pragma once
 
 #include "solver/integrators/integrator.hpp"

@@ -6,14 +6,14 @@ namespace softlab {
 
 namespace {
 
-// v += (h/m) f, then x += h v, on the coordinates [begin, end) (three per point): the vector
+// v += (dt/m) f, then x += dt v, on the coordinates [begin, end) (three per point): the vector
 // expression per point, written over plain arrays so that it vectorises across points.
 template <class Real>
-void update(Real* __restrict x, Real* __restrict v, const Real* __restrict f, Real h_over_m, Real h,
+void update(Real* __restrict x, Real* __restrict v, const Real* __restrict f, Real dt_over_m, Real dt,
             std::size_t begin, std::size_t end) {
   for (std::size_t k = begin; k < end; ++k) {
-    v[k] += h_over_m * f[k];
-    x[k] += h * v[k];
+    v[k] += dt_over_m * f[k];
+    x[k] += dt * v[k];
   }
 }
 
@@ -24,15 +24,15 @@ void SymplecticEuler<Real>::advance_then(SoftBody<Real>& body, Real dt, const Fo
                                          const PointBlock& then, const PointBlock& finish) {
   eval(body.x, body.v, body.f);
   const Real inv_m = Real(1) / body.point_mass();
-  const Real h_over_m = dt * inv_m;
+  const Real dt_over_m = dt * inv_m;
   Real* x = scalars(std::span(body.x));
   Real* v = scalars(std::span(body.v));
   const Real* f = scalars(std::span<const Vec3<Real>>(body.f));
   parallel_for_blocks(body.size(), [&](std::size_t begin, std::size_t end) {
-    if (!then && !finish) return update(x, v, f, h_over_m, dt, 3 * begin, 3 * end);
+    if (!then && !finish) return update(x, v, f, dt_over_m, dt, 3 * begin, 3 * end);
     for_chunks(begin, end, [&](std::size_t b, std::size_t e) {
       if (finish) finish(b, e);
-      update(x, v, f, h_over_m, dt, 3 * b, 3 * e);
+      update(x, v, f, dt_over_m, dt, 3 * b, 3 * e);
       if (then) then(b, e);
     });
   });

@@ -1,5 +1,5 @@
 // Symplectic (semi-implicit) Euler, the seed's "explicit" scheme (Fig. 4-20):
-//   v(t+h) = v(t) + h F(t)/m,   p(t+h) = p(t) + h v(t+h).
+//   v(t+dt) = v(t) + dt F(t)/m,   p(t+dt) = p(t) + dt v(t+dt).
 #pragma once
 
 #include "solver/integrators/integrator.hpp"

@@ -1,16 +1,16 @@
 // Extended position-based dynamics (Macklin, Müller & Chentanez 2016, "XPBD: Position-Based
 // Simulation of Compliant Constrained Dynamics"; the seed's section 3.3.5 cites position-based
 // dynamics). Each spring is a distance constraint C_e = |p_b − p_a| − l0 with compliance
-// α̃ = 1/(α k_s h²); the rest of eq. 3.1 (SPH, gas pressure, gravity) enters as a force:
+// α̃ = 1/(α k_s dt²); the rest of eq. 3.1 (SPH, gas pressure, gravity) enters as a force:
 //
-//   v ← v + h F/m,   p ← x + h v                               predict
+//   v ← v + dt F/m,   p ← x + dt v                               predict
 //   λ ← 0; `iterations` times, colour by colour:
 //     Δλ_e = (−C_e − α̃ λ_e − γ ∇C_e·(p − x)) / ((1 + γ)(w_a + w_b) + α̃)     (XPBD eqs. 18, 26)
 //     λ_e += Δλ_e,   p_a −= w_a Δλ_e n̂,   p_b += w_b Δλ_e n̂       (n̂ = (p_b − p_a)/|p_b − p_a|)
-//   v ← (p − x)/h,   x ← p
+//   v ← (p − x)/dt,   x ← p
 //
-// with w = 1/m and the damping along the spring γ = α̃ h² c / h, where c = α k_d (the axial
-// form, eq. 2.4, exactly: its force is −c (∇C·v) ∇C) or α k_d h (the isotropic form 3.51; its
+// with w = 1/m and the damping along the spring γ = α̃ dt² c / dt, where c = α k_d (the axial
+// form, eq. 2.4, exactly: its force is −c (∇C·v) ∇C) or α k_d dt (the isotropic form 3.51; its
 // part across the spring is left out). As the iterations grow, a step approaches the implicit
 // Euler step of the springs (the other forces explicit) but does not reach it where springs
 // turn: each projection moves points along the gradient at its own iterate (XPBD drops that
