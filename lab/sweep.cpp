@@ -8,6 +8,7 @@
 #include "lab/sweep_files.hpp"
 #include "lab/sweep_pool.hpp"
 #include "run/csv.hpp"
+#include "run/run_loop.hpp"
 #include "run/stop_signal.hpp"
 #include "solver/forces/pressure_force.hpp"
 #include "solver/scene/builtin_scenes.hpp"
@@ -359,8 +360,8 @@ std::vector<SweepRun> run_sweep(const SweepOptions& o, std::ostream& log) {
     const std::vector<std::string> fields = csv_fields(out.row);
     if (o.force_budget) budget.add(fields);
     const std::string status = fields[status_column];  // the rank that ran it knows the result
-    all[out.run].result.failed = status == "blew_up";
-    if (status == "interrupted" && !all[out.run].result.interrupted_by) all[out.run].result.interrupted_by = 1;
+    all[out.run].result.failed = status == kBlewUp;
+    if (status == kInterrupted && !all[out.run].result.interrupted_by) all[out.run].result.interrupted_by = 1;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     char line[480];
     std::snprintf(line, sizeof line, "sweep: %zu/%zu done, %.0f s elapsed, ETA %.0f s%s%s | %s\n", done, todo.size(),

@@ -2,6 +2,7 @@
 
 #include "core/locks.hpp"
 #include "run/csv.hpp"
+#include "run/run_loop.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -113,7 +114,7 @@ bool run_complete(const std::string& header, const std::string& row, const files
   const std::vector<std::string> h = csv_fields(header), f = csv_fields(row);
   const fs::path summary = dir / "summary.csv";
   const std::string status = f[column(h, "status", summary)];
-  if (status == "interrupted") {
+  if (status == kInterrupted) {
     why = "it was interrupted";
     return false;
   }

@@ -10,8 +10,15 @@
 
 #include <chrono>
 #include <string>
+#include <string_view>
 
 namespace softlab {
+
+// How a run, a loop or a sweep's run ended, as the summaries and the CSVs name it.
+inline constexpr std::string_view kCompleted = "completed", kInterrupted = "interrupted", kBlewUp = "blew_up";
+[[nodiscard]] constexpr std::string_view status_name(bool blew_up, int interrupted_by) {
+  return blew_up ? kBlewUp : interrupted_by ? kInterrupted : kCompleted;
+}
 
 struct LoopOutcome {
   long long done = 0;       // advances completed
@@ -20,9 +27,7 @@ struct LoopOutcome {
   int interrupted_by = 0;   // the signal that stopped the loop, or 0
   double seconds = 0;       // wall time of the loop, sinks included
   [[nodiscard]] double ms_per_advance() const { return done ? 1e3 * seconds / double(done) : 0.0; }
-  [[nodiscard]] std::string status() const {
-    return blew_up ? "blew_up" : interrupted_by ? "interrupted" : "completed";
-  }
+  [[nodiscard]] std::string status() const { return std::string(status_name(blew_up, interrupted_by)); }
 };
 
 enum class Advance { frame, step };

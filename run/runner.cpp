@@ -219,9 +219,7 @@ RunResult run(const Scene& scene, const RunOptions& o, std::ostream& log) {
 }  // namespace
 
 std::string_view run_status(const RunResult& r) {
-  if (r.failed) return "blew_up";
-  if (r.interrupted_by) return "interrupted";
-  return "completed";
+  return status_name(r.failed, r.interrupted_by);
 }
 
 std::vector<std::pair<std::filesystem::path, std::string>> scene_inputs(const Scene& scene) {

@@ -22,17 +22,11 @@ constexpr std::array kPresets{
     Preset{"primo", "3.3.7", "PriMo: coupled prisms for intuitive surface modeling", "default", {1, 0, 1, 1}},
 };
 
-// Keys that say the same thing two ways: setting one drops the other from its table, so a scene
-// file that gives the gas constant as a strength can still be swept over k, and the other way.
-constexpr std::array<std::array<std::string_view, 2>, 1> kExclusive{{{"body.sph.k", "body.sph.strength"}}};
-
+// Setting one of two keys that say one thing (schema.hpp, exclusive_keys) drops the other.
 void drop_exclusive(toml::table& t, const std::string& full) {
-  for (const auto& pair : kExclusive)
-    for (int side = 0; side < 2; ++side)
-      if (full == pair[side]) {
-        const std::string_view other = pair[1 - side];
-        t.erase(std::string(other.substr(other.rfind('.') + 1)));
-      }
+  for (const ExclusiveKeys& pair : exclusive_keys())
+    for (const auto& [mine, other] : {std::pair{pair.first, pair.second}, std::pair{pair.second, pair.first}})
+      if (full == mine) t.erase(std::string(other.substr(other.rfind('.') + 1)));
 }
 
 // The TOML value of an override's text: an array ("[0, -5, 0]"), integer, float, boolean, else

@@ -103,6 +103,13 @@ bool read_table(Fields& parent, std::string_view name, const Section<T>& section
   if (!t) return false;
   Fields f(*t, parent.field(name), parent.file());
   read_keys(f, section, target);
+  for (const ExclusiveKeys& pair : exclusive_keys()) {  // one thing said two ways: one of them
+    const auto key = [](std::string_view full) { return full.substr(full.rfind('.') + 1); };
+    if (pair.first.substr(0, pair.first.rfind('.')) == section.path && t->get(key(pair.first)) && t->get(key(pair.second)))
+      f.fail(t->get(key(pair.second)), key(pair.second),
+             "sets " + std::string(pair.why) + ", as " + std::string(key(pair.first)) + " does; give " +
+                 std::string(key(pair.first)) + " or " + std::string(key(pair.second)) + ", not both");
+  }
   post(f, *t);
   f.finish();
   return true;
@@ -132,10 +139,7 @@ std::vector<BodySpec> read_body(const toml::table& t, const std::string& path, s
   b.mesh = read_mesh(f, base_dir);
   read_table(f, "weights", schema::kWeights, b.weights);
   read_table(f, "spring", schema::kSpring, b);
-  read_table(f, "sph", schema::kSph, b, [&](Fields& g, const toml::table& s) {
-    if (s.get("k") && s.get("strength"))
-      g.fail(s.get("strength"), "strength", "sets the gas constant; give k or strength, not both");
-  });
+  read_table(f, "sph", schema::kSph, b);
   read_table(f, "breathing", schema::kBreathing, b.breathing, [&](Fields& g, const toml::table& s) {
     if (!(b.breathing.n_max >= b.breathing.n_min))
       g.fail(s.get("N_max"), "N_max", "must be >= N_min (got " + format_number(b.breathing.n_max) + ")");

@@ -62,6 +62,11 @@ std::vector<KeyInfo> build_keys() {
 
 }  // namespace
 
+std::span<const ExclusiveKeys> exclusive_keys() {
+  static constexpr std::array<ExclusiveKeys, 1> kExclusive{{{"body.sph.k", "body.sph.strength", "the gas constant"}}};
+  return kExclusive;
+}
+
 std::span<const KeyInfo> scene_keys() {
   static const std::vector<KeyInfo> keys = build_keys();
   return keys;

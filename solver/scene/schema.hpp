@@ -31,6 +31,15 @@ struct KeyInfo {
 [[nodiscard]] std::span<const KeyInfo> scene_keys();
 [[nodiscard]] const KeyInfo* find_scene_key(std::string_view path);
 
+// Keys that say one thing two ways (the gas constant k, or the fluid strength that sets it): a
+// scene gives one or the other, never both (the reader refuses both, naming the pair), and a
+// --set of one drops the other, so a scene written with a strength can still be swept over k.
+struct ExclusiveKeys {
+  std::string_view first, second;  // full paths, in one table
+  std::string_view why;            // what they both set
+};
+[[nodiscard]] std::span<const ExclusiveKeys> exclusive_keys();
+
 // The comment a key carries in default.toml: "doc, unit: choices".
 [[nodiscard]] std::string key_comment(const KeyInfo& key);
 
