@@ -1,19 +1,11 @@
 #include "run/budget_table.hpp"
 
+#include "core/format.hpp"
+
 #include <cmath>
 #include <cstdio>
 
 namespace softlab {
-
-namespace {
-
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
-
-}  // namespace
 
 BudgetTable::BudgetTable(const files::Output& file)
     : csv_(file, "frame,time,body,term,weight,rms,max,net_x,net_y,net_z") {}
@@ -29,11 +21,11 @@ void BudgetTable::add(const World<Real>& world, const ForceBudget<Real>& budget,
     points += n;
     for (std::size_t t = 0; t < kForceTermCount; ++t) {
       const TermStats& s = budget.stats(b, t);
-      const std::string w = number(term_weight(spec, t));
+      const std::string w = csv_number(term_weight(spec, t), 9);
       std::string row = std::to_string(frame);
-      row.append(",").append(number(world.time())).append(",").append(std::to_string(b)).append(",");
+      row.append(",").append(csv_number(world.time(), 9)).append(",").append(std::to_string(b)).append(",");
       row.append(kForceTerms[t].name).append(",").append(w);
-      for (double v : {s.rms, s.max, s.net.x(), s.net.y(), s.net.z()}) row.append(",").append(number(v));
+      for (double v : {s.rms, s.max, s.net.x(), s.net.y(), s.net.z()}) row.append(",").append(csv_number(v, 9));
       csv_.row(row);
       sum2[t] += s.rms * s.rms * n;
       max[t] = std::max(max[t], s.max);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "core/files.hpp"
+#include "core/format.hpp"
 #include "core/types.hpp"
 
 #include <cmath>
@@ -47,13 +48,8 @@ class CsvFile {
   files::Stream stream_;
 };
 
-// Formats a number for a CSV field: %.6g, or empty when it is not finite (never "nan").
-inline std::string num(double v) {
-  if (!std::isfinite(v)) return "";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+// A number for a CSV field: %.6g, or empty when it is not finite (never "nan"; core/format.hpp).
+inline std::string num(double v) { return csv_number(v, 6); }
 
 // A CSV field in double quotes, inner quotes doubled.
 inline std::string csv_quoted(std::string_view s) {

@@ -1,6 +1,7 @@
 #include "run/frame_table.hpp"
 
 #include "core/errors.hpp"
+#include "core/format.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,20 +11,13 @@ namespace softlab {
 
 namespace {
 
-void append(std::string& out, const char* format, double v) {
-  char buf[40];
-  const int n = std::snprintf(buf, sizeof buf, format, v);
-  out.push_back(',');
-  out.append(buf, static_cast<std::size_t>(n));
-}
-
-const char* format_of(Format f) {
+std::string cell(Format f, double v) {
   switch (f) {
-    case Format::g9: return "%.9g";
-    case Format::g6: return "%.6g";
-    case Format::count: return "%.0f";  // an exact integer below 2^53
+    case Format::g9: return csv_number(v, 9);
+    case Format::g6: return csv_number(v, 6);
+    case Format::count: return csv_fixed(v, 0);  // an exact integer below 2^53
   }
-  return "%.9g";
+  return csv_number(v, 9);
 }
 
 }  // namespace
@@ -50,9 +44,9 @@ std::string frame_csv_header() {
 std::string frame_csv_row(long long frame, const FrameStats& s, const PhaseTimes& t) {
   std::string row = std::to_string(frame);
   for (std::size_t m = 0; m < kMeasureCount; ++m) {
-    append(row, format_of(kMeasures[m].format), s.values[m]);
+    row.append(",").append(cell(kMeasures[m].format, s.values[m]));
     if (m == static_cast<std::size_t>(kPhasesAfter))
-      for (double seconds : t.seconds) append(row, "%.4f", 1e3 * seconds);
+      for (double seconds : t.seconds) row.append(",").append(csv_fixed(1e3 * seconds, 4));
   }
   return row;
 }

@@ -5,12 +5,6 @@
 
 namespace softlab {
 
-std::string format_number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 void Fields::fail(const toml::node* node, std::string_view key, const std::string& what) const {
   std::string where(file_);
   const auto& src = node ? node->source() : table_.source();

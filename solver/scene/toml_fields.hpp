@@ -3,6 +3,7 @@
 // ignored); every failure names the file, line and field: "FILE:LINE: body[0].spring.ks: ...".
 #pragma once
 
+#include "core/format.hpp"
 #include "core/types.hpp"
 
 #include <toml++/toml.h>
@@ -14,8 +15,6 @@
 #include <string_view>
 
 namespace softlab {
-
-[[nodiscard]] std::string format_number(double v);  // as a message shows it ("0.001", "1e+09")
 
 class Fields {
  public:
