@@ -15,6 +15,7 @@
 // Built portable (-DSOFTLAB_NATIVE=OFF, the `counts` preset), because Valgrind 3.19 does not
 // decode AVX-512.
 #include "bench/bench_points.hpp"
+#include "core/hash.hpp"
 #include "neighbors/neighbor_search.hpp"
 #include "run/thread_limit.hpp"
 #include "solver/scene/library.hpp"
@@ -31,12 +32,10 @@
 namespace softlab::bench {
 namespace {
 
-std::uint64_t mix(std::uint64_t h, std::uint64_t v) {  // FNV-1a over the 8 bytes of v
-  for (int b = 0; b < 8; ++b) h = (h ^ ((v >> (8 * b)) & 0xff)) * 0x100000001b3ULL;
-  return h;
-}
+// The project's FNV-1a (core/hash.hpp) over the 8 bytes of v.
+std::uint64_t mix(std::uint64_t h, std::uint64_t v) { return fnv1a_u64(v, h); }
 
-constexpr std::uint64_t kSeed = 0xcbf29ce484222325ULL;
+constexpr std::uint64_t kSeed = kFnvPublishedOffset;  // the workloads' recorded hashes start here
 
 // One build and all-points query of n points after they moved once from their first frame.
 std::uint64_t neighbour_frame(std::string_view backend, std::size_t n) {
