@@ -239,8 +239,8 @@ std::string input_hash(const SweepOptions& o, const std::vector<Scene>& scenes) 
 // option that changes a run's rows.
 CsvFile::Context summary_context(const SweepOptions& o, const std::vector<Scene>& scenes, std::size_t runs) {
   CsvFile::Context context{{"study", "sweep"}, {"scene", o.scene}, {"inputs", input_hash(o, scenes)}};
-  context.emplace_back("frames", o.frames >= 0 ? std::to_string(o.frames) : std::string("the scene's"));
-  context.emplace_back("precision", o.single_precision ? "float" : "double");
+  context.emplace_back("frames", o.run.frames >= 0 ? std::to_string(o.run.frames) : std::string("the scene's"));
+  context.emplace_back("precision", o.run.single_precision ? "float" : "double");
   for (const Override& f : o.fixed) context.emplace_back("set", f.key + "=" + f.value);
   for (const SweepAxis& a : o.axes) {
     std::string values;
@@ -256,19 +256,13 @@ CsvFile::Context summary_context(const SweepOptions& o, const std::vector<Scene>
 // which `read_back` takes the files' bytes (and deletes them) to send to rank 0.
 RunOutput execute_run(const SweepOptions& o, SweepRun& r, const Scene& scene, const std::filesystem::path& dir,
                       bool read_back, int threads) {
-  RunOptions ro;
+  RunOptions ro = o.run;
   ro.owned_outputs = true;  // names in a folder the sweep owns: never through a planted link
-  ro.frames = o.frames;
-  ro.single_precision = o.single_precision;
   ro.csv = dir / r.csv.filename();
   ro.summary = dir / (r.csv.stem().string() + ".summary.json");
   ro.progress = false;
-  if (o.force_budget) ro.force_budget = dir / (r.csv.stem().string() + ".budget.csv");
-  if (!o.frames_dir.empty()) {
-    ro.frames_dir = o.frames_dir / r.csv.stem();
-    ro.every = o.every;
-    ro.frame_format = o.frame_format;
-  }
+  ro.force_budget = o.force_budget ? dir / (r.csv.stem().string() + ".budget.csv") : std::filesystem::path();
+  if (!o.run.frames_dir.empty()) ro.frames_dir = o.run.frames_dir / r.csv.stem();
   std::ostringstream quiet;
   tbb::task_arena arena(threads);
   arena.execute([&] { r.result = run_scene(scene, ro, quiet); });

@@ -35,11 +35,9 @@ struct SweepOptions {
   std::vector<Override> fixed;  // applied to every run before the axes
   std::filesystem::path out = "results/sweep";
   int jobs = 0;      // runs at once; 0: one per core
-  int frames = -1;   // -1: the scene's
-  bool single_precision = false;
-  std::filesystem::path frames_dir;  // mesh frames per run (a folder per run), empty: none
-  int every = 100;
-  std::string frame_format = "obj";
+  // What each run is given, as `softlab run` takes it (frames, precision, mesh frames: frames_dir
+  // then holds a folder per run); the sweep sets each run's files, threads and signals itself.
+  RunOptions run;
   std::size_t shard = 0, shards = 1;  // run only runs k with k % shards == shard
   bool resume = false;                // keep the complete runs already in `out`
   bool force_budget = false;          // each run's force budget (STEM.budget.csv) and its shares in the summary

@@ -22,7 +22,7 @@ struct RunOptions {
   bool single_precision = false;
   std::filesystem::path csv;         // empty: no CSV
   std::filesystem::path frames_dir;  // empty: no mesh frames
-  int every = 1;                     // write a mesh frame every K frames
+  int every = 10;                    // write a mesh frame every K frames (softlab run and sweep: --every)
   std::string frame_format = "obj";  // obj | ply | vtp (run/vtk_frames.hpp)
   std::filesystem::path summary;     // empty: none. A JSON status file, rewritten atomically
   std::filesystem::path force_budget;  // empty: none. Each term's forces per frame (run/budget_table.hpp)

@@ -18,7 +18,7 @@ struct LabelledSweep {
     o.scene = scene;
     o.axes = std::move(axes);
     o.fixed = std::move(fixed);
-    o.frames = frames;
+    o.run.frames = frames;
     o.out = dir.path();
     std::ostringstream log;
     for (SweepRun& r : run_sweep(o, log)) runs[r.label] = std::move(r);

@@ -180,7 +180,7 @@ SweepOptions six_runs(const test::TempDir& dir, const std::string& out) {
   o.axes = {parse_axis("alpha=0.5,2"), parse_axis("gamma=0,1,3")};
   o.out = dir.path() / out;
   o.jobs = 2;
-  o.frames = 15;
+  o.run.frames = 15;
   return o;
 }
 

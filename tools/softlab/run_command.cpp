@@ -26,6 +26,7 @@ struct RunArgs {
   std::string precision = "double";
   std::string summary;
   std::string force_budget;
+  bool force_budget_given = false;  // --force-budget with or without its FILE
   std::vector<std::string> set;
   std::string preset;
 };
@@ -46,7 +47,10 @@ RunOptions options_of(const RunArgs& a, const Scene& scene) {
   o.frames_dir = a.frames_out;
   o.every = a.every;
   o.frame_format = a.format;
-  o.force_budget = a.force_budget;
+  if (a.force_budget_given)  // beside the CSV, as the summary is, unless a file is named
+    o.force_budget = !a.force_budget.empty() ? std::filesystem::path(a.force_budget)
+                     : o.csv.empty()         ? std::filesystem::path(files::safe_name(scene.name, "run") + ".budget.csv")
+                                             : o.csv.parent_path() / (o.csv.stem().string() + ".budget.csv");
   return o;
 }
 
@@ -91,9 +95,15 @@ Handler add_run(CLI::App& sub) {
   sub.add_option("--backend", a->backend, "Neighbour-search backend: --set backend=NAME (softlab list)");
   sub.add_option("--integrator", a->integrator, "Integrator: --set integrator=NAME (softlab list)");
   add_precision_option(sub, a->precision);
-  sub.add_option("--force-budget", a->force_budget,
-                 "Each term of eq. 3.1 and the collision response per frame and body (CSV: rms, max, net), "
-                 "a closing summary, and force_* arrays in vtp frames");
+  sub.add_option_function<std::string>(
+         "--force-budget",
+         [a](const std::string& file) {
+           a->force_budget = file;
+           a->force_budget_given = true;
+         },
+         "[FILE] Each term of eq. 3.1 and the collision response per frame and body (CSV: rms, max, net; "
+         "default beside the CSV, CSV_STEM.budget.csv), a closing summary, and force_* arrays in vtp frames")
+      ->expected(0, 1);
   sub.add_option("--summary", a->summary, "Run status JSON (default: beside the CSV, CSV_STEM.summary.json)");
   sub.add_option("--set", a->set, "KEY=VALUE: change the scene (repeatable). Keys: " + short_key_names() +
                                       ", dotted paths, case=NAME, preset=NAME (softlab list --keys)");

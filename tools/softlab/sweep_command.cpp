@@ -23,7 +23,7 @@ struct SweepArgs {
   int frames = -1;
   std::string precision = "double";
   std::string frames_out;
-  int every = 100;
+  int every = 10;
   std::string format = "obj";
   std::string shard;
   std::string resume;
@@ -56,10 +56,10 @@ lab::SweepOptions options_of(const SweepArgs& a) {
   }
   if (!a.shard.empty()) lab::parse_shard(a.shard, o);
   o.jobs = a.jobs;
-  o.single_precision = a.precision == "float";
-  o.frames_dir = a.frames_out;
-  o.every = a.every;
-  o.frame_format = a.format;
+  o.run.single_precision = a.precision == "float";
+  o.run.frames_dir = a.frames_out;
+  o.run.every = a.every;
+  o.run.frame_format = a.format;
   o.force_budget = a.force_budget;
   return o;
 }
