@@ -4,6 +4,8 @@
 #pragma once
 
 #include <memory>
+#include <ostream>
+#include <string>
 #include <string_view>
 #include <type_traits>
 
@@ -38,5 +40,32 @@ constexpr FactoryEntry<Product, Options> entry(std::string_view name, std::strin
   return {name, doc, make_concrete<Product, Concrete, float, Options>,
           make_concrete<Product, Concrete, double, Options>};
 }
+
+// An entry of a table chosen by name where the name comes in (a scene file, --set, a study's
+// code). It holds the entry, so the name is looked up once, there, and an unknown one is refused
+// there with Find's InputError; whatever reads it later makes the entry's product directly.
+template <class Entry, const Entry& (*Find)(std::string_view)>
+class Chosen {
+ public:
+  Chosen(std::string_view name) : entry_(&Find(name)) {}  // NOLINT: implicit, as a name is
+  Chosen(const char* name) : Chosen(std::string_view(name)) {}
+  Chosen(const std::string& name) : Chosen(std::string_view(name)) {}
+
+  [[nodiscard]] const Entry& operator*() const { return *entry_; }
+  [[nodiscard]] const Entry* operator->() const { return entry_; }
+  [[nodiscard]] std::string_view name() const { return entry_->name; }
+  [[nodiscard]] std::string str() const { return std::string(entry_->name); }
+
+  friend bool operator==(const Chosen& a, std::string_view name) { return a.name() == name; }
+  friend std::ostream& operator<<(std::ostream& os, const Chosen& c) { return os << c.name(); }
+
+ private:
+  const Entry* entry_;
+};
+
+template <class T>
+inline constexpr bool is_chosen_v = false;
+template <class Entry, const Entry& (*Find)(std::string_view)>
+inline constexpr bool is_chosen_v<Chosen<Entry, Find>> = true;
 
 }  // namespace softlab

@@ -99,6 +99,8 @@ using BackendInfo = FactoryEntry<NeighborSearch, BackendOptions>;
 
 // The backend called `name`; throws InputError naming the known ones for an unknown name.
 [[nodiscard]] const BackendInfo& find_backend(std::string_view name);
+// A backend chosen by name (a scene's `backend`): looked up once, where the name comes in.
+using BackendChoice = Chosen<BackendInfo, &find_backend>;
 
 // Creates a backend by name (find_backend's error for an unknown one).
 template <class Real>

@@ -10,10 +10,10 @@
 namespace softlab::inline solver {
 
 template <class Real>
-BodyCollision<Real>::BodyCollision(double distance, double restitution, std::string_view backend)
+BodyCollision<Real>::BodyCollision(double distance, double restitution, neighbors::BackendChoice backend)
     : distance_(static_cast<Real>(distance)),
       restitution_(static_cast<Real>(restitution)),
-      search_(neighbors::make_neighbor_search<Real>(backend)) {}
+      search_(backend->make<Real>({})) {}
 
 template <class Real>
 Real BodyCollision<Real>::find_partners(const std::vector<SoftBody<Real>>& bodies) {

@@ -25,7 +25,7 @@ namespace softlab::inline solver {
 template <class Real>
 class BodyCollision {
  public:
-  BodyCollision(double distance, double restitution, std::string_view backend);
+  BodyCollision(double distance, double restitution, neighbors::BackendChoice backend);
   // Resolves contacts between different bodies; returns the number of points in contact.
   std::size_t resolve(std::vector<SoftBody<Real>>& bodies);
 

@@ -17,7 +17,7 @@
 //                 the residual of the zero guess, so every variant stops at the same accuracy.
 #pragma once
 
-#include "solver/scene/scene.hpp"  // CgPreconditioner
+#include "solver/integrators/table.hpp"  // CgPreconditioner
 
 #include <Eigen/SparseCore>
 

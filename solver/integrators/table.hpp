@@ -5,7 +5,6 @@
 #pragma once
 
 #include "core/factory_table.hpp"
-#include "solver/scene/scene.hpp"
 
 #include <span>
 #include <string>
@@ -17,17 +16,14 @@ namespace softlab::inline solver {
 template <class Real>
 class Integrator;
 
+enum class CgPreconditioner { none, jacobi, block_jacobi, incomplete_cholesky };  // backward Euler's CG
+
 struct IntegratorSettings {
   double cg_tolerance = 1e-6;  // backward Euler: relative residual of the CG solve
   int cg_max_iterations = 200;
   CgPreconditioner cg_preconditioner = CgPreconditioner::block_jacobi;
   bool cg_warm_start = true;  // backward Euler: CG starts from the previous step's Δv
   int iterations = 4;         // xpbd, fast_mass_spring: solver iterations per step
-
-  // The settings a scene gives.
-  [[nodiscard]] static IntegratorSettings of(const Scene& s) {
-    return {s.cg_tolerance, s.cg_max_iterations, s.cg_preconditioner, s.cg_warm_start, s.iterations};
-  }
 };
 
 // The integrators, in the order `softlab list` shows them: {name, one-line doc, factories}.
@@ -37,5 +33,7 @@ using IntegratorInfo = FactoryEntry<Integrator, IntegratorSettings>;
 [[nodiscard]] std::vector<std::string> integrator_names();
 // The integrator called `name`; throws InputError naming the known ones otherwise.
 [[nodiscard]] const IntegratorInfo& find_integrator(std::string_view name);
+// An integrator chosen by name (a scene's `integrator`): looked up once, where the name comes in.
+using IntegratorChoice = Chosen<IntegratorInfo, &find_integrator>;
 
 }  // namespace softlab::solver

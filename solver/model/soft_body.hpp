@@ -62,8 +62,8 @@ template <class Real>
 struct BodySettings {
   using V3 = Vec3<Real>;
   BodySpec spec;
-  SphKernels<Real> sph;  // at spec.sph_h (eqs. 2.21-2.27)
-  std::string backend;   // the SPH neighbour search (a name of neighbors::backends()) and its options
+  SphKernels<Real> sph;                        // at spec.sph_h (eqs. 2.21-2.27)
+  neighbors::BackendChoice backend = "brute";  // the SPH neighbour search and its options
   neighbors::BackendOptions search_options;
   std::vector<Real> rest_length;   // per edge, l0_ij of eq. 3.50
   Real point_mass = 0;             // m_i: spec.mass shared equally

@@ -3,7 +3,9 @@
 #pragma once
 
 #include "core/types.hpp"
-#include "solver/mesh/generators.hpp"  // MeshSource
+#include "neighbors/neighbor_search.hpp"  // BackendChoice
+#include "solver/integrators/table.hpp"   // IntegratorChoice, IntegratorSettings
+#include "solver/mesh/generators.hpp"     // MeshSource
 
 #include <array>
 
@@ -21,7 +23,6 @@ enum class DampingForm { axial, isotropic };                // eq. 2.4 along the
 enum class SphPressureForm { symmetric, seed_difference };  // Müller (L_i+L_j)/2ρ_j | eq. 3.54 as printed
 enum class VolumeMode { enclosed, bounding_box };           // divergence theorem | eq. 3.57's B
 enum class AreaMode { third, full };                        // area/3 per corner | whole area per corner
-enum class CgPreconditioner { none, jacobi, block_jacobi, incomplete_cholesky };  // backward Euler's CG
 
 struct Weights {       // eq. 3.1
   double alpha = 1.0;  // body control (mass-spring), α > 0
@@ -103,18 +104,18 @@ struct ColliderSpec {
 struct Scene {
   std::string name = "scene";
   std::string description;
-  double dt = 1e-3;                             // time step in s
-  int frames = 1000;                            // frames to run
-  int substeps = 1;                             // time steps per frame
-  std::string integrator = "symplectic_euler";  // a name of integrators() (solver/integrators/integrator.hpp)
-  std::string backend = "brute";                // neighbour search for SPH: a name of neighbors::backends()
+  double dt = 1e-3;                                  // time step in s
+  int frames = 1000;                                 // frames to run
+  int substeps = 1;                                  // time steps per frame
+  IntegratorChoice integrator = "symplectic_euler";  // time integration: an entry of integrators()
+  neighbors::BackendChoice backend = "brute";        // neighbour search for SPH: an entry of neighbors::backends()
   Vec3d gravity{0.0, -9.81, 0.0};
   double max_speed = 1e3;   // a point faster than this (m/s) stops the run as a blow-up
   double min_volume = 0.0;  // a body enclosing less than this fraction of its rest volume stops the run (0: off)
   // Contacts between bodies (solver/collision/body_collision.hpp): 0 turns them off.
   double contact_distance = 0;
   double contact_restitution = 0.2;
-  std::string contact_backend = "dynamic_grid";
+  neighbors::BackendChoice contact_backend = "dynamic_grid";
   double cg_tolerance = 1e-6;
   int cg_max_iterations = 200;
   CgPreconditioner cg_preconditioner = CgPreconditioner::block_jacobi;
@@ -123,6 +124,11 @@ struct Scene {
   std::vector<BodySpec> bodies;
   std::vector<ColliderSpec> colliders;
   std::filesystem::path source;  // the file it came from (empty for a built-in text)
+
+  // The settings its integrator is made with.
+  [[nodiscard]] IntegratorSettings integrator_settings() const {
+    return {cg_tolerance, cg_max_iterations, cg_preconditioner, cg_warm_start, iterations};
+  }
 };
 
 // The collider types a scene's `type` names, indexed by ColliderSpec::Kind.

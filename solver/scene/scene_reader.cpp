@@ -4,8 +4,6 @@
 #include "solver/scene/scene_reader.hpp"
 
 #include "core/limits.hpp"
-#include "neighbors/neighbor_search.hpp"
-#include "solver/integrators/table.hpp"
 #include "solver/scene/schema_keys.hpp"
 
 namespace softlab::inline solver {
@@ -46,11 +44,10 @@ schema::Value read_value(const Fields& f, const toml::node* n, std::string_view 
   return v;
 }
 
-// A name that must be in one of the solver's tables (integrators, backends, generators).
+// A generator's name, which stays a name in MeshSource; the integrator and the backend are
+// looked up as they are stored (their fields hold the table entry).
 void check_name(const Fields& f, const toml::node* n, std::string_view key, Check check, const std::string& name) {
   try {
-    if (check == Check::integrator) (void)find_integrator(name);
-    if (check == Check::backend) (void)neighbors::find_backend(name);
     if (check == Check::generator && !name.empty()) (void)find_generator(name);
   } catch (const InputError& e) {
     f.fail(n, key, e.what());
@@ -107,7 +104,11 @@ void read_keys(Fields& f, const Section<T>& section, T& target) {
       if (d.type == KeyType::number) check_range(f, n, d.name, d.unit, v.number);
       if (d.type == KeyType::vec3)
         for (int c = 0; c < 3; ++c) check_range(f, n, d.name, d.unit, v.vec[c]);
-      d.set(target, v);
+      try {
+        d.set(target, v);
+      } catch (const InputError& e) {  // a name not in its table
+        f.fail(n, d.name, e.what());
+      }
     }
     if (const std::optional<double> number = d.number_of(target)) check_number(f, n, d.name, d.check, *number);
   }

@@ -62,7 +62,7 @@ constexpr KeyType type_of() {
     return KeyType::number;
   else if constexpr (std::is_same_v<V, int> || std::is_same_v<V, std::uint64_t>)
     return KeyType::integer;
-  else if constexpr (std::is_same_v<V, std::string> || std::is_same_v<V, std::filesystem::path>)
+  else if constexpr (std::is_same_v<V, std::string> || std::is_same_v<V, std::filesystem::path> || is_chosen_v<V>)
     return KeyType::text;
   else if constexpr (std::is_same_v<V, Vec3d>)
     return KeyType::vec3;
@@ -84,8 +84,8 @@ void assign(V& field, const Value& v) {
     field = static_cast<int>(v.integer);
   else if constexpr (std::is_same_v<V, std::uint64_t>)
     field = static_cast<std::uint64_t>(v.integer);
-  else if constexpr (std::is_same_v<V, std::string> || std::is_same_v<V, std::filesystem::path>)
-    field = v.text;
+  else if constexpr (std::is_same_v<V, std::string> || std::is_same_v<V, std::filesystem::path> || is_chosen_v<V>)
+    field = v.text;  // a table entry is looked up here (the reader gives its InputError a place)
   else if constexpr (std::is_same_v<V, Vec3d>)
     field = v.vec;
   else if constexpr (std::is_same_v<V, bool>)
@@ -113,6 +113,8 @@ std::string show_value(const V& field, std::span<const Choice> choices) {
     if (field) s << *field;
   } else if constexpr (std::is_same_v<V, std::string>) {
     if (!field.empty()) s << '"' << field << '"';
+  } else if constexpr (is_chosen_v<V>) {
+    s << '"' << field.name() << '"';
   } else if constexpr (std::is_same_v<V, std::filesystem::path>) {
     if (!field.empty()) s << '"' << field.string() << '"';
   } else if constexpr (std::is_same_v<V, Vec3d>) {

@@ -14,7 +14,7 @@ ForceBudget<Real>::ForceBudget(World<Real>& world) {
     s.body.settings = b.settings;  // immutable, shared: only the state is copied, in measure()
     s.body.shape = b.shape;
     if (b.spec().weights.beta > 0)  // the body's own search: its backend and its options
-      s.body.search = neighbors::make_neighbor_search<Real>(b.settings->backend, b.settings->search_options);
+      s.body.search = b.settings->backend->template make<Real>(b.settings->search_options);
     shadows_.push_back(std::move(s));
   }
 }

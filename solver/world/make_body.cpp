@@ -23,7 +23,7 @@ Mesh build_mesh(const MeshSource& s, double scale_factor, const Vec3d& offset) {
 }
 
 template <class Real>
-SoftBody<Real> make_soft_body(const BodySpec& spec, std::string_view backend,
+SoftBody<Real> make_soft_body(const BodySpec& spec, neighbors::BackendChoice backend,
                               const neighbors::BackendOptions& options) {
   const Activity doing("building body '" + spec.name + "'");  // named if memory runs out
   return make_soft_body<Real>(spec, build_mesh(spec.mesh, spec.scale, spec.translate), backend, options);
@@ -35,12 +35,12 @@ namespace {
 // The settings are filled here, the one place they change: through `s` while the body, which
 // already reads them, is measured at rest; frozen once this returns (no one else holds `s`).
 template <class Real>
-void init_body(SoftBody<Real>& b, const BodySpec& spec, const std::vector<Vec3d>& points, std::string_view backend,
-               const neighbors::BackendOptions& options) {
+void init_body(SoftBody<Real>& b, const BodySpec& spec, const std::vector<Vec3d>& points,
+               neighbors::BackendChoice backend, const neighbors::BackendOptions& options) {
   const auto s = std::make_shared<BodySettings<Real>>();
   s->spec = spec;
   s->sph = SphKernels<Real>(static_cast<Real>(spec.sph_h));
-  s->backend = std::string(backend);
+  s->backend = backend;
   s->search_options = options;
   b.settings = s;
   b.gas_n = spec.pressure_n;
@@ -60,7 +60,7 @@ void init_body(SoftBody<Real>& b, const BodySpec& spec, const std::vector<Vec3d>
   s->rest_volume = body_volume<Real>(b, b.x);
 
   if (spec.weights.beta > 0) {
-    b.search = neighbors::make_neighbor_search<Real>(backend, options);
+    b.search = backend->make<Real>(options);
     s->rest_density.assign(n, spec.sph_rho0 ? static_cast<Real>(*spec.sph_rho0) : Real(0));
     find_sph_neighbors<Real>(b, b.x);
     if (spec.sph_strength) {  // k from S, resolved once, before the pressures use it
@@ -80,7 +80,7 @@ void init_body(SoftBody<Real>& b, const BodySpec& spec, const std::vector<Vec3d>
 }  // namespace
 
 template <class Real>
-SoftBody<Real> make_soft_body(const BodySpec& spec, const Mesh& mesh_in, std::string_view backend,
+SoftBody<Real> make_soft_body(const BodySpec& spec, const Mesh& mesh_in, neighbors::BackendChoice backend,
                               const neighbors::BackendOptions& options) {
   Mesh mesh = mesh_in;
   const std::string who =
@@ -126,7 +126,7 @@ SoftBody<Real> make_soft_body(const BodySpec& spec, const Mesh& mesh_in, std::st
 
 template <class Real>
 SoftBody<Real> make_spring_body(const BodySpec& spec, const std::vector<Vec3d>& points, std::vector<Edge> springs,
-                                std::string_view backend, const neighbors::BackendOptions& options) {
+                                neighbors::BackendChoice backend, const neighbors::BackendOptions& options) {
   if (points.empty()) throw InputError("body '" + spec.name + "': no points (empty body)");
   SoftBody<Real> b;
   b.shape = share_topology({}, spring_topology(points.size(), std::move(springs)), {});
@@ -135,14 +135,16 @@ SoftBody<Real> make_spring_body(const BodySpec& spec, const std::vector<Vec3d>& 
 }
 
 template SoftBody<float> make_spring_body<float>(const BodySpec&, const std::vector<Vec3d>&, std::vector<Edge>,
-                                                 std::string_view, const neighbors::BackendOptions&);
+                                                 neighbors::BackendChoice, const neighbors::BackendOptions&);
 template SoftBody<double> make_spring_body<double>(const BodySpec&, const std::vector<Vec3d>&, std::vector<Edge>,
-                                                   std::string_view, const neighbors::BackendOptions&);
-template SoftBody<float> make_soft_body<float>(const BodySpec&, std::string_view, const neighbors::BackendOptions&);
-template SoftBody<double> make_soft_body<double>(const BodySpec&, std::string_view, const neighbors::BackendOptions&);
-template SoftBody<float> make_soft_body<float>(const BodySpec&, const Mesh&, std::string_view,
+                                                   neighbors::BackendChoice, const neighbors::BackendOptions&);
+template SoftBody<float> make_soft_body<float>(const BodySpec&, neighbors::BackendChoice,
                                                const neighbors::BackendOptions&);
-template SoftBody<double> make_soft_body<double>(const BodySpec&, const Mesh&, std::string_view,
+template SoftBody<double> make_soft_body<double>(const BodySpec&, neighbors::BackendChoice,
+                                                 const neighbors::BackendOptions&);
+template SoftBody<float> make_soft_body<float>(const BodySpec&, const Mesh&, neighbors::BackendChoice,
+                                               const neighbors::BackendOptions&);
+template SoftBody<double> make_soft_body<double>(const BodySpec&, const Mesh&, neighbors::BackendChoice,
                                                  const neighbors::BackendOptions&);
 
 }  // namespace softlab::solver

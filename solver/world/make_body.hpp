@@ -19,18 +19,18 @@ namespace softlab::inline solver {
 // body at rest feels no SPH pressure however unevenly its mesh samples the surface (a UV
 // sphere's points crowd at the poles). A number in the scene is used for every point.
 template <class Real>
-[[nodiscard]] SoftBody<Real> make_soft_body(const BodySpec& spec, std::string_view backend,
+[[nodiscard]] SoftBody<Real> make_soft_body(const BodySpec& spec, neighbors::BackendChoice backend,
                                             const neighbors::BackendOptions& options = {});
 
 // Same, from a mesh already at hand (tests and tools).
 template <class Real>
-[[nodiscard]] SoftBody<Real> make_soft_body(const BodySpec& spec, const Mesh& mesh, std::string_view backend,
+[[nodiscard]] SoftBody<Real> make_soft_body(const BodySpec& spec, const Mesh& mesh, neighbors::BackendChoice backend,
                                             const neighbors::BackendOptions& options = {});
 
 // A body of points and springs without triangles (a chain, a pair): no gas pressure.
 template <class Real>
 [[nodiscard]] SoftBody<Real> make_spring_body(const BodySpec& spec, const std::vector<Vec3d>& points,
-                                              std::vector<Edge> springs, std::string_view backend,
+                                              std::vector<Edge> springs, neighbors::BackendChoice backend,
                                               const neighbors::BackendOptions& options = {});
 
 }  // namespace softlab::solver

@@ -102,7 +102,7 @@ World<Real>::World(const Scene& scene, std::vector<SoftBody<Real>> bodies)
 template <class Real>
 void World<Real>::init_controls() {
   for (std::size_t k = 0; k < bodies_.size(); ++k)  // per body: schemes keep scratch between calls
-    integrators_.push_back(make_integrator<Real>(scene_.integrator, IntegratorSettings::of(scene_)));
+    integrators_.push_back(scene_.integrator->make<Real>(scene_.integrator_settings()));
   if (scene_.contact_distance > 0) {
     contact_ = std::make_unique<BodyCollision<Real>>(scene_.contact_distance, scene_.contact_restitution,
                                                      scene_.contact_backend);

@@ -24,7 +24,8 @@ template <class Real>
 class World {
  public:
   explicit World(const Scene& scene);
-  // A world of bodies built elsewhere (spring chains, tests); scene.bodies is not used.
+  // A world of bodies built elsewhere (spring chains, tests), each with its own search backend:
+  // scene.bodies and scene.backend are not used.
   World(const Scene& scene, std::vector<SoftBody<Real>> bodies);
 
   // One time step (Fig. 4-20): for each body, the integrator evaluates the composite force 3.1

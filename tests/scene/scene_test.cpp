@@ -334,7 +334,7 @@ TEST(Schema, EveryKeyIsReadAndItsShortNameReachesIt) {
   EXPECT_EQ(s.dt, 0.001);
   EXPECT_EQ(try_scene_key("body.spring.ks")->default_text, "100");
   EXPECT_EQ(s.bodies[0].ks, 100.0);
-  EXPECT_EQ(try_scene_key("simulation.backend")->default_text, "\"" + s.backend + "\"");
+  EXPECT_EQ(try_scene_key("simulation.backend")->default_text, "\"" + s.backend.str() + "\"");
 }
 
 TEST(SceneValidation, BackendNamesAreCheckedWhenTheSceneIsRead) {
@@ -349,6 +349,19 @@ TEST(SceneValidation, BackendNamesAreCheckedWhenTheSceneIsRead) {
         (void)parse_scene(body, "s.toml", ".", std::vector<Override>{{"backend", "x"}});
       },
       {"simulation.backend", "'x'", "(with backend=x)"});
+}
+
+TEST(SceneValidation, AChosenNameHoldsItsTableEntry) {
+  // The scene keeps the entry itself: what reads it later makes the product without a lookup.
+  Scene s;
+  s.integrator = "rk4";
+  EXPECT_EQ(&*s.integrator, &find_integrator("rk4"));
+  test::expect_input_error([&] { s.integrator = "verlet"; }, {"unknown integrator 'verlet'", "backward_euler"});
+  EXPECT_EQ(s.integrator, "rk4");  // a refused name leaves the choice as it was
+  const Scene read =
+      parse_scene("[simulation]\nbackend = \"grid\"\n[[body]]\nmesh = { generator = \"icosphere\" }\n", "s.toml", ".");
+  EXPECT_EQ(&*read.backend, &neighbors::find_backend("grid"));
+  EXPECT_EQ(read.backend->make<double>({})->name(), "grid");
 }
 
 TEST(SceneValidation, ColliderKeysOfAnotherTypeAreRefused) {
