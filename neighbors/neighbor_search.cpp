@@ -82,10 +82,10 @@ void check_finite(std::string_view who, std::string_view what, std::span<const V
 }  // namespace
 
 template <class Real>
-void NeighborSearch<Real>::build(std::span<const Vec3<Real>> points, Real radius) {
+void NeighborSearch<Real>::build(std::span<const Vec3<Real>> points, Real radius, Finiteness finiteness) {
   if (!(radius > 0) || !std::isfinite(radius))
     throw InputError(std::string(name()) + ": radius must be positive and finite (got " + std::to_string(radius) + ")");
-  check_finite(name(), "point", points);
+  if (finiteness == Finiteness::check) check_finite(name(), "point", points);
   points_ = points;
   radius_ = radius;
   do_build();

@@ -47,8 +47,11 @@ class NeighborSearch {
 
   [[nodiscard]] virtual std::string_view name() const = 0;
 
-  // Validates the input, then indexes the points for queries of `radius`.
-  void build(std::span<const Vec3<Real>> points, Real radius);
+  // Validates the input, then indexes the points for queries of `radius`. Finiteness::known
+  // skips the points' finiteness check, for a caller that has just checked these very points
+  // (the solver's state at the start of a step); a non-finite point given so is undefined.
+  enum class Finiteness { check, known };
+  void build(std::span<const Vec3<Real>> points, Real radius, Finiteness finiteness = Finiteness::check);
 
   // All-points fixed-radius query (see the contract above). A query whose answer cannot fit
   // in memory (estimated from a sample before anything large is allocated) is refused with

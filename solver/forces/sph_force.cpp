@@ -10,10 +10,11 @@
 namespace softlab::inline solver {
 
 template <class Real>
-void find_sph_neighbors(SoftBody<Real>& body, std::span<const Vec3<Real>> x) {
+void find_sph_neighbors(SoftBody<Real>& body, std::span<const Vec3<Real>> x, bool checked) {
+  using Finiteness = typename neighbors::NeighborSearch<Real>::Finiteness;
   try {
-    body.search->build(x, static_cast<Real>(body.spec().sph_h));
-  } catch (const InputError& e) {  // a point gone to NaN or infinity mid-step (an RK4 stage): a blow-up
+    body.search->build(x, static_cast<Real>(body.spec().sph_h), checked ? Finiteness::known : Finiteness::check);
+  } catch (const InputError& e) {  // a point gone to NaN or infinity within a step (an RK4 stage): a blow-up
     throw SimulationError("body '" + body.spec().name + "': SPH neighbour search: " + e.what());
   }
   body.search->query_all(body.neighbors);
@@ -122,8 +123,8 @@ void accumulate_sph_forces(const SoftBody<Real>& body, std::span<const Vec3<Real
   });
 }
 
-template void find_sph_neighbors<float>(SoftBody<float>&, std::span<const Vec3<float>>);
-template void find_sph_neighbors<double>(SoftBody<double>&, std::span<const Vec3<double>>);
+template void find_sph_neighbors<float>(SoftBody<float>&, std::span<const Vec3<float>>, bool);
+template void find_sph_neighbors<double>(SoftBody<double>&, std::span<const Vec3<double>>, bool);
 template void compute_sph_density<float>(SoftBody<float>&, std::span<const Vec3<float>>);
 template void compute_sph_density<double>(SoftBody<double>&, std::span<const Vec3<double>>);
 template void accumulate_sph_forces<float>(const SoftBody<float>&, std::span<const Vec3<float>>,
@@ -135,7 +136,7 @@ template <class Real>
 void sph_term(const TermCall<Real>& c) {
   {
     ScopedTimer t(c.times, Phase::neighbors);
-    find_sph_neighbors(c.body, c.x);
+    find_sph_neighbors(c.body, c.x, c.x_checked);
   }
   ScopedTimer t(c.times, Phase::sph);
   compute_sph_density(c.body, c.x);

@@ -29,9 +29,10 @@
 
 namespace softlab::inline solver {
 
-// Builds the body's neighbour search on x and fills body.neighbors.
+// Builds the body's neighbour search on x and fills body.neighbors. `checked`: x is a state the
+// world has checked finite (the start of a step), so the search need not check it again.
 template <class Real>
-void find_sph_neighbors(SoftBody<Real>& body, std::span<const Vec3<Real>> x);
+void find_sph_neighbors(SoftBody<Real>& body, std::span<const Vec3<Real>> x, bool checked = false);
 
 // body.density (3.52) and body.pressure (3.53) from body.neighbors.
 template <class Real>

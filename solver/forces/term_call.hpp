@@ -25,6 +25,7 @@ struct TermCall {
   std::optional<Vec3<Real>> plus;  // a force to add at every point in the same pass (the constant term's)
   PressureGather<Real>* deferred;  // not null: leave the per-point gather to the caller (the gas term)
   PhaseTimes& times;               // the term times its own phases
+  bool x_checked = false;          // x is the state the world checked at the end of the last step
 };
 
 // A pass over the points that adds the term's weighted force to f.

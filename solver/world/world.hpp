@@ -28,10 +28,11 @@ class World {
   // scene.bodies and scene.backend are not used.
   World(const Scene& scene, std::vector<SoftBody<Real>> bodies);
 
-  // One time step (Fig. 4-20): for each body, the integrator evaluates the composite force 3.1
-  // (neighbours, springs, SPH, pressure, gravity, each term only when its weight is non-zero),
-  // updates velocities and positions; then collisions are resolved and the state is checked.
-  // Throws SimulationError on a blow-up (NaN/Inf or a speed above scene.max_speed).
+  // One time step (Fig. 4-20; solver/world/step.cpp), in stages: for each body, the integrator
+  // evaluates the composite force 3.1 (neighbours, springs, SPH, pressure, gravity, each term
+  // only when it is on) and updates velocities and positions; then collisions are resolved and
+  // the state is checked. Throws SimulationError on a blow-up (NaN/Inf or a speed above
+  // scene.max_speed).
   void step();
 
   // scene.substeps steps; frame_times() then holds their summed phase times. Throws
@@ -46,7 +47,11 @@ class World {
   [[nodiscard]] long long steps() const { return steps_; }
   [[nodiscard]] long long frames() const { return frames_; }
   [[nodiscard]] const Scene& scene() const { return scene_; }
-  [[nodiscard]] std::vector<SoftBody<Real>>& bodies() { return bodies_; }
+  // Changing a body between steps is allowed: the next step checks its state afresh.
+  [[nodiscard]] std::vector<SoftBody<Real>>& bodies() {
+    state_checked_ = false;
+    return bodies_;
+  }
   [[nodiscard]] const std::vector<SoftBody<Real>>& bodies() const { return bodies_; }
   [[nodiscard]] std::span<const Collider<Real>> colliders() const { return colliders_; }
 
@@ -66,19 +71,30 @@ class World {
   [[nodiscard]] std::uint64_t state_hash() const;
 
  private:
+  // What rides in the integration's last pass over the points this step (plan_step).
+  struct StepPlan {
+    bool colliders_in_pass = false;  // the rigid colliders, each point right after its update
+    bool check_in_pass = false;      // the state check too
+    bool start_checked = false;      // the state at the start of the step passed the last check
+  };
+  // The step's stages, in order (step.cpp).
+  StepPlan plan_step();
+  void advance_bodies(const StepPlan& plan);
+  void advance_body(std::size_t k, const StepPlan& plan);
+  void collide(const StepPlan& plan);
+  void check(const StepPlan& plan);
   // Finds each body's first point that is not finite or too fast; report_bad_point then throws
   // SimulationError naming the lowest body's, if any.
   void check_state() const;
   void report_bad_point() const;
   void check_collapse() const;
-  void collide(bool fused);
   void init_controls();
   // springs = false leaves the spring term (3.49) out, for schemes that own it. With `deferred`,
   // the pressure's per-point gather (the last term, gravity in it) is left out of f and held
   // there, for the integration's pass to add point by point (not for a body with caps).
   void forces_into(SoftBody<Real>& body, std::span<const Vec3<Real>> x, std::span<const Vec3<Real>> v,
                    std::span<Vec3<Real>> f, PhaseTimes& times, bool springs = true,
-                   PressureGather<Real>* deferred = nullptr);
+                   PressureGather<Real>* deferred = nullptr, bool x_checked = false);
 
   Scene scene_;
   std::vector<SoftBody<Real>> bodies_;
@@ -94,6 +110,9 @@ class World {
   Vec3<Real> gravity_;
   PhaseTimes step_times_, frame_times_;
   bool record_collisions_ = false;
+  // The bodies' state passed the check at the end of the last step and nothing has changed it
+  // since: the step's first force evaluation, at that state, need not check it again.
+  bool state_checked_ = false;
   std::vector<std::vector<Vec3<Real>>> collision_dv_;  // per body: Δv of the latest collision phase
   std::size_t contacts_ = 0;
   double time_ = 0;

@@ -266,6 +266,23 @@ TEST(Backends, TheSolverFollowsTheSameTrajectoryWithEveryBackend) {
   }
 }
 
+// Each state is checked once: the step's first neighbour search trusts the state the last
+// step's check passed. A point changed between steps through bodies() is checked afresh, on
+// every backend, and stops the run by name instead of reaching the search's cells.
+TEST(Backends, APointSpoiledBetweenStepsIsCheckedAfresh) {
+  Scene scene = load_scene("default");
+  scene.bodies[0].mesh.segments = 16;
+  scene.bodies[0].mesh.rings = 15;
+  for (const neighbors::BackendInfo& info : neighbors::backends()) {
+    scene.backend = info.name;
+    World<double> w(scene);
+    w.step();
+    w.bodies()[0].x[7].y() = std::numeric_limits<double>::quiet_NaN();
+    test::expect_error<SimulationError>([&] { w.step(); }, {"SPH neighbour search", "non-finite coordinate"},
+                                        "a SimulationError");
+  }
+}
+
 }  // namespace
 }  // namespace softlab
 
