@@ -1,5 +1,5 @@
 // The table of backends. Adding one: its file pair in this folder, its #include and its line
-// here (and its name in tests/neighbors' typed suite, which reads this table).
+// here (the property tests of tests/neighbors/backends_test.cpp and `softlab list` read this table).
 #include "neighbors/brute.hpp"
 #include "neighbors/compact_grid.hpp"
 #include "neighbors/dynamic_grid.hpp"

@@ -14,7 +14,7 @@ namespace softlab::inline solver {
 // World::forces_into); otherwise its cost is inside the spring or pressure phase.
 // collide is the rigid colliders' response and the contacts between bodies; check is the blow-up
 // check of every point after the step (finite, below max_speed). When the colliders and the
-// check ride in the integration's pass over the points (World::step says when), their cost is
+// check ride in the integration's pass over the points (World::plan_step says when), their cost is
 // inside integrate, and collide and check hold only what is left of them. So is the pressure's
 // per-point gather when it rides in that pass (a scheme with one such pass, a body without caps):
 // pressure then holds its pass over the triangles and the volume. step is the whole

@@ -13,7 +13,7 @@ namespace softlab::cli {
 
 namespace {
 
-constexpr std::array<Command, 6> kCommands{{
+constexpr auto kCommands = std::to_array<Command>({
     {"list", "List built-in scenes, presets, integrators, backends, generators, studies; --keys: every scene key",
      add_list},
     {"run", "Run a scene and write a per-frame CSV", add_run},
@@ -27,7 +27,7 @@ constexpr std::array<Command, 6> kCommands{{
      add_neighbors},
     {"view", "Write a browser page of a run's VTK frames or a sweep's output (works from file://); --serve PORT",
      add_view},
-}};
+});
 
 }  // namespace
 
