@@ -23,10 +23,12 @@ find_package(octomap REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 
-# One place for the flags every softlab target shares.
+# One place for the flags every softlab target shares. An installed softlab passes on only what
+# its headers need to compile as they did here (the rounding and the instruction set); the
+# warnings and the sanitizers stay in this build ($<BUILD_INTERFACE:...>).
 add_library(softlab_options INTERFACE)
 target_compile_options(softlab_options INTERFACE
-  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  $<BUILD_INTERFACE:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion>
   # Bitwise reproducibility: the same expression must round the same way in every backend and
   # at every thread count, so no fused multiply-add contraction behind our back.
   -ffp-contract=off
@@ -34,30 +36,30 @@ target_compile_options(softlab_options INTERFACE
   # are the same correctly rounded values.
   -fno-math-errno)
 if(SOFTLAB_WERROR)
-  target_compile_options(softlab_options INTERFACE -Werror)
+  target_compile_options(softlab_options INTERFACE $<BUILD_INTERFACE:-Werror>)
 endif()
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # GCC 12 reports "maybe uninitialized" inside its own avx512fintrin.h (_mm512_undefined_*)
   # when Eigen's AVX-512 reductions are inlined; the warning is about the compiler's header.
-  target_compile_options(softlab_options INTERFACE -Wno-maybe-uninitialized)
+  target_compile_options(softlab_options INTERFACE $<BUILD_INTERFACE:-Wno-maybe-uninitialized>)
 endif()
 if(SOFTLAB_NATIVE)
   target_compile_options(softlab_options INTERFACE -march=native)
 endif()
 if(SOFTLAB_FUZZ)
   set(SOFTLAB_SANITIZE "address,undefined")
-  target_compile_options(softlab_options INTERFACE -fsanitize=fuzzer-no-link)
+  target_compile_options(softlab_options INTERFACE $<BUILD_INTERFACE:-fsanitize=fuzzer-no-link>)
 endif()
 if(SOFTLAB_SANITIZE)
   target_compile_options(softlab_options INTERFACE
-    -fsanitize=${SOFTLAB_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  target_link_options(softlab_options INTERFACE -fsanitize=${SOFTLAB_SANITIZE})
+    $<BUILD_INTERFACE:-fsanitize=${SOFTLAB_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer>)
+  target_link_options(softlab_options INTERFACE $<BUILD_INTERFACE:-fsanitize=${SOFTLAB_SANITIZE}>)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     # The same header, instrumented: on an AMD EPYC (Zen 5) host, -march=native with ASan makes
     # GCC 12 report _mm512_undefined_pd's deliberate self-initialisation (`__m512d __Y = __Y`,
     # inlined from Eigen's AVX-512 transposes in solver/measures.cpp) as "used uninitialized".
     # The builds without a sanitizer keep the warning.
-    target_compile_options(softlab_options INTERFACE -Wno-uninitialized)
+    target_compile_options(softlab_options INTERFACE $<BUILD_INTERFACE:-Wno-uninitialized>)
   endif()
 endif()
 
@@ -69,13 +71,14 @@ endif()
 #   lab/        the accuracy studies and sweeps;  bench/, tools/: the programs;  tests/
 # A library's include directory holds a single link, to its own folder, so `#include
 # "lab/..."` from solver/ does not even compile; tools/check_structure.py (a ctest) checks the
-# same rule on every file's text, tests and scripts included.
+# same rule on every file's text, tests and scripts included. Installed, every layer's headers
+# are real files under PREFIX/include/softlab (cmake/install.cmake).
 function(softlab_expose_headers target scope folder)
   set(dir ${PROJECT_BINARY_DIR}/include/${target})
   get_filename_component(link_name ${folder} NAME)
   file(MAKE_DIRECTORY ${dir})
   file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder} ${dir}/${link_name} SYMBOLIC)
-  target_include_directories(${target} ${scope} ${dir})
+  target_include_directories(${target} ${scope} $<BUILD_INTERFACE:${dir}> $<INSTALL_INTERFACE:include/softlab>)
 endfunction()
 
 add_subdirectory(core)
@@ -85,6 +88,7 @@ add_subdirectory(run)
 add_subdirectory(lab)
 add_subdirectory(tools/softlab)
 add_subdirectory(tools/render)
+include(cmake/install.cmake)
 
 enable_testing()  # ctest: the GoogleTest suite, or the count gate's own tests (bench/, portable builds)
 if(SOFTLAB_BUILD_TESTS)

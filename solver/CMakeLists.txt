@@ -22,8 +22,6 @@ endforeach()
 add_library(softlab_solver ${softlab_solver_sources} ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes.cpp)
 softlab_expose_headers(softlab_solver PUBLIC solver)
 
-target_compile_definitions(softlab_solver PRIVATE
-  SOFTLAB_MESH_DIR="${PROJECT_SOURCE_DIR}/data/meshes")
 target_link_libraries(softlab_solver
   PUBLIC softlab_neighbors softlab_options Eigen3::Eigen TBB::tbb
   PRIVATE tomlplusplus::tomlplusplus)

@@ -121,6 +121,14 @@ if(NOT SOFTLAB_SANITIZE)
            $<TARGET_FILE:softlab_costmap> ${CMAKE_CURRENT_BINARY_DIR}/cost_map)
   set_tests_properties(cli.cost_map PROPERTIES PASS_REGULAR_EXPRESSION "pass: cost map" TIMEOUT 600)
 endif()
+# softlab installed into a prefix that is then moved, and consumed from there by its own CMake
+# project (examples/bring_your_own), by pkg-config, and header by header (tests/tools/install_test.py).
+# Not under the sanitizers: a consumer links the installed libraries without them.
+if(NOT SOFTLAB_SANITIZE)
+  add_test(NAME install.moved_prefix COMMAND ${SOFTLAB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/install_test.py
+           ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install)
+  set_tests_properties(install.moved_prefix PROPERTIES PASS_REGULAR_EXPRESSION "pass: installed, moved" TIMEOUT 600)
+endif()
 # A real single-node Slurm, started inside the test (root; Debian slurm-wlm and munge): a job
 # array of 3 shards, merged, equals the one-process sweep. Skipped when not root or no Slurm.
 add_test(NAME cli.sweep_slurm_array COMMAND ${SOFTLAB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/slurm_array_test.py

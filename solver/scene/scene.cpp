@@ -7,10 +7,6 @@
 #include "solver/scene/scene_reader.hpp"
 #include "solver/scene/toml_guard.hpp"
 
-#ifndef SOFTLAB_MESH_DIR
-#define SOFTLAB_MESH_DIR "data/meshes"
-#endif
-
 namespace softlab::inline solver {
 
 namespace {
@@ -32,11 +28,6 @@ SceneText scene_text(std::string_view file_or_builtin) {
 }
 
 }  // namespace
-
-std::filesystem::path mesh_dir() {
-  if (const char* env = std::getenv("SOFTLAB_MESH_DIR")) return env;
-  return SOFTLAB_MESH_DIR;
-}
 
 Scene parse_scene(std::string_view toml_text, std::string_view name, const std::filesystem::path& base_dir,
                   std::span<const Override> overrides) {

@@ -2,6 +2,7 @@
 // (see data/scenes/*.toml for commented examples). All values are SI units; y is up.
 #pragma once
 
+#include "core/data_dir.hpp"  // mesh_dir(): where the built-in scenes' meshes are
 #include "core/types.hpp"
 #include "neighbors/neighbor_search.hpp"  // BackendChoice
 #include "solver/integrators/table.hpp"   // IntegratorChoice, IntegratorSettings
@@ -168,8 +169,5 @@ struct Preset {
 
 // The names of the scene's [case.NAME] tables, in name order.
 [[nodiscard]] std::vector<std::string> scene_cases(std::string_view file_or_builtin);
-
-// The folder holding the repository's meshes (used to resolve mesh files of built-in scenes).
-[[nodiscard]] std::filesystem::path mesh_dir();
 
 }  // namespace softlab::solver

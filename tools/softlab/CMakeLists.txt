@@ -7,6 +7,5 @@ add_library(softlab_cli STATIC ${softlab_cli_sources})
 target_include_directories(softlab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(softlab_cli PUBLIC softlab_lab softlab_run CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
 # softlab view copies the viewer (tools/view) and its npm libraries (tools/view/node_modules).
-target_compile_definitions(softlab_cli PRIVATE SOFTLAB_VIEW_DIR="${PROJECT_SOURCE_DIR}/tools/view")
 add_executable(softlab main.cpp)
 target_link_libraries(softlab PRIVATE softlab_cli)

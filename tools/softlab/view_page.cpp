@@ -1,6 +1,7 @@
 #include "view_page.hpp"
 
 #include "core/activity.hpp"
+#include "core/data_dir.hpp"
 #include "core/files.hpp"
 #include "core/limits.hpp"
 #include "core/types.hpp"
@@ -18,10 +19,6 @@
 #include <cstring>
 #include <map>
 #include <sstream>
-
-#ifndef SOFTLAB_VIEW_DIR
-#define SOFTLAB_VIEW_DIR "tools/view"
-#endif
 
 namespace softlab::cli {
 
@@ -252,10 +249,7 @@ Json pack_colliders(const VtkPolyData& d, const Json& colliders) {
 
 }  // namespace
 
-fs::path view_assets() {
-  if (const char* env = std::getenv("SOFTLAB_VIEW_DIR")) return env;
-  return SOFTLAB_VIEW_DIR;
-}
+fs::path view_assets() { return view_dir(); }
 
 namespace {
 

@@ -25,7 +25,7 @@ struct PageInfo {
   std::uintmax_t data_bytes = 0;  // run: size of data/run.js
 };
 
-// The viewer's files: $SOFTLAB_VIEW_DIR, else the source tree's tools/view.
+// The viewer's files (core/data_dir.hpp: $SOFTLAB_VIEW_DIR, the installed share/softlab/view or tools/view).
 [[nodiscard]] std::filesystem::path view_assets();
 
 // Throws InputError naming the file at fault (a missing run.json, a cut-short frame, a file it

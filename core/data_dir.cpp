@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: MIT
+#include "core/data_dir.hpp"
+
+#include <cstdlib>
+#include <system_error>
+
+#ifndef SOFTLAB_SOURCE_MESH_DIR
+#define SOFTLAB_SOURCE_MESH_DIR "data/meshes"
+#endif
+#ifndef SOFTLAB_SOURCE_VIEW_DIR
+#define SOFTLAB_SOURCE_VIEW_DIR "tools/view"
+#endif
+
+namespace softlab {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path from_env(const char* name) {
+  const char* value = std::getenv(name);
+  return value && *value ? fs::path(value) : fs::path();
+}
+
+}  // namespace
+
+fs::path installed_data_dir() {
+  if (fs::path env = from_env("SOFTLAB_DATA_DIR"); !env.empty()) return env;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);  // the file itself, wherever it was moved
+  if (ec || !exe.has_parent_path()) return {};
+  fs::path share = exe.parent_path().parent_path() / "share" / "softlab";
+  return fs::is_directory(share / "meshes", ec) ? share : fs::path();
+}
+
+fs::path mesh_dir() {
+  if (fs::path env = from_env("SOFTLAB_MESH_DIR"); !env.empty()) return env;
+  const fs::path installed = installed_data_dir();
+  return installed.empty() ? fs::path(SOFTLAB_SOURCE_MESH_DIR) : installed / "meshes";
+}
+
+fs::path view_dir() {
+  if (fs::path env = from_env("SOFTLAB_VIEW_DIR"); !env.empty()) return env;
+  const fs::path installed = installed_data_dir();
+  return installed.empty() ? fs::path(SOFTLAB_SOURCE_VIEW_DIR) : installed / "view";
+}
+
+}  // namespace softlab

@@ -1,0 +1,109 @@
+#!/usr/bin/env python3
+"""softlab as an installed package, tried as another project would use it:
+
+  * `cmake --install BUILD --prefix P`, then P moved elsewhere: the installed `softlab` runs the
+    default scene to the build tree's state hash, and finds the meshes in the moved prefix (a mesh
+    removed from there is missed, by its path there);
+  * examples/bring_your_own, its own CMake project, configures against the moved prefix with
+    find_package(softlab), builds, and its programs agree with softlab: every backend's lists
+    equal brute force's, and the default scene's state hash is the CLI's;
+  * examples/pkg_config_consumer.cpp builds from `pkg-config --cflags --libs softlab` alone;
+  * every installed header compiles on its own, warnings as errors (Eigen as a system header).
+
+usage: install_test.py BUILD_DIR SOURCE_DIR WORKDIR
+"""
+import os
+import re
+import shutil
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+
+
+def fail(msg):
+    print("FAIL:", msg)
+    sys.exit(1)
+
+
+def run(*args, env=None, cwd=None, expect=0):
+    p = subprocess.run(list(args), capture_output=True, text=True, env=env, cwd=cwd)
+    if expect is not None and p.returncode != expect:
+        fail(f"{' '.join(args)} exited {p.returncode} (expected {expect}):\n{p.stdout[-1500:]}{p.stderr[-1500:]}")
+    return p
+
+
+def state_hash(text):
+    m = re.search(r"state hash: ([0-9a-f]{16})", text)
+    if not m:
+        fail("no state hash in:\n" + text[-800:])
+    return m.group(1)
+
+
+def main():
+    build, source, work = (os.path.abspath(a) for a in sys.argv[1:4])
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    staged, prefix = os.path.join(work, "staged"), os.path.join(work, "moved", "prefix")
+    run("cmake", "--install", build, "--prefix", staged)
+    os.makedirs(os.path.dirname(prefix))
+    os.rename(staged, prefix)  # nothing may point at where it was installed
+    softlab = os.path.join(prefix, "bin", "softlab")
+    env = {k: v for k, v in os.environ.items() if not k.startswith("SOFTLAB_")}
+
+    # The installed program, run from elsewhere, with the prefix's data.
+    installed = state_hash(run(softlab, "run", "default", "--frames", "5", "--no-csv", env=env, cwd=work).stdout)
+    built = state_hash(run(os.path.join(build, "tools", "softlab", "softlab"), "run", "default", "--frames", "5",
+                           "--no-csv", env=env, cwd=work).stdout)
+    if installed != built:
+        fail(f"installed softlab gives state hash {installed}, the build tree {built}")
+    run(softlab, "run", "wine_glass", "--frames", "1", "--no-csv", env=env, cwd=work)
+    goblet = os.path.join(prefix, "share", "softlab", "meshes", "goblet.obj")
+    os.rename(goblet, goblet + ".away")
+    p = run(softlab, "run", "wine_glass", "--frames", "1", "--no-csv", env=env, cwd=work, expect=1)
+    if os.path.join(prefix, "share", "softlab", "meshes") not in p.stderr:
+        fail("with goblet.obj gone from the prefix, the error does not name the prefix's meshes:\n" + p.stderr)
+    os.rename(goblet + ".away", goblet)
+    print("installed softlab: state hash", installed, "as the build tree's; meshes from the moved prefix")
+
+    # A CMake project of its own, against the moved prefix.
+    example = os.path.join(work, "example")
+    run("cmake", "-S", os.path.join(source, "examples", "bring_your_own"), "-B", example, "-G", "Ninja",
+        "-DCMAKE_BUILD_TYPE=Release", "-DCMAKE_PREFIX_PATH=" + prefix, env=env)
+    run("cmake", "--build", example, env=env)
+    lists = run(os.path.join(example, "compare_backends"), env=env).stdout
+    print(lists, end="")
+    ours = state_hash(run(os.path.join(example, "run_scene"), "default", "5", env=env).stdout)
+    if ours != installed:
+        fail(f"the example's run_scene gives state hash {ours}, softlab {installed}")
+    print("find_package(softlab): the example builds; its state hash is softlab's")
+
+    # One file and pkg-config.
+    pc_env = dict(env, PKG_CONFIG_PATH=os.path.join(prefix, "lib", "pkgconfig"))
+    flags = run("pkg-config", "--cflags", "--libs", "softlab", env=pc_env).stdout.split()
+    binary = os.path.join(work, "pairs")
+    run("c++", "-std=c++20", os.path.join(source, "examples", "pkg_config_consumer.cpp"), *flags, "-o", binary)
+    print(run(binary).stdout.strip(), "from pkg-config alone")
+
+    # Each header alone.
+    cflags = run("pkg-config", "--cflags", "softlab", env=pc_env).stdout.split()
+    cflags = ["-isystem" + f[2:] if f.startswith("-I/usr") else f for f in cflags]
+    include = os.path.join(prefix, "include", "softlab")
+    headers = sorted(os.path.relpath(os.path.join(d, f), include)
+                     for d, _, files in os.walk(include) for f in files if f.endswith(".hpp"))
+
+    def compile_alone(header):
+        p = subprocess.run(["c++", "-std=c++20", "-fsyntax-only", "-Wall", "-Wextra", "-Werror", *cflags, "-x", "c++",
+                            "-"], input=f"#include <{header}>\n", capture_output=True, text=True)
+        return header, p.returncode, p.stderr
+
+    with ThreadPoolExecutor(max_workers=os.cpu_count() or 2) as pool:
+        bad = [(h, err) for h, rc, err in pool.map(compile_alone, headers) if rc != 0]
+    for h, err in bad:
+        print(f"{h} does not compile alone:\n{err[-1200:]}")
+    if bad or len(headers) < 50:
+        fail(f"{len(bad)} of {len(headers)} installed headers do not compile alone")
+    print(f"pass: installed, moved, consumed; {len(headers)} headers compile alone")
+
+
+if __name__ == "__main__":
+    main()
