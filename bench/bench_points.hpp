@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Point sets for the benchmarks: uniform random points in a cube sized for a target number of
 // neighbours, jittered into several frames so that every timed iteration sees moved points
 // (identical input would flatter branchy code).

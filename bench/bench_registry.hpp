@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Benchmarks register through this list, run from main() once every static object exists
 // (built-in scene tables, caches), instead of through static initialisers.
 #pragma once

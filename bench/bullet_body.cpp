@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "bench/bullet_body.hpp"
 
 #include <BulletSoftBody/btSoftBodyHelpers.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Bullet 3's btSoftBody as the peer of a softlab body: the same mesh as a pressure soft body
 // falling onto a static floor, in a btSoftRigidDynamicsWorld of its own. Used by the peer
 // benchmark series (bullet_peer_bench.cpp) and by the cost map (cost_map.cpp).

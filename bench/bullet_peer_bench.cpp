@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A peer series: the same 1,986-point UV sphere as a pressure soft body in Bullet 3.24's
 // btSoftBody, falling onto a static floor, stepped with the same time step beside softlab's
 // solver in the same run.

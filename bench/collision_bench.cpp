@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The seed's collision-grid experiment (Table 4-1, Figs. 4-8 to 4-11): 1,000 / 3,000 / 5,000 /
 // 7,000 points moving randomly in a 200³ box, pairs closer than a threshold found with the
 // dynamic grid at a fixed cell edge of 5 … 30, and with the NP = ∛Nn rule.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // softlab_costmap: what one simulated second costs at the accuracy it is simulated with, for
 // every integrator at every step it survives, and for Bullet 3's soft body at its own steps.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // softlab_counts: the fixed workloads of the instruction-count gate (tools/perf_gate.py --counts).
 //
 //   softlab_counts WORKLOAD     run it once on one thread; print its result's hash

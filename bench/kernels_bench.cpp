@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The solver's kernels against the machine's own roofline, in one run.
 //
 //   roofline/stream_triad/doubles:N/threads:T   a[i] = b[i] + s c[i] over three arrays of N

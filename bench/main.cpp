@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // One benchmark binary for every suite; context records what the numbers were built for.
 #include "bench/bench_registry.hpp"
 #include "run/build_info.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Neighbour search with moving points (seed Fig. 4-7 and a scaling series).
 //
 //   neighbors/BACKEND/points:N/threads:T            build + all-points query per frame

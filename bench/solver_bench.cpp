@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The solver's step: per built-in scene and backend, per sphere size, per integrator.
 //
 //   solver/SCENE/BACKEND/threads:T              the default scene with every backend, the other

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // What the program is doing, for the one message that cannot name it at the point of failure:
 // running out of memory. A scope says what it builds; when an exception unwinds through it, the
 // innermost such scope is remembered, so main() can say "out of memory while building body 'b'

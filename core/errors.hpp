@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The errors softlab throws, one class per exit status (docs/reliability.md "Exit status"); every layer throws
 // these and no others, and only the programs' main() turns them into a message and a status.
 #pragma once

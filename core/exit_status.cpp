@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "core/exit_status.hpp"
 
 #include "core/activity.hpp"

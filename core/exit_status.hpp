@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // How a program of softlab ends on an error: one message on stderr, and the status docs/reliability.md
 // documents for its kind (1 bad input, 2 bad usage, 3 blew up, 5 I/O, 70 a bug). Every main() uses this,
 // so the statuses cannot drift apart between programs.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // One line of a table of things made by name in float and in double (the backends, the
 // integrators): {name, one-line doc, a factory per precision}. entry<Concrete>() fills one in,
 // constructing Concrete<Real>(options) when it takes the options and Concrete<Real>() otherwise.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Every file softlab reads or writes goes through here, so that no path from outside can make it
 // read a device, write through a link someone planted, replace a node that was not its own, or
 // overwrite one of its own inputs.

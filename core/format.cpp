@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "core/format.hpp"
 
 #include <cmath>

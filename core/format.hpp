@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Numbers as text, one way through the project: the shortest of %g at a number of significant
 // digits ("0.001", "1e+09"), or a fixed number of decimals. Messages show a value that is not
 // finite as nan or inf; a CSV cell never holds one (the runs stop first, run/frame_table.hpp), and

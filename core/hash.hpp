@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The project's one hash: 64-bit FNV-1a, over bytes in memory. Equal hashes of a state mean
 // bitwise-equal states (World::state_hash); equal hashes of files, the same inputs (a sweep's
 // identity). Not for security: a hostile file could be made to collide.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The sizes softlab checks before it allocates: what one command may read, build or write. Each
 // has a name, so a message can say which was passed and how to raise it (`--limit NAME=N` on
 // every command that computes; docs/reliability.md "Files and limits"). The defaults leave room for every built-in

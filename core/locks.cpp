@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "core/locks.hpp"
 
 #include "core/errors.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Folders with an owner: a sweep's --out (one sweep or merge at a time) and the private scratch
 // folders of an MPI sweep's other ranks.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The project's basic types: points, indices, CSR lists, the entries of small tables and the
 // lookups in them. Every layer uses them.
 #pragma once

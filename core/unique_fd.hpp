@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A file descriptor closed on every path out of its scope (core/files.cpp, core/locks.cpp).
 #pragma once
 

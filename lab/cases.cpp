@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "lab/cases.hpp"
 
 #include "solver/forces/pressure_force.hpp"

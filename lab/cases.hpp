@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The accuracy lab's test cases: small, fully specified worlds whose trajectories the studies
 // compare across integrators, time steps, precisions and model variants.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Energy and volume drift of an undamped closed body over 100,000 steps, per integrator.
 //
 // The body: the 162-point icosphere (r = 0.5 m, 1 kg), k_s = 50 N/m, k_d = 0, gas pressure

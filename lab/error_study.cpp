@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Error against cost per integrator and time step (the Pareto front of each case).
 #include "lab/cases.hpp"
 #include "lab/reference.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // float against double: the same cases, the same integrator and step, both precisions.
 #include "lab/cases.hpp"
 #include "lab/reference.hpp"

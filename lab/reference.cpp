@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "lab/reference.hpp"
 
 #include "lab/run_util.hpp"

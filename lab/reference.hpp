@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The reference solution of a lab case: classical RK4 at a step 64× below the smallest step the
 // study tries (8× in quick mode), in double, computed once per process and cached.
 #pragma once

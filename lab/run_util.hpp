@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Running a lab world for a number of steps through the one run loop (run/run_loop.hpp):
 // timed, a blow-up caught as data, no stop on signals (a study is short and writes as it goes).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The largest stable time step against spring stiffness, per integrator.
 //
 // The body: the 162-point icosphere (the seed's space blob, r = 0.5 m, 1 kg) with springs,

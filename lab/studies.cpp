@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "lab/studies.hpp"
 
 #include "core/files.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The accuracy lab (`softlab accuracy`): what speed costs in accuracy and where each integrator
 // stays stable. Each study writes one or two CSV files into `out` (rows flushed as they are
 // measured, `# key: value` context lines first) and a short table to `log`.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "lab/sweep.hpp"
 
 #include "core/activity.hpp"

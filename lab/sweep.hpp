@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `softlab sweep`: one scene run over the Cartesian product of parameter values, several runs at
 // once, one CSV per run plus a summary CSV with one row per run.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "lab/sweep_files.hpp"
 
 #include "core/locks.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A sweep's folder read back: which runs a killed sweep completed (--resume), and shard folders
 // joined into the summary an unsharded sweep writes (--merge).
 //

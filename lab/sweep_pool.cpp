@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "lab/sweep_pool.hpp"
 
 #include "core/files.hpp"

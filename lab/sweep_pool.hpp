@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Where a sweep's runs execute: threads of this process, or also the other ranks of an MPI job
 // (`mpirun -np P softlab sweep ...`). Rank 0 hands out the next run to whichever slot is free
 // first, its own or another rank's (long and short runs mix), and receives each remote run's

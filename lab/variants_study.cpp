@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The seed's variants (docs/design.md) against the consistent forms, each measured in the quantity it
 // affects. One row per variant and quantity.
 #include "lab/cases.hpp"

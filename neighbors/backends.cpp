@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The table of backends. Adding one: its file pair in this folder, its #include and its line
 // here (the property tests of tests/neighbors/backends_test.cpp and `softlab list` read this table).
 #include "neighbors/brute.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `brute` — the seed's AABB method: every point inside the body's bounding box, which is every
 // point, is tested against every other. O(n²); the reference all other backends must match.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "neighbors/cell_list.hpp"
 
 #include "neighbors/distance_kernels.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The cell-list machinery shared by `grid` and `dynamic_grid`: points counting-sorted by cell
 // (cells numbered x fastest, y slowest) into structure-of-arrays copies, and an all-points query
 // that scans a (2k+1)³ stencil as (2k+1)² contiguous runs with the branch-free SIMD distance kernel.

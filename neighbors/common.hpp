@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Helpers the backends share: bounds of a point array and cell coordinates.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "neighbors/compact_grid.hpp"
 
 #include <cmath>

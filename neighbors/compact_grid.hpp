@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `grid` — a compact cell list, the fast backend. Cells of edge h (a hair more, see
 // safe_cell_size) over the points' bounding box; a counting sort by cell copies the points
 // into contiguous structure-of-arrays order, so the three cells of a stencil row (x − 1, x,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "neighbors/csr_builder.hpp"
 
 namespace softlab::neighbors {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Filling CSR neighbour lists in parallel without write conflicts. Both builders below give
 // results that do not depend on the thread count.
 //

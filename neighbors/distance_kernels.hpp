@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The inner loop of the cell-list backends: test a query point against a contiguous run of
 // candidates (structure-of-arrays copies sorted by cell) and append the indices that pass.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "neighbors/dynamic_grid.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `dynamic_grid` — the seed's collision grid (4.3, eqs. 4.5–4.8): one axis-aligned box over all
 // points (bodies and environment) rebuilt every frame, NP = ∛Nn cells per axis so that a cell
 // holds about one point, cell edge = extent / NP per axis. Pairs closer than a threshold are

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "neighbors/kdtree.hpp"
 
 #include "neighbors/common.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `kdtree` — nanoflann's KD-tree (1.4.3) over the caller's points, one radius search per point,
 // in the tree's leaf order.
 // nanoflann's radius test is strict (d² < r²) and sums the squares in its own order, so the

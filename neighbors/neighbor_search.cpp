@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "neighbors/neighbor_search.hpp"
 
 #include "neighbors/csr_builder.hpp"

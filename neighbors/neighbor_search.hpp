@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // One interface for every fixed-radius neighbour-search backend (docs/design.md, "Neighbour search").
 //
 // Contract

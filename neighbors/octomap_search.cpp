@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "neighbors/octomap_search.hpp"
 
 #include "neighbors/common.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `octomap` — the same question answered through OctoMap 1.9's octree. Points are keyed to
 // voxels of edge ≥ h with OcTree::coordToKeyChecked (relative to the points' box centre, so
 // the 16-bit keys reach), every occupied voxel is inserted into the OcTree, and a query looks

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `octree` — the seed's point octree (4.1.2): the body's bounding box is split into eight
 // children until a node holds at most `leaf_size` points; a query descends into every node
 // whose box overlaps the query point's box [p − r, p + r] (box against box) and tests the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The counting sort's prefix sum (CellList::build): each cell's count replaced by the number of
 // points in the cells before it. A body's grid is mostly empty cells (40,962 points on a sphere:
 // 12,370 of 185,193 occupied), and a scalar pass over every cell took about 80 µs per build

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Sorting one neighbour list (distinct indices, a few dozen of them): the other inner loop of
 // every backend, after the distance test.
 //

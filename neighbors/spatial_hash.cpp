@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "neighbors/spatial_hash.hpp"
 
 #include "neighbors/common.hpp"

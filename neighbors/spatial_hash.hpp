@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `hash` — the seed's partitioning and hashing scheme (4.1–4.4). Space is cut into cells of
 // edge 2h; cell (cx, cy, cz) goes to bucket (cx mod HT, cy mod HT, cz mod HT) of an HT³ table;
 // a query tests every point in the buckets of its own and its 26 neighbouring cells.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "run/budget_table.hpp"
 
 #include "core/format.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A run's force budget as a CSV (--force-budget FILE) and its closing summary.
 //
 // One row per measured frame, body and term of solver/world/force_budget.hpp:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "run/build_info.hpp"
 
 #include "neighbors/distance_kernels.hpp"

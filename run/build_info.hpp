@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // What this softlab was built as: its version, the commit it was configured at, the compiler,
 // the flags and the instruction set its kernels use. `softlab --version` prints it, every run
 // summary records it, and the benchmark binary puts it in its context.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The one CSV writer (a run's frames, a sweep's summary, the lab's studies): `# key: value`
 // context lines, a header, then rows written one by one (each one write(2), no buffer to lose)
 // so an interrupted run or study keeps everything it measured. The file is opened through

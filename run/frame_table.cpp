@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "run/frame_table.hpp"
 
 #include "core/errors.hpp"

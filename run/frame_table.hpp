@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A run's per-frame CSV and its summary, generated from the one list of measures
 // (solver/measures/frame_stats.hpp) and the one list of phases (solver/kernels/phase_times.hpp).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The one loop that advances a world: `count` times (a frame or a step each), timed, with a
 // blow-up turned into data (every sink has seen every finished advance) and, when asked, a
 // stop between two advances on Ctrl-C or SIGTERM. The runner (frames and their outputs), the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "run/run_summary.hpp"
 
 #include "run/build_info.hpp"

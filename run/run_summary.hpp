@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A run's status file (CSV_STEM.summary.json), written with nlohmann-json and renamed into
 // place, so a reader never sees half of one.
 #pragma once

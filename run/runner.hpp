@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Runs a scene frame by frame through the run loop, with its outputs as sinks: the per-frame
 // CSV (flushed row by row), mesh frames, the progress line and the summary JSON. A blow-up
 // stops the run with every row kept; Ctrl-C or SIGTERM ends it after a whole frame.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // One timed frame of neighbour search, build then all-points query: how both `softlab
 // neighbors` and the neighbour benchmarks (bench/neighbors_bench.cpp) time a backend.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "run/stop_signal.hpp"
 
 #include <atomic>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Ctrl-C, SIGTERM, SIGHUP (the terminal closed) and SIGPIPE (a pipe's reader went away) ask a
 // run to stop: the handler only sets a flag, the runner finishes its current frame, closes its
 // files, marks the run as interrupted, and exits with 128 + the signal number.

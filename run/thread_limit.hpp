@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The one way softlab caps its worker threads: for the lifetime of a ThreadLimit, TBB runs at
 // most `threads` of them (0 leaves the default: every core).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "run/vtk_files.hpp"
 
 #include "core/types.hpp"

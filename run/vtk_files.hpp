@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // VTK XML files for ParaView and the browser viewer: PolyData (.vtp) with per-point arrays in
 // raw appended binary, and a collection (.pvd) that makes the frames one time series.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "run/vtk_frames.hpp"
 
 #include "solver/mesh/generators.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A run's frames as a ParaView time series (--format vtp) and the viewer's index of them.
 //
 // The frames folder holds, for a run of B bodies:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/collision/body_collision.hpp"
 
 #include "solver/kernels/parallel.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Collisions between soft bodies (seed 4.3–4.4, Fig. 4-20). A broad phase first keeps only the
 // points that can touch another body: those inside another body's bounding box grown by the
 // contact distance (boxes of different bodies overlapping, found by sweep and prune along x).

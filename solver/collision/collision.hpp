@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Rigid colliders and the collision response (seed 4.3–4.4 leaves the response open; docs/design.md
 // "Collision"). A point found inside a collider is moved back to its surface, its approaching
 // normal velocity is reversed and scaled by the restitution e, and its tangential velocity loses

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/collision/mesh_collider.hpp"
 
 #include "core/errors.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A rigid triangle-mesh environment (the wine glass, a rib cage), in one of two modes:
 //
 //   points     the seed's point-based collision (4.3, Fig. 4-20): the mesh's vertices are the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/forces/fluid_strength.hpp"
 
 #include "solver/forces/sph_force.hpp"

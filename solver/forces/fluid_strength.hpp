@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The fluid strength S: how hard the SPH pressure (eqs. 3.52–3.54) resists a small deformation
 // of a body at rest, against how hard its springs (3.50) resist the same deformation. It is
 // dimensionless, depends on the mesh, h and the masses but not on the units, and lets a scene say

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/forces/force_terms.hpp"
 
 namespace softlab::inline solver {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Eq. 3.1 as one table: F_i = α F_body,i + β F_fluid,i + γ F_volume,i + δ F_gravity,i, then what the
 // colliders did. The world's step (World::forces_into), the force budget, the variants study, the
 // budget's CSV columns and `softlab list` read the terms from here, in this order. Adding a term

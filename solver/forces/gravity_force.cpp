@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/forces/gravity_force.hpp"
 
 #include "solver/kernels/parallel.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Gravity, eq. 3.58: F_g,i = m_i g.
 #pragma once
 

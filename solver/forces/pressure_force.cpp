@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/forces/pressure_force.hpp"
 
 #include "core/errors.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Volume control: internal ideal-gas pressure, eq. 3.57.
 //
 //   P = N / V,      F_v,i = Σ_{triangles t at i} c · P · a_t · n̂_t

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/forces/sph_force.hpp"
 
 #include "core/errors.hpp"

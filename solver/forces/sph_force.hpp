@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Fluidity control: SPH on the surface points, eqs. 3.52–3.56 with the kernels of Müller et al.
 // 2003 (the seed's eqs. 2.21–2.27). h is the support radius h_w; neighbours have |r_ij| <= h.
 //

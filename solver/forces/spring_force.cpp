@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/forces/spring_force.hpp"
 
 #include "solver/kernels/parallel.hpp"

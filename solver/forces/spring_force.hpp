@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Body control: the mass-spring force with damping, eqs. 3.49–3.51.
 //
 //   F_b,i = F_s,i + F_d,i                                               (3.49)

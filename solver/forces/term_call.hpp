@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // What one term of eq. 3.1 is handed when it is evaluated (solver/forces/force_terms.hpp): the
 // body at a state (x, v), the force array to add to, the term's weight, and what the world lets
 // a pass carry with it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/integrators/backward_euler.hpp"
 
 #include "solver/integrators/conjugate_gradient.hpp"

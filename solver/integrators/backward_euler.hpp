@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Linearised backward Euler (Baraff & Witkin 1998), the implicit reference:
 //   (M − dt ∂F/∂v − dt² ∂F/∂x) Δv = dt (F(t) + dt ∂F/∂x v(t)),   v ← v + Δv, p ← p + dt v,
 // solved by conjugate gradient (solver/integrators/conjugate_gradient.hpp): by default block-Jacobi

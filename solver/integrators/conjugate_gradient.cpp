@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/integrators/conjugate_gradient.hpp"
 
 #include <Eigen/IterativeLinearSolvers>

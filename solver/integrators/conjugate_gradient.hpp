@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Preconditioned conjugate gradient for the symmetric positive definite systems of the implicit
 // integrators. With the Jacobi preconditioner from x = 0 it is Eigen's ConjugateGradient with
 // its DiagonalPreconditioner step for step (the same stopping rule ‖r‖² < max(tol²‖b‖², DBL_MIN),

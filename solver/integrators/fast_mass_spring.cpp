@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/integrators/fast_mass_spring.hpp"
 
 #include "core/errors.hpp"

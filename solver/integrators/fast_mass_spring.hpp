@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Fast mass-spring (Liu, Bargteil, O'Brien & Kavan 2013, "Fast Simulation of Mass-Spring
 // Systems"): implicit Euler for the springs as a local/global alternation, the rest of eq. 3.1
 // (SPH, gas pressure, gravity) explicit. One step minimises

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Explicit (forward) Euler: p ← p + dt v(t), then v ← v + dt F(t)/m.
 #pragma once
 

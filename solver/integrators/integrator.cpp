@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The table of integrators. Adding one: its file pair in this folder, its #include and its
 // line here (the typed tests and `softlab list` read this table).
 #include "solver/integrators/integrator.hpp"

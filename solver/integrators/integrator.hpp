@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Time integration behind one interface (seed eqs. 3.59–3.74, docs/design.md "Integration").
 // Every scheme updates a body's velocities and positions over one step of length dt, asking
 // `eval` for the composite force (3.1) at whatever states it needs.

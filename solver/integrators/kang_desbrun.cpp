@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/integrators/kang_desbrun.hpp"
 
 #include "solver/kernels/parallel.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Kang/Desbrun approximate implicit Euler, eq. 3.70:
 //   Δv_i = (F_i dt + k dt² Σ_{j∈N(i)} Δv_j) / (m_i + k dt² n_i),
 // where N(i) are the points sharing a spring with i, n_i their number, k = α·k_s, and the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/integrators/rk4.hpp"
 
 #include "solver/kernels/parallel.hpp"

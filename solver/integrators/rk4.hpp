@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Classical fourth-order Runge–Kutta on (p, v), four force evaluations per step. Used as the
 // small-step reference the accuracy lab measures the other schemes against.
 #pragma once

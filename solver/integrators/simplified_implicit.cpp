@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/integrators/simplified_implicit.hpp"
 
 #include "solver/kernels/parallel.hpp"

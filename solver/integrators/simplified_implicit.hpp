@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The seed's simplified implicit scheme, eq. 3.74:
 //   Δv_i = F_i dt (|F_i| + k dt n_i |Δv_i^prev|) / (|F_i| (m_i + k dt² n_i)),   Δv_i = 0 if F_i = 0,
 // with k = α·k_s, n_i the springs at i and Δv_i^prev this point's previous Δv.

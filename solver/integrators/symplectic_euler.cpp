@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/integrators/symplectic_euler.hpp"
 
 #include "solver/kernels/parallel.hpp"

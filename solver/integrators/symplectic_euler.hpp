@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Symplectic (semi-implicit) Euler, the seed's "explicit" scheme (Fig. 4-20):
 //   v(t+dt) = v(t) + dt F(t)/m,   p(t+dt) = p(t) + dt v(t+dt).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The table of integrators by name, apart from the schemes themselves: what the scene reader
 // and `softlab list` need (a name, a doc, the settings a scheme is made with). The interface is
 // integrator.hpp; integrator.cpp fills the table. Rooms below integrators/ may include this file

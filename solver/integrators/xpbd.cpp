@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/integrators/xpbd.hpp"
 
 #include "solver/kernels/parallel.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Extended position-based dynamics (Macklin, Müller & Chentanez 2016, "XPBD: Position-Based
 // Simulation of Compliant Constrained Dynamics"; the seed's section 3.3.5 cites position-based
 // dynamics). Each spring is a distance constraint C_e = |p_b − p_a| − l0 with compliance

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The parallel patterns the solver uses. All give results that do not depend on the number of
 // threads: per-point and per-body loops write only to their own point or body (gather, never
 // scatter), and sums are reduced over a fixed split of the range.

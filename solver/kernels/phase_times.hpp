@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Wall time per phase of a step (seed Fig. 4-20), accumulated over the steps of a frame. The
 // one list of phases: PhaseTimes, the CSV's ms_* columns, the sweep and the bench counters are
 // generated from kPhaseNames (as Box2D's b2Profile names its timers once).

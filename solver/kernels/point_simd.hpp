@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // AVX-512 (F + VL) access to points stored as three doubles each (x0 y0 z0 x1 ..., the layout of
 // a span of Vec3d): one point in the low three lanes of a 256-bit vector, the fourth lane zero,
 // and eight points as one 512-bit vector per coordinate (transpose8x3, store8x3). Nothing past a

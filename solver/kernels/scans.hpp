@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Branch-free sweeps, for passes over points that almost never find what they look for (the
 // state check, the colliders' test before their response).
 #pragma once

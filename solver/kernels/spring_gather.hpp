@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The first half of the spring kernel (solver/spring_force.cpp): each spring's endpoint
 // differences d = p_b − p_a and Δv = v_b − v_a, gathered from the points' coordinates
 // (x0 y0 z0 x1 ...).

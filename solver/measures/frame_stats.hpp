@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Whole-scene measures of one instant (sums over bodies), as one list: the CSV's columns, the
 // sweep's summary and `softlab list --columns` are generated from kMeasures.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/measures/measures.hpp"
 
 #include "solver/kernels/parallel.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Per-frame measures a reader of the seed's figures wants as numbers (issue: the seed's
 // experiments): surface roughness, points inside collider walls, points that leaked through.
 #pragma once

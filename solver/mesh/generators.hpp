@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Procedural meshes with exact, tested counts.
 #pragma once
 

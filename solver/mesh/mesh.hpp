@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The triangle-mesh model of a soft body's surface: points, triangles, the unique edges that
 // become springs, and per-point incidence in CSR form.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Reading and writing meshes and point sets: Wavefront OBJ and PLY (ASCII and binary
 // little-endian).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The text helpers the mesh readers share (OBJ in mesh_io.cpp, PLY in ply_reader.cpp): every
 // failure names the file and line; internal to solver/mesh.
 #pragma once

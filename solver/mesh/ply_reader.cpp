@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The PLY reader (ASCII and binary little-endian): the header, a check of the announced counts
 // against the bytes that follow (before anything is allocated), then each element's entries.
 #include "solver/mesh/mesh_io.hpp"

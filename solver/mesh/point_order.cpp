@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/mesh/point_order.hpp"
 
 #include "core/errors.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The order a body's points and triangles are stored in. The kernels gather each point's springs
 // and triangles (solver/spring_force.hpp, solver/forces/pressure_force.hpp), so a point's neighbours in
 // the mesh should be its neighbours in memory: a generated icosphere numbers its points level by

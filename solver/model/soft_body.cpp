@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/model/soft_body.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // One soft body: its surface mesh (shared topology), its settings (immutable, shared), and its
 // per-point state.
 // Hot per-point arrays are contiguous Vec3 arrays (structure of arrays by quantity).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The SPH kernels of Müller et al. 2003 at one support radius h (the seed's eqs. 2.21-2.27; the
 // forces that use them are solver/forces/sph_force.hpp). A body's are computed once, when it is
 // built, and kept in its settings.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Scene files compiled into the binary (generated from data/scenes/*.toml at configure time),
 // so `softlab run` works with no file at hand.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/scene/library.hpp"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Scenes built in code, shared by the tests, the accuracy lab and the benchmarks, so that what
 // is benchmarked is what is verified (as Box2D's shared/benchmarks.h serves its tests and apps).
 #pragma once

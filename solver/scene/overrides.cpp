@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The --set language: KEY=VALUE applied to a scene's TOML before it is read (so a bad value gets
 // the message a file would), short names from the schema, cases and presets.
 #include "core/limits.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Scenes from text, files or the built-in set; the reading itself is scene_reader.cpp's.
 #include "solver/scene/scene.hpp"
 

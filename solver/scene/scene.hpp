@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A scene: soft bodies, rigid colliders and the simulation settings, as read from a TOML file
 // (see data/scenes/*.toml for commented examples). All values are SI units; y is up.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Reading a scene's TOML through the schema (schema_keys.hpp): each table's keys are read in
 // declaration order, each value checked (given or default) with the file, line and field, and
 // every key no declaration names is refused.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The scene reader's entry points inside solver/scene (scene.hpp is the public interface).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The public view of the schema (schema.hpp), built once from the declarations.
 #include "solver/scene/schema.hpp"
 

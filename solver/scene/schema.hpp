@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The scene schema as data: one declaration per key (path, --set name, type, unit, check,
 // default, doc) in solver/scene/schema.cpp drives the scene reader, the `--set` short names,
 // the help text, `softlab list --keys`, and the comments of data/scenes/default.toml (a test

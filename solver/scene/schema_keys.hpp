@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The scene schema's declarations (internal to the scene reader; schema.hpp is the public view).
 // One line per key: key<&Struct::field>(name, --set name, unit, check, doc[, choices,
 // applies_to]); the type, the setter and the default come from the field itself.

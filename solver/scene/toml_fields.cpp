@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/scene/toml_fields.hpp"
 
 #include <cmath>

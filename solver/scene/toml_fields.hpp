@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A TOML table read field by field (the scene reader's only access to toml++). Every key read
 // is remembered, so finish() can refuse keys nobody asked for (a typo must not be silently
 // ignored); every failure names the file, line and field: "FILE:LINE: body[0].spring.ks: ...".

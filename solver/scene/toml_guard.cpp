@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/scene/toml_guard.hpp"
 
 #include "core/errors.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A scan of a scene's TOML text before toml++ parses it: how deep its tables, arrays, inline
 // tables and dotted keys nest. toml++ builds (and frees) nested tables by recursion, so a dotted
 // key of 30,000 components overflows the stack; this scan is a loop and refuses such a text with

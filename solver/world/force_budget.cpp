@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/world/force_budget.hpp"
 
 #include "core/errors.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The force budget: what each term of eq. 3.1 (the table of solver/forces/force_terms.hpp:
 // body, fluid, volume, gravity) does to each body, and what the colliders do (collision:
 // m Δv / dt of the last step's collision phase, the colliders and, with contact_distance > 0,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/world/gas_control.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Controls that set a body's gas amount N (eq. 3.57, P = N / V) over time.
 //
 // Breathing (seed 5.2, the game's space blobs): every `period` seconds N is re-drawn uniformly

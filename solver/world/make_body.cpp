@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/world/make_body.hpp"
 
 #include "core/activity.hpp"

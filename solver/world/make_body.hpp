@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Bodies made from a scene's specs: the mesh built and checked, the rest state measured with the
 // force terms' own kernels (SPH rest densities, the fluid strength, the gas caps' volume). Above
 // the forces, since it uses them; the body itself (solver/model/soft_body.hpp) is below them.

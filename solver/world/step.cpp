@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // One time step of the world (seed Fig. 4-20) in named stages, as Box2D's solver runs its
 // stages: plan what rides in the integration's pass, advance every body (the composite force
 // 3.1 and the scheme's update), collide, check. Each stage is timed under its phases.

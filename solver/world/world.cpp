@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/world/world.hpp"
 
 #include "core/errors.hpp"

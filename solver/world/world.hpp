@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The simulation: soft bodies, rigid colliders, an integrator, and the step of seed Fig. 4-20.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // core/files.hpp and core/locks.hpp against hostile paths: devices, FIFOs, planted links, one
 // file under two names, a second owner, a dead owner's scratch folder.
 #include "core/files.hpp"

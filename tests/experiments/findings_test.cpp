@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The seed's findings on its own scenes (chapters 5 and 6), each with its tolerance. Shorter
 // runs than the committed results (results/experiments), sized for the test suite; the
 // findings this model does not reproduce are reported in results/experiments/README.md and

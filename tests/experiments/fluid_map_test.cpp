@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The fluid map's findings (tools/fluid_map.py, results/experiments/README.md "The fluid map"),
 // each as the direction it showed, on runs shorter than the map's. The wine-glass blob at
 // Table 5-1's weights; beta, the fluid strength S and the pressure form as the map sets them.

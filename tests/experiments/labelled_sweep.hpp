@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A sweep of a built-in scene into a fresh folder, its runs by label ("beta=1"): the experiments
 // tests' common fixture.
 #pragma once

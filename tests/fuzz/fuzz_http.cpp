@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Fuzz target: the path of an HTTP request to `softlab view --serve`. Any bytes as the request
 // target must give a status, never a crash, a throw, a hang or a sanitizer report; and when the
 // status is 200 the file lies under the served folder (links resolved), never outside it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Fuzz target: the ply reader must answer any bytes with a result or an InputError, never a
 // crash, a hang or a sanitizer report.
 #include "solver/mesh/mesh_io.hpp"

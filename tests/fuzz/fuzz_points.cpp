@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Fuzz target: the point-set reader of `softlab neighbors` must answer any bytes with points or
 // an InputError, never a crash, a hang or a sanitizer report.
 #include "solver/mesh/mesh_io.hpp"

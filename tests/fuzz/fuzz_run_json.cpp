@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Fuzz target: `softlab view` on a frames folder whose run.json (and so every name it gives) is
 // hostile. The folder holds one real frame, its series, a CSV beside it and a secret outside it;
 // each input becomes run.json and the page is packed. Any bytes must give a page or an

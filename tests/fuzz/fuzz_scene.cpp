@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Fuzz target: the scene parser and validator must answer any bytes with a scene or an
 // InputError, never a crash, a hang or a sanitizer report.
 #include "solver/scene/scene.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Fuzz target: the --set language. Each line of the input is one KEY=VALUE (or a sweep's
 // KEY=V1,V2,...), applied to the default scene before it is read: any bytes must give a scene,
 // an InputError or a UsageError, never a crash, a hang or a sanitizer report (paths of any

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Fuzz target: a sweep's summary as --resume and --merge read it back. Any bytes must give a
 // summary or an InputError; the rows it keeps split into fields, and comparing it with a sweep's
 // identity names a difference or none. Never a crash, a hang or a sanitizer report.

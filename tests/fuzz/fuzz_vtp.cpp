@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Fuzz target: the .vtp and .pvd readers (softlab view reads them) must answer any bytes with a
 // result or an InputError, never a crash, a hang or a sanitizer report.
 #include "core/types.hpp"

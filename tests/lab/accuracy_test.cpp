@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The accuracy lab: its cases and measures behave as the theory of each integrator says.
 #include "lab/cases.hpp"
 #include "lab/run_util.hpp"

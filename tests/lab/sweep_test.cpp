@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // softlab sweep: the Cartesian product, one CSV per run identical to a run alone, the summary.
 #include "lab/sweep.hpp"
 #include "lab/sweep_files.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/mesh/mesh_io.hpp"
 #include "solver/mesh/generators.hpp"
 #include "test_util.hpp"

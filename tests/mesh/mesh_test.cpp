@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/mesh/mesh.hpp"
 #include "solver/mesh/generators.hpp"
 #include "solver/mesh/mesh_io.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The stored point order (solver/mesh/point_order.hpp): reverse Cuthill–McKee is a permutation
 // that brings every spring's ends near each other, the renumbered mesh is the same surface, and
 // a body built from a mesh keeps the mesh's own numbering for what the user sees.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Every backend answers exactly like `brute`, list for list, on random, clustered, degenerate
 // and extreme inputs, in float and in double.
 #include "neighbors/brute.hpp"

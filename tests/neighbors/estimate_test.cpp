@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The answer-size estimate a search checks before it builds an answer (NeighborSearch::
 // estimated_entries): it must not depend on how the points are numbered.
 #include "neighbors/neighbor_search.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The inner kernels of the cell-list backends, each SIMD kernel against its scalar twin and the
 // standard library: the distance test, the list sort, the counting sort's prefix sum.
 #include "neighbors/distance_kernels.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // softlab run --force-budget: one CSV row per frame, body and term; the same state hash as the
 // run without it; force_* arrays in the vtp frames equal to the budget's forces.
 #include "run/budget_table.hpp"

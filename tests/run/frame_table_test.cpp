@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A frame's measures are numbers or the run stops: no CSV cell is ever empty for want of one.
 #include "run/frame_table.hpp"
 #include "core/errors.hpp"

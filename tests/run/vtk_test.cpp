@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The .vtp frames hold the solver's state bit for bit, and the reader names what is wrong with a
 // file. (tests/tools/vtk_series_test.py reads the same files with VTK's own reader.)
 #include "run/vtk_files.hpp"

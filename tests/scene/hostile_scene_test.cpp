@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Scene files and --set values a hostile or careless user would give: deep nesting, values past
 // their physical range, scenes past the limits, bytes that are not text, files that are not files.
 #include "scene/scene_text.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/scene/scene.hpp"
 #include "scene/scene_text.hpp"
 #include "solver/scene/builtin_scenes.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // What the scene tests share: a body's lines to append to a scene text, and the parse of a text
 // as the file s.toml in the working folder.
 #pragma once

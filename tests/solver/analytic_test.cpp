@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The solver against analytic answers, each with its tolerance stated.
 #include "solver/forces/pressure_force.hpp"
 #include "solver/forces/spring_force.hpp"

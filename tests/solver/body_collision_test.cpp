@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Contacts between bodies: the broad phase (only points inside another body's grown box are
 // searched) against an all-pairs reference written out here, bit for bit, with every backend.
 #include "solver/collision/body_collision.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The solver at the extremes: every case either runs stably or stops through the blow-up
 // detector with its message — never a crash, a hang, or a non-finite number in the CSV.
 #include "core/errors.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The fluid strength S (solver/forces/fluid_strength.hpp): the closed form against a finite-difference
 // probe of the real force kernels on three meshes, a scene's strength setting k, and the SPH
 // search's answer to a blown-up point.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The force budget (solver/world/force_budget.hpp): a term with weight zero is zero, the internal
 // terms net to zero (Newton's third law), a body resting on a floor is held by it as statics
 // says, and measuring never changes the trajectory.

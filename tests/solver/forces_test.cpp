@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "core/errors.hpp"
 #include "solver/forces/gravity_force.hpp"
 #include "solver/forces/pressure_force.hpp"

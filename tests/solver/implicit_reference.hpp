@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The implicit Euler step of a spring system, solved by Newton's method on dense matrices: the
 // reference the position-based and local/global schemes converge to. With the other forces F
 // explicit (taken at the start of the step) and damping c on each spring's relative velocity,

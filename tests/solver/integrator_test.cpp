@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Each integrator reproduces its formula on a two-point, one-spring system, for two steps
 // (the second step exercises the schemes that remember the previous Δv).
 #include "solver/integrators/integrator.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The force kernels (each spring and triangle evaluated once, then gathered per point) against
 // the per-endpoint evaluation they replace, written out here as the reference: every point
 // sums its springs' and triangles' terms itself. Three meshes (a UV sphere, an icosphere, an

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The large-step schemes against closed forms and against the implicit Euler step they
 // approach: XPBD (solver/integrators/xpbd.hpp) and fast mass-spring (solver/integrators/fast_mass_spring.hpp).
 #include "implicit_reference.hpp"

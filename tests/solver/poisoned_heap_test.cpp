@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Results that do not depend on what the heap held before: in this binary every `new` returns
 // memory filled with 0xFF bytes (a NaN in every double), so a value read before it is written
 // (an Eigen vector is not zeroed by its default constructor, nor by std::map's operator[])

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Behaviour that must not move: the state hashes and the default scene's CSV of a reference run
 // made before the layer restructuring (tests/data/reference_*). A change meant to alter the
 // trajectories (a new force form, say) updates these files in the same commit and says why.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The pieces the seed's experiments add to the solver: mesh colliders, the caps of open
 // meshes, contacts between bodies, breathing and the lung constraint.
 #include "solver/collision/mesh_collider.hpp"

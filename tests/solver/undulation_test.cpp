@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The undulation measure (solver/measures/measures.hpp) on analytic shapes of an icosphere: nothing at
 // rest or under a shift, a scaling or a stretch into an ellipsoid (degree <= 2 is removed);
 // for a zonal wave R (1 + A P_l(cos theta)), the RMS A / sqrt(2l + 1) and the wavelength

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A run stopped by SIGTERM or Ctrl-C (SIGINT) finishes its frame, keeps every row, marks the run
 // as interrupted and exits with 128 + the signal: tested on a real child process.
 #include "test_util.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // softlab-render: offscreen pictures of mesh frames (OBJ/PLY written by softlab run/sweep
 // --frames-out), rendered by Mesa's OSMesa software OpenGL and written as PNG with libpng.
 // Several frame sets side by side make one strip, like the seed's figures (frames 100, 1000,

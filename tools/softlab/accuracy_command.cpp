@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // softlab accuracy: the lab's studies, by name from their table (lab/studies.hpp).
 #include "commands.hpp"
 #include "lab/studies.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The sub-commands of `softlab`: one function per command declares its options on its CLI11
 // sub-app and returns what runs it. The table in main.cpp names each once, with its help line.
 #pragma once

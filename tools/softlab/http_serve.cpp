@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "http_serve.hpp"
 
 #include "core/errors.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A static file server for `softlab view --serve`: GET and HEAD of the files under one folder,
 // on 127.0.0.1 only, until SIGINT or SIGTERM.
 //

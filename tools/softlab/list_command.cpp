@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // softlab list: what is built in, read from each concept's own table.
 #include "commands.hpp"
 #include "lab/studies.hpp"

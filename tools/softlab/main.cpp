@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // softlab — the command-line front end. Each sub-command is one function (its own file here)
 // and one line of the table below.
 #include "commands.hpp"

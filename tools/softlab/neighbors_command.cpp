@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // softlab neighbors: every pair within a radius in the user's own points, with one backend or
 // all of them side by side (each checked against brute force).
 #include "commands.hpp"

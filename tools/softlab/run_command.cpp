@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // softlab run: one scene, its CSV, summary and mesh frames.
 #include "commands.hpp"
 #include "core/files.hpp"

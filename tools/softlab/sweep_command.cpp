@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // softlab sweep: a scene over the Cartesian product of --set values (lab/sweep.hpp).
 #include "commands.hpp"
 #include "lab/sweep.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The page of a sweep's summary.csv (view_page.hpp), each run linked to its frames' page.
 #include "core/errors.hpp"
 #include "core/files.hpp"

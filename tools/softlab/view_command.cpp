@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // softlab view: the browser page of a run's frames or a sweep's output (view_page.hpp), and
 // --serve PORT to look at it from another machine.
 #include "commands.hpp"

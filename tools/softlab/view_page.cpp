@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "view_page.hpp"
 
 #include "core/activity.hpp"

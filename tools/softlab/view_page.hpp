@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `softlab view`: a self-contained page beside a run's VTK frames (run/vtk_frames.hpp) or a
 // sweep's summary.csv, that works from file:// with no network.
 //
