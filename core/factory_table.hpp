@@ -4,8 +4,12 @@
 // constructing Concrete<Real>(options) when it takes the options and Concrete<Real>() otherwise.
 #pragma once
 
+#include "core/errors.hpp"
+
+#include <deque>
 #include <memory>
 #include <ostream>
+#include <span>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -41,6 +45,33 @@ constexpr FactoryEntry<Product, Options> entry(std::string_view name, std::strin
   return {name, doc, make_concrete<Product, Concrete, float, Options>,
           make_concrete<Product, Concrete, double, Options>};
 }
+
+// A table of entries made by name: the built-in ones, in order, then those a program adds
+// (RegisterBackend, RegisterIntegrator: a registration object at namespace scope, so before
+// main). Entries never move once added, so a Chosen entry stays valid; adding is not safe while
+// another thread reads the table. A name already in the table is refused.
+template <class Entry>
+class FactoryTable {
+ public:
+  explicit FactoryTable(std::span<const Entry> builtin, std::string_view what)
+      : entries_(builtin.begin(), builtin.end()), what_(what) {}
+
+  const Entry& add(const Entry& entry) {
+    for (const Entry& e : entries_)
+      if (e.name == entry.name)
+        throw InternalError("a " + std::string(what_) + " called '" + std::string(entry.name) +
+                            "' is already in the table");
+    return entries_.emplace_back(entry);
+  }
+  [[nodiscard]] auto begin() const { return entries_.begin(); }
+  [[nodiscard]] auto end() const { return entries_.end(); }
+  [[nodiscard]] std::size_t size() const { return entries_.size(); }
+  [[nodiscard]] const Entry& operator[](std::size_t i) const { return entries_[i]; }
+
+ private:
+  std::deque<Entry> entries_;
+  std::string_view what_;
+};
 
 // An entry of a table chosen by name where the name comes in (a scene file, --set, a study's
 // code). It holds the entry, so the name is looked up once, there, and an unknown one is refused

@@ -30,8 +30,14 @@ constexpr std::array kBackends{
     backend<DynamicGrid>("dynamic_grid", "the seed's collision grid (4.3): NP = cbrt(N) cells per axis"),
 };
 
+FactoryTable<BackendInfo>& table() {
+  static FactoryTable<BackendInfo> t(kBackends, "neighbour-search backend");
+  return t;
+}
+
 }  // namespace
 
-std::span<const BackendInfo> backends() { return kBackends; }
+const FactoryTable<BackendInfo>& backends() { return table(); }
+const BackendInfo& add_backend(const BackendInfo& entry) { return table().add(entry); }
 
 }  // namespace softlab::neighbors

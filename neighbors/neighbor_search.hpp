@@ -97,9 +97,24 @@ class NeighborSearch {
 };
 
 // The backends, in the order `softlab list` shows them: {name, one-line doc, factories}. Adding
-// a backend is its file pair and one line of this table (neighbors/backends.cpp).
+// a backend is its file pair and one line of this table (neighbors/backends.cpp); a program of
+// its own adds one with RegisterBackend.
 using BackendInfo = FactoryEntry<NeighborSearch, BackendOptions>;
-[[nodiscard]] std::span<const BackendInfo> backends();
+[[nodiscard]] const FactoryTable<BackendInfo>& backends();
+// Adds a backend to the table (before main: see RegisterBackend); returns the stored entry.
+const BackendInfo& add_backend(const BackendInfo& entry);
+
+// Registers Backend<Real> (a NeighborSearch<Real> constructible from BackendOptions or from
+// nothing) for float and double when constructed. At namespace scope in a program's own source:
+//   static const softlab::neighbors::RegisterBackend<MyGrid> my_grid("my_grid", "one line");
+// and every reader of the table sees it: scenes (backend = "my_grid"), --set, the CLI, sweeps.
+// The name and doc must outlive the program (string literals).
+template <template <class> class Backend>
+struct RegisterBackend {
+  RegisterBackend(std::string_view name, std::string_view doc) {
+    add_backend(entry<NeighborSearch, BackendOptions, Backend>(name, doc));
+  }
+};
 
 // The backend called `name`; throws InputError naming the known ones for an unknown name.
 [[nodiscard]] const BackendInfo& find_backend(std::string_view name);

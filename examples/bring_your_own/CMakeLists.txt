@@ -7,10 +7,16 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(softlab 0.1 REQUIRED)
 
-# Every backend of the installed table against brute force, on the consumer's own points.
-add_executable(compare_backends compare_backends.cpp)
-target_link_libraries(compare_backends PRIVATE softlab::neighbors)
+# The example's own backend (my_grid.hpp) and integrator (velocity_verlet.hpp), added to softlab's
+# tables by registrations.cpp.
+add_library(my_methods OBJECT registrations.cpp)
+target_link_libraries(my_methods PUBLIC softlab::solver)
 
-# A built-in scene run through the solver: the state hash `softlab run` prints.
+# Every backend of the table, the example's included, against brute force on random points.
+add_executable(compare_backends compare_backends.cpp)
+target_link_libraries(compare_backends PRIVATE my_methods softlab::neighbors)
+
+# A built-in scene run through the solver, with KEY=VALUE settings (backend=my_grid,
+# integrator=velocity_verlet): the state hash `softlab run` prints.
 add_executable(run_scene run_scene.cpp)
-target_link_libraries(run_scene PRIVATE softlab::solver)
+target_link_libraries(run_scene PRIVATE my_methods softlab::solver)

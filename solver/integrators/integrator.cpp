@@ -35,17 +35,23 @@ constexpr std::array kIntegrators{
                            "implicit Euler by local/global steps, one factor per topology (Liu 2013)"),
 };
 
+FactoryTable<IntegratorInfo>& table() {
+  static FactoryTable<IntegratorInfo> t(kIntegrators, "integrator");
+  return t;
+}
+
 }  // namespace
 
-std::span<const IntegratorInfo> integrators() { return kIntegrators; }
+const FactoryTable<IntegratorInfo>& integrators() { return table(); }
+const IntegratorInfo& add_integrator(const IntegratorInfo& entry) { return table().add(entry); }
 
 std::vector<std::string> integrator_names() {
   std::vector<std::string> names;
-  for (const IntegratorInfo& i : kIntegrators) names.emplace_back(i.name);
+  for (const IntegratorInfo& i : integrators()) names.emplace_back(i.name);
   return names;
 }
 
-const IntegratorInfo& find_integrator(std::string_view name) { return named_entry(kIntegrators, name, "integrator"); }
+const IntegratorInfo& find_integrator(std::string_view name) { return named_entry(integrators(), name, "integrator"); }
 
 template <class Real>
 std::unique_ptr<Integrator<Real>> make_integrator(std::string_view name, const IntegratorSettings& s) {

@@ -30,11 +30,24 @@ struct IntegratorSettings {
 // The integrators, in the order `softlab list` shows them: {name, one-line doc, factories}.
 // Adding one is its file pair and one line of this table (solver/integrators/integrator.cpp).
 using IntegratorInfo = FactoryEntry<Integrator, IntegratorSettings>;
-[[nodiscard]] std::span<const IntegratorInfo> integrators();
+[[nodiscard]] const FactoryTable<IntegratorInfo>& integrators();
+// Adds an integrator to the table (before main: see RegisterIntegrator); returns the stored entry.
+const IntegratorInfo& add_integrator(const IntegratorInfo& entry);
 [[nodiscard]] std::vector<std::string> integrator_names();
 // The integrator called `name`; throws InputError naming the known ones otherwise.
 [[nodiscard]] const IntegratorInfo& find_integrator(std::string_view name);
 // An integrator chosen by name (a scene's `integrator`): looked up once, where the name comes in.
 using IntegratorChoice = Chosen<IntegratorInfo, &find_integrator>;
+
+// Registers Scheme<Real> (an Integrator<Real> constructible from IntegratorSettings or from
+// nothing) for float and double when constructed. At namespace scope in a program's own source:
+//   static const softlab::RegisterIntegrator<VelocityVerlet> verlet("velocity_verlet", "one line");
+// and scenes, --set integrator=..., the CLI and sweeps see it. Name and doc: string literals.
+template <template <class> class Scheme>
+struct RegisterIntegrator {
+  RegisterIntegrator(std::string_view name, std::string_view doc) {
+    add_integrator(entry<Integrator, IntegratorSettings, Scheme>(name, doc));
+  }
+};
 
 }  // namespace softlab::solver

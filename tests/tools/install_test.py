@@ -5,8 +5,10 @@
     default scene to the build tree's state hash, and finds the meshes in the moved prefix (a mesh
     removed from there is missed, by its path there);
   * examples/bring_your_own, its own CMake project, configures against the moved prefix with
-    find_package(softlab), builds, and its programs agree with softlab: every backend's lists
-    equal brute force's, and the default scene's state hash is the CLI's;
+    find_package(softlab) and builds with warnings as errors. Its own backend and integrator,
+    registered from its code, join softlab's tables: every backend's lists, its my_grid's too,
+    equal brute force's, and a pair my_grid is made to miss fails that comparison; the default
+    scene gives the CLI's state hash, also with backend=my_grid, and runs with its integrator;
   * examples/pkg_config_consumer.cpp builds from `pkg-config --cflags --libs softlab` alone;
   * every installed header compiles on its own, warnings as errors (Eigen as a system header).
 
@@ -68,14 +70,27 @@ def main():
     # A CMake project of its own, against the moved prefix.
     example = os.path.join(work, "example")
     run("cmake", "-S", os.path.join(source, "examples", "bring_your_own"), "-B", example, "-G", "Ninja",
-        "-DCMAKE_BUILD_TYPE=Release", "-DCMAKE_PREFIX_PATH=" + prefix, env=env)
+        "-DCMAKE_BUILD_TYPE=Release", "-DCMAKE_CXX_FLAGS=-Wall -Wextra -Werror", "-DCMAKE_PREFIX_PATH=" + prefix,
+        env=env)
     run("cmake", "--build", example, env=env)
-    lists = run(os.path.join(example, "compare_backends"), env=env).stdout
+    compare = os.path.join(example, "compare_backends")
+    lists = run(compare, env=env).stdout
     print(lists, end="")
-    ours = state_hash(run(os.path.join(example, "run_scene"), "default", "5", env=env).stdout)
-    if ours != installed:
-        fail(f"the example's run_scene gives state hash {ours}, softlab {installed}")
-    print("find_package(softlab): the example builds; its state hash is softlab's")
+    if not re.search(r"^my_grid +\d+ entries same as brute$", lists, re.M):
+        fail("the example's registered backend my_grid is not compared, or differs")
+    planted = run(compare, env=dict(env, MY_GRID_PLANT_BUG="1"), expect=1).stdout
+    if not re.search(r"^my_grid .*DIFFERENT$", planted, re.M):
+        fail("a pair my_grid misses is not caught:\n" + planted)
+    scene = os.path.join(example, "run_scene")
+    for settings in ([], ["backend=my_grid"]):
+        ours = state_hash(run(scene, "default", "5", *settings, env=env).stdout)
+        if ours != installed:
+            fail(f"the example's run_scene {settings} gives state hash {ours}, softlab {installed}")
+    verlet = run(scene, "default", "5", "integrator=velocity_verlet", env=env).stdout
+    if "integrator velocity_verlet" not in verlet or state_hash(verlet) == installed:
+        fail("the example's integrator did not run:\n" + verlet)
+    print("find_package(softlab): the example builds; its backend and integrator are in the tables, "
+          "its state hash is softlab's; a missed pair is caught")
 
     # One file and pkg-config.
     pc_env = dict(env, PKG_CONFIG_PATH=os.path.join(prefix, "lib", "pkgconfig"))
