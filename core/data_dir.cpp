@@ -33,16 +33,19 @@ fs::path installed_data_dir() {
   return fs::is_directory(share / "meshes", ec) ? share : fs::path();
 }
 
-fs::path mesh_dir() {
-  if (fs::path env = from_env("SOFTLAB_MESH_DIR"); !env.empty()) return env;
+namespace {
+
+// One part of the data: its own variable, else the installed folder's `part`, else the source's.
+fs::path data_part(const char* env_name, const char* part, const char* source) {
+  if (fs::path env = from_env(env_name); !env.empty()) return env;
   const fs::path installed = installed_data_dir();
-  return installed.empty() ? fs::path(SOFTLAB_SOURCE_MESH_DIR) : installed / "meshes";
+  return installed.empty() ? fs::path(source) : installed / part;
 }
 
-fs::path view_dir() {
-  if (fs::path env = from_env("SOFTLAB_VIEW_DIR"); !env.empty()) return env;
-  const fs::path installed = installed_data_dir();
-  return installed.empty() ? fs::path(SOFTLAB_SOURCE_VIEW_DIR) : installed / "view";
-}
+}  // namespace
+
+fs::path mesh_dir() { return data_part("SOFTLAB_MESH_DIR", "meshes", SOFTLAB_SOURCE_MESH_DIR); }
+
+fs::path view_dir() { return data_part("SOFTLAB_VIEW_DIR", "view", SOFTLAB_SOURCE_VIEW_DIR); }
 
 }  // namespace softlab

@@ -67,6 +67,7 @@ class FactoryTable {
   [[nodiscard]] auto end() const { return entries_.end(); }
   [[nodiscard]] std::size_t size() const { return entries_.size(); }
   [[nodiscard]] const Entry& operator[](std::size_t i) const { return entries_[i]; }
+  [[nodiscard]] std::string_view what() const { return what_; }  // "integrator": for messages
 
  private:
   std::deque<Entry> entries_;

@@ -153,9 +153,7 @@ void NeighborSearch<Real>::do_query_points(std::span<const Vec3<Real>> queries, 
   });
 }
 
-const BackendInfo& find_backend(std::string_view name) {
-  return named_entry(backends(), name, "neighbour-search backend");
-}
+const BackendInfo& find_backend(std::string_view name) { return named_entry(backends(), name, backends().what()); }
 
 template <class Real>
 std::unique_ptr<NeighborSearch<Real>> make_neighbor_search(std::string_view name, const BackendOptions& options) {

@@ -51,7 +51,9 @@ std::vector<std::string> integrator_names() {
   return names;
 }
 
-const IntegratorInfo& find_integrator(std::string_view name) { return named_entry(integrators(), name, "integrator"); }
+const IntegratorInfo& find_integrator(std::string_view name) {
+  return named_entry(integrators(), name, integrators().what());
+}
 
 template <class Real>
 std::unique_ptr<Integrator<Real>> make_integrator(std::string_view name, const IntegratorSettings& s) {
