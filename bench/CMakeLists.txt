@@ -1,7 +1,11 @@
-# Google Benchmark suites, one binary. Names follow suite/what/param:value/... (see docs/performance.md "Benchmarks").
-add_executable(softlab_bench main.cpp neighbors_bench.cpp collision_bench.cpp solver_bench.cpp kernels_bench.cpp)
-softlab_expose_headers(softlab_bench PRIVATE bench)
-target_link_libraries(softlab_bench PRIVATE softlab_run benchmark::benchmark)
+# Google Benchmark suites, one library (softlab::bench installed: a project's NAME_bench runs
+# them) and one binary. Names follow suite/what/param:value/... (see docs/performance.md "Benchmarks").
+add_library(softlab_bench_suites STATIC run_benchmarks.cpp neighbors_bench.cpp collision_bench.cpp solver_bench.cpp
+            kernels_bench.cpp)
+softlab_expose_headers(softlab_bench_suites PUBLIC bench)
+target_link_libraries(softlab_bench_suites PUBLIC softlab_run benchmark::benchmark)
+add_executable(softlab_bench main.cpp)
+target_link_libraries(softlab_bench PRIVATE softlab_bench_suites)
 
 # The Bullet peer series, when Bullet 3 (Debian libbullet-dev) is installed.
 find_package(Bullet CONFIG QUIET)

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Benchmarks register through this list, run from main() once every static object exists
-// (built-in scene tables, caches), instead of through static initialisers.
+// Series linked into one program only (the Bullet peer series) register through this list, run
+// by run_benchmarks (suites.hpp) once every static object exists, not by static initialisers.
 #pragma once
 
 #include <functional>

@@ -9,7 +9,7 @@
 // Counters: fps, cells in the grid, density (points per cell, the seed's measure), occupied
 // (points per non-empty cell), pairs per frame.
 #include "bench/bench_points.hpp"
-#include "bench/bench_registry.hpp"
+#include "bench/suites.hpp"
 #include "neighbors/dynamic_grid.hpp"
 #include "run/thread_limit.hpp"
 
@@ -60,6 +60,8 @@ void run_collision(benchmark::State& state, std::size_t n, double cell) {
   state.counters["pairs"] = pair_sum / it;
 }
 
+}  // namespace
+
 void register_collision_benchmarks() {
   for (std::size_t n : {1000, 3000, 5000, 7000}) {
     for (int cell = 5; cell <= 30; ++cell)
@@ -75,7 +77,4 @@ void register_collision_benchmarks() {
   }
 }
 
-const Registrar registrar(register_collision_benchmarks);
-
-}  // namespace
 }  // namespace softlab::bench

@@ -30,7 +30,7 @@
 //              that rides in this pass, per point its incident-triangle list
 // The symplectic Euler step of these scenes has one pass over the points, and an icosphere has
 // no caps, so the pressure's gather is inside integrate (World::step; solver/kernels/phase_times.hpp).
-#include "bench/bench_registry.hpp"
+#include "bench/suites.hpp"
 #include "run/thread_limit.hpp"
 #include "solver/kernels/point_simd.hpp"
 #include "solver/scene/library.hpp"
@@ -149,6 +149,8 @@ Scene no_sph_icosphere(int subdivisions) {
   return s;
 }
 
+}  // namespace
+
 void register_kernel_benchmarks() {
   for (int threads : {1, 2}) {
     const std::size_t n = std::size_t{1} << 24;  // 3 x 128 MiB: far beyond every cache
@@ -179,7 +181,4 @@ void register_kernel_benchmarks() {
   }
 }
 
-const Registrar registrar(register_kernel_benchmarks);
-
-}  // namespace
 }  // namespace softlab::bench

@@ -10,7 +10,7 @@
 // the next of several pre-moved frames. Counters: fps (frames per second), pairs per frame,
 // mean neighbours per point, memory of the index in bytes, ms_build and ms_query.
 #include "bench/bench_points.hpp"
-#include "bench/bench_registry.hpp"
+#include "bench/suites.hpp"
 #include "neighbors/distance_kernels.hpp"
 #include "neighbors/kdtree.hpp"
 #include "neighbors/neighbor_search.hpp"
@@ -74,6 +74,8 @@ void add(const std::string& name, std::string_view backend, std::size_t n, int t
       ->UseRealTime();
 }
 
+}  // namespace
+
 void register_neighbor_benchmarks() {
   // Fig. 4-7: 500 to 6,000 points in steps of 500, every backend.
   for (const neighbors::BackendInfo& info : neighbors::backends())
@@ -124,7 +126,4 @@ void register_neighbor_benchmarks() {
       }
 }
 
-const Registrar registrar(register_neighbor_benchmarks);
-
-}  // namespace
 }  // namespace softlab::bench

@@ -18,7 +18,7 @@
 //
 // Counters: points, and the mean wall time of each phase (ms_neighbors, ms_spring, ms_sph,
 // ms_pressure, ms_gravity, ms_integrate, ms_collide).
-#include "bench/bench_registry.hpp"
+#include "bench/suites.hpp"
 #include "neighbors/neighbor_search.hpp"
 #include "run/thread_limit.hpp"
 #include "solver/scene/builtin_scenes.hpp"
@@ -88,6 +88,8 @@ benchmark::internal::Benchmark* add(const std::string& name, std::shared_ptr<con
 
 constexpr int kIntegratorSteps = 100;
 
+}  // namespace
+
 void register_solver_benchmarks() {
   for (const BuiltinScene& b : builtin_scenes())
     for (const neighbors::BackendInfo& info : neighbors::backends()) {
@@ -134,7 +136,4 @@ void register_solver_benchmarks() {
   }
 }
 
-const Registrar registrar(register_solver_benchmarks);
-
-}  // namespace
 }  // namespace softlab::bench

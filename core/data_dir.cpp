@@ -17,6 +17,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
+fs::path& fallback() {
+  static fs::path dir;
+  return dir;
+}
+
 fs::path from_env(const char* name) {
   const char* value = std::getenv(name);
   return value && *value ? fs::path(value) : fs::path();
@@ -28,10 +33,14 @@ fs::path installed_data_dir() {
   if (fs::path env = from_env("SOFTLAB_DATA_DIR"); !env.empty()) return env;
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);  // the file itself, wherever it was moved
-  if (ec || !exe.has_parent_path()) return {};
-  fs::path share = exe.parent_path().parent_path() / "share" / "softlab";
-  return fs::is_directory(share / "meshes", ec) ? share : fs::path();
+  if (!ec && exe.has_parent_path()) {
+    fs::path share = exe.parent_path().parent_path() / "share" / "softlab";
+    if (fs::is_directory(share / "meshes", ec)) return share;
+  }
+  return fallback();
 }
+
+void set_fallback_data_dir(fs::path dir) { fallback() = std::move(dir); }
 
 namespace {
 

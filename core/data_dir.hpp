@@ -9,8 +9,13 @@
 namespace softlab {
 
 // The installed data folder: $SOFTLAB_DATA_DIR when set, else share/softlab beside the running
-// executable's bin/ when that holds meshes; empty when neither (a build tree).
+// executable's bin/ when that holds meshes, else the folder set_fallback_data_dir named; empty
+// when none (a build tree).
 [[nodiscard]] std::filesystem::path installed_data_dir();
+
+// The data folder of the installed softlab a program was built against, for a program that does
+// not live in that prefix: a project's own lab (softlab_add_lab) names it first thing in main.
+void set_fallback_data_dir(std::filesystem::path dir);
 
 // The meshes: $SOFTLAB_MESH_DIR, else installed_data_dir()/meshes, else the source tree's data/meshes.
 [[nodiscard]] std::filesystem::path mesh_dir();

@@ -1,10 +1,9 @@
-find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One test binary per source folder it mirrors; all share the helpers in test_util.hpp.
 function(softlab_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE softlab_run GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE softlab_run softlab_harness GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     SOFTLAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -31,13 +30,18 @@ softlab_test(solver_tests
   solver/fluid_strength_test.cpp
   solver/large_step_test.cpp
   solver/body_collision_test.cpp)
+# The harness's suites over softlab's own tables: every backend against brute force, every
+# integrator's checks (harness/suites.hpp); a project's NAME_tests runs the same over its own.
+add_executable(harness_tests harness_main.cpp)
+target_link_libraries(harness_tests PRIVATE softlab_harness)
+gtest_discover_tests(harness_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 softlab_test(poisoned_heap_tests solver/poisoned_heap_test.cpp)  # its own binary: it replaces operator new
 softlab_test(run_tests run/vtk_test.cpp run/budget_table_test.cpp run/frame_table_test.cpp)
 softlab_test(lab_tests lab/accuracy_test.cpp lab/sweep_test.cpp)
 target_link_libraries(lab_tests PRIVATE softlab_lab)
 # The seed's findings: minutes of simulation, so not under the sanitizers (label experiments).
 add_executable(experiments_tests experiments/findings_test.cpp experiments/fluid_map_test.cpp)
-target_link_libraries(experiments_tests PRIVATE softlab_lab GTest::gtest GTest::gtest_main)
+target_link_libraries(experiments_tests PRIVATE softlab_lab softlab_harness GTest::gtest GTest::gtest_main)
 target_include_directories(experiments_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(experiments_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS experiments)
 

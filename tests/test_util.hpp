@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/types.hpp"
+#include "harness/expect.hpp"
 
 #include <gtest/gtest.h>
 
@@ -46,27 +47,9 @@ inline void write_text(const std::filesystem::path& p, const std::string& text) 
   std::ofstream(p, std::ios::binary) << text;
 }
 
-// Runs `f`, expects an InputError whose message contains every one of `parts`.
-// Runs f and expects an error of type E whose message holds every one of `parts`.
-template <class E>
-void expect_error(const std::function<void()>& f, std::initializer_list<std::string> parts, const char* kind) {
-  try {
-    f();
-    ADD_FAILURE() << "expected " << kind << " containing '" << *parts.begin() << "'";
-  } catch (const E& e) {
-    const std::string msg = e.what();
-    for (const std::string& p : parts)
-      EXPECT_NE(msg.find(p), std::string::npos) << "message: " << msg << "\nmissing: " << p;
-  }
-}
-
-inline void expect_input_error(const std::function<void()>& f, std::initializer_list<std::string> parts) {
-  expect_error<InputError>(f, parts, "an InputError");
-}
-
-// A usage error: an option's text, or outputs that collide (exit status 2).
-inline void expect_usage_error(const std::function<void()>& f, std::initializer_list<std::string> parts) {
-  expect_error<UsageError>(f, parts, "a UsageError");
-}
+// The harness's error expectations (harness/expect.hpp), under the tests' own names.
+using harness::expect_error;
+using harness::expect_input_error;
+using harness::expect_usage_error;
 
 }  // namespace softlab::test

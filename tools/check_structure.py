@@ -3,7 +3,7 @@
 
   check_structure.py layers ROOT   an #include that crosses a layer the wrong way: the layers,
                                    lowest first, are core/ < neighbors/ < solver/ < run/ < lab/ < bench/,
-                                   tools/; a file may include its own folder and those below it,
+                                   harness/, tools/; a file may include its own folder and those below it,
                                    tests/ anything
   check_structure.py sizes ROOT    a source file over 400 lines or a function over 80, unless a
                                    comment holding "long:" says why (above the function, or in
@@ -30,6 +30,7 @@ ALLOWED = {
     "run": {"core", "neighbors", "solver"},
     "lab": {"core", "neighbors", "solver", "run"},
     "bench": {"core", "neighbors", "solver", "run"},
+    "harness": {"core", "neighbors", "solver", "run"},
     "tools": {"core", "neighbors", "solver", "run", "lab"},
 }
 LAYERS = set(ALLOWED) | {"tests"}
@@ -43,7 +44,7 @@ SOURCES = (".cpp", ".hpp", ".h", ".cc", ".in")
 
 
 MAX_FILE, MAX_FUNCTION = 400, 80
-FOLDERS = ("core", "neighbors", "solver", "run", "lab", "bench", "tools", "tests")
+FOLDERS = ("core", "neighbors", "solver", "run", "lab", "bench", "harness", "tools", "tests")
 START = re.compile(r"^\s*[\w:<>,~&*\[\]\s]+\([^;]*\)\s*(const)?\s*(override)?\s*(noexcept)?\s*(->\s*[\w:<>]+\s*)?\{\s*$")
 CONTROL = re.compile(r"^\s*(if|for|while|switch|catch|else|do|return)\b")
 

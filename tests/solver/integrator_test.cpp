@@ -329,13 +329,10 @@ TEST(Integrators, AFinishingBlockCompletesTheForceBeforeTheUpdate) {
   }
 }
 
-TEST(Integrators, AllAreListedAndConstructible) {
-  for (const IntegratorInfo& i : integrators()) {
-    EXPECT_EQ(make_integrator<float>(i.name)->name(), i.name);
-    EXPECT_EQ(make_integrator<double>(i.name)->name(), i.name);
-    EXPECT_EQ(&find_integrator(i.name), &i);
-    EXPECT_FALSE(i.doc.empty()) << i.name;
-  }
+// Each integrator's own checks (free fall, a spring's period, momentum, 1 and 2 threads) are the
+// harness's (harness/integrator_suite.cpp); here, the table's lookup.
+TEST(Integrators, NamesFindTheirEntryAndUnknownOnesAreRefused) {
+  for (const IntegratorInfo& i : integrators()) EXPECT_EQ(&find_integrator(i.name), &i);
   test::expect_input_error([] { (void)find_integrator("leapfrog"); }, {"unknown integrator 'leapfrog'", "rk4"});
 }
 

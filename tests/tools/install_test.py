@@ -5,10 +5,11 @@
     default scene to the build tree's state hash, and finds the meshes in the moved prefix (a mesh
     removed from there is missed, by its path there);
   * examples/bring_your_own, its own CMake project, configures against the moved prefix with
-    find_package(softlab) and builds with warnings as errors. Its own backend and integrator,
-    registered from its code, join softlab's tables: every backend's lists, its my_grid's too,
-    equal brute force's, and a pair my_grid is made to miss fails that comparison; the default
-    scene gives the CLI's state hash, also with backend=my_grid, and runs with its integrator;
+    find_package(softlab) and builds its lab (softlab_add_lab) with warnings as errors. Its own
+    backend and integrator, registered from its code, join softlab's tables: `my_lab list` shows
+    them; `my_lab run default` gives softlab's state hash, also with --backend my_grid, and runs
+    with its integrator; my_lab_tests passes the harness's suites on them, and a pair my_grid is
+    made to miss fails the exactness suite on my_grid alone; my_lab_bench times my_grid beside grid;
   * examples/pkg_config_consumer.cpp builds from `pkg-config --cflags --libs softlab` alone;
   * every installed header compiles on its own, warnings as errors (Eigen as a system header).
 
@@ -73,24 +74,41 @@ def main():
         "-DCMAKE_BUILD_TYPE=Release", "-DCMAKE_CXX_FLAGS=-Wall -Wextra -Werror", "-DCMAKE_PREFIX_PATH=" + prefix,
         env=env)
     run("cmake", "--build", example, env=env)
-    compare = os.path.join(example, "compare_backends")
-    lists = run(compare, env=env).stdout
-    print(lists, end="")
-    if not re.search(r"^my_grid +\d+ entries same as brute$", lists, re.M):
-        fail("the example's registered backend my_grid is not compared, or differs")
-    planted = run(compare, env=dict(env, MY_GRID_PLANT_BUG="1"), expect=1).stdout
-    if not re.search(r"^my_grid .*DIFFERENT$", planted, re.M):
-        fail("a pair my_grid misses is not caught:\n" + planted)
-    scene = os.path.join(example, "run_scene")
-    for settings in ([], ["backend=my_grid"]):
-        ours = state_hash(run(scene, "default", "5", *settings, env=env).stdout)
+    lab = os.path.join(example, "my_lab")
+    listed = run(lab, "list", env=env).stdout
+    for name in ("my_grid", "velocity_verlet"):
+        if not re.search(rf"^\s*{name}\b", listed, re.M):
+            fail(f"the example's {name} is not in my_lab list:\n{listed}")
+    for settings in ([], ["--backend", "my_grid"]):
+        ours = state_hash(run(lab, "run", "default", "--frames", "5", "--no-csv", *settings, env=env, cwd=work).stdout)
         if ours != installed:
-            fail(f"the example's run_scene {settings} gives state hash {ours}, softlab {installed}")
-    verlet = run(scene, "default", "5", "integrator=velocity_verlet", env=env).stdout
-    if "integrator velocity_verlet" not in verlet or state_hash(verlet) == installed:
-        fail("the example's integrator did not run:\n" + verlet)
-    print("find_package(softlab): the example builds; its backend and integrator are in the tables, "
-          "its state hash is softlab's; a missed pair is caught")
+            fail(f"my_lab run default {settings} gives state hash {ours}, softlab {installed}")
+    verlet = run(lab, "run", "default", "--frames", "5", "--no-csv", "--integrator", "velocity_verlet", env=env,
+                 cwd=work).stdout
+    if state_hash(verlet) == installed:
+        fail("my_lab run --integrator velocity_verlet gives the built-in integrator's state hash:\n" + verlet)
+    run(lab, "run", "wine_glass", "--frames", "1", "--no-csv", env=env, cwd=work)  # a mesh file from the prefix
+
+    # The exported suites on the example's entries (and on grid, beside them), then with a pair
+    # my_grid misses: the exactness suite must fail on my_grid and on nothing else.
+    tests = os.path.join(example, "my_lab_tests")
+    ours = "--gtest_filter=*/my_grid:*/velocity_verlet:*/grid"
+    passed = run(tests, ours, env=env).stdout
+    counted = re.search(r"\[  PASSED  \] (\d+) tests", passed)
+    if not counted or int(counted.group(1)) < 20:
+        fail("my_lab_tests ran too few of the harness's tests:\n" + passed[-1500:])
+    planted = run(tests, ours, env=dict(env, MY_GRID_PLANT_BUG="1"), expect=1).stdout
+    failed = set(re.findall(r"^\[  FAILED  \] (All/[^\s,]+)", planted, re.M))
+    if not failed or any(not t.endswith("/my_grid") for t in failed):
+        fail("a pair my_grid misses is not caught by the exactness suite alone:\n" + "\n".join(sorted(failed)))
+    bench = run(os.path.join(example, "my_lab_bench"), "--benchmark_filter=^neighbors/(grid|my_grid)/points:500/threads:1/",
+                "--benchmark_min_time=0.001", env=env).stdout
+    for name in ("grid", "my_grid"):
+        if not re.search(rf"^neighbors/{name}/points:500/threads:1\b", bench, re.M):
+            fail(f"my_lab_bench has no row for {name}:\n" + bench)
+    print(f"find_package(softlab), softlab_add_lab: my_lab runs softlab's scenes (state hash {installed}, also on "
+          f"my_grid); my_lab_tests passes {counted.group(1)} tests and fails {len(failed)} on a missed pair, all my_grid's; "
+          "my_lab_bench times my_grid beside grid")
 
     # One file and pkg-config.
     pc_env = dict(env, PKG_CONFIG_PATH=os.path.join(prefix, "lib", "pkgconfig"))

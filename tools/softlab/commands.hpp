@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The sub-commands of `softlab`: one function per command declares its options on its CLI11
-// sub-app and returns what runs it. The table in main.cpp names each once, with its help line.
+// sub-app and returns what runs it. The table in cli.cpp names each once, with its help line.
 #pragma once
 
 #include "solver/scene/scene.hpp"
@@ -45,5 +45,8 @@ void add_threads_option(CLI::App& sub, int& threads);
 void add_precision_option(CLI::App& sub, std::string& precision);
 // --limit NAME=N (repeatable): raises or lowers one of the limits of core/limits.hpp.
 void add_limit_option(CLI::App& sub);
+
+// The whole program: parses argv, runs the sub-command, returns the exit status (cli.cpp).
+int run_cli(int argc, char** argv);
 
 }  // namespace softlab::cli
