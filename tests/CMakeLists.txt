@@ -29,7 +29,8 @@ softlab_test(solver_tests
   solver/undulation_test.cpp
   solver/fluid_strength_test.cpp
   solver/large_step_test.cpp
-  solver/body_collision_test.cpp)
+  solver/body_collision_test.cpp
+  solver/added_term_test.cpp)
 # The harness's suites over softlab's own tables: every backend against brute force, every
 # integrator's checks (harness/suites.hpp); a project's NAME_tests runs the same over its own.
 add_executable(harness_tests harness_main.cpp)

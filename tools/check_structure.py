@@ -36,9 +36,10 @@ ALLOWED = {
 LAYERS = set(ALLOWED) | {"tests"}
 # The rooms of solver/, lowest first: a file may include its own room and those below it. A room
 # above may reach a room's names through its table alone (TABLES): the scene reader checks an
+# added force term's or
 # integrator's name, never builds one.
 ROOMS = ("kernels", "mesh", "scene", "model", "forces", "collision", "integrators", "measures", "world")
-TABLES = {"solver/integrators/table.hpp"}
+TABLES = {"solver/integrators/table.hpp", "solver/forces/added_term.hpp"}
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]([^">]+)[">]')
 SOURCES = (".cpp", ".hpp", ".h", ".cc", ".in")
 

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: MIT
-// Eq. 3.1 as one table: F_i = α F_body,i + β F_fluid,i + γ F_volume,i + δ F_gravity,i, then what the
-// colliders did. The world's step (World::forces_into), the force budget, the variants study, the
-// budget's CSV columns and `softlab list` read the terms from here, in this order. Adding a term
-// is its file pair in this folder (its force and a `..._term` pass with the TermCall signature),
-// its #include and one line of kForceTerms; its weight is a field of Weights and a scene key.
+// Eq. 3.1 as one table: F_i = α F_body,i + β F_fluid,i + γ F_volume,i + ε F_added,i + δ F_gravity,i,
+// then what the colliders did. F_added is the term a program registered and the body named
+// (added_term.hpp): none in the seed's model, so ε F_added is 0 unless a scene asks for it. The world's step
+// (World::forces_into), the force budget, the variants study, the budget's CSV columns and `softlab list` read the
+// terms from here, in this order. Adding a term is its file pair in this folder (its force and a `..._term` pass with
+// the TermCall signature), its #include and one line of kForceTerms; its weight is a field of Weights and a scene key.
 //
 // How the world evaluates a body's terms at one state:
 //   * the pass terms run in table order; the first overwrites f (no zeroing pass), the rest add;
@@ -17,6 +18,7 @@
 // Each term times its own phases (the CSV's ms_* columns).
 #pragma once
 
+#include "solver/forces/added_term.hpp"
 #include "solver/forces/gravity_force.hpp"
 #include "solver/forces/pressure_force.hpp"
 #include "solver/forces/sph_force.hpp"
@@ -103,6 +105,18 @@ inline constexpr std::array kForceTerms{
                   [](const BodyTopology& t) { return t.caps.empty(); },
                   pressure_term<float>,
                   pressure_term<double>,
+                  nullptr,
+                  nullptr},
+    ForceTermInfo{"added",
+                  "epsilon F_added: the force term a program registered and the body names (added_term)",
+                  TermKind::pass,
+                  {Phase::added, Phase::step},
+                  &Weights::epsilon,
+                  false,
+                  [](const BodySpec& s, double) { return !s.added_term.empty() && s.weights.epsilon > 0; },
+                  terms::never,
+                  added_term<float>,
+                  added_term<double>,
                   nullptr,
                   nullptr},
     ForceTermInfo{"gravity",

@@ -20,10 +20,10 @@ namespace softlab::inline solver {
 // per-point gather when it rides in that pass (a scheme with one such pass, a body without caps):
 // pressure then holds its pass over the triangles and the volume. step is the whole
 // step, so every pass of it is inside one of the phases before.
-enum class Phase { neighbors, spring, sph, pressure, gravity, integrate, collide, check, step };
+enum class Phase { neighbors, spring, sph, pressure, added, gravity, integrate, collide, check, step };
 inline constexpr std::size_t kPhaseCount = static_cast<std::size_t>(Phase::step) + 1;  // step is last
 inline constexpr std::array<std::string_view, kPhaseCount> kPhaseNames{
-    "neighbors", "spring", "sph", "pressure", "gravity", "integrate", "collide", "check", "step"};
+    "neighbors", "spring", "sph", "pressure", "added", "gravity", "integrate", "collide", "check", "step"};
 
 struct PhaseTimes {
   std::array<double, kPhaseCount> seconds{};
@@ -34,10 +34,10 @@ struct PhaseTimes {
     for (std::size_t k = 0; k < kPhaseCount; ++k) seconds[k] += o.seconds[k];
     return *this;
   }
-  // The force phases (neighbours, springs, SPH, pressure, gravity), summed.
+  // The force phases (neighbours, springs, SPH, pressure, an added term, gravity), summed.
   [[nodiscard]] double forces() const {
     const auto& s = seconds;
-    return s[0] + s[1] + s[2] + s[3] + s[4];
+    return s[0] + s[1] + s[2] + s[3] + s[4] + s[5];
   }
 };
 

@@ -26,11 +26,12 @@ enum class SphPressureForm { symmetric, seed_difference };  // Müller (L_i+L_j)
 enum class VolumeMode { enclosed, bounding_box };           // divergence theorem | eq. 3.57's B
 enum class AreaMode { third, full };                        // area/3 per corner | whole area per corner
 
-struct Weights {       // eq. 3.1
-  double alpha = 1.0;  // body control (mass-spring), α > 0
-  double beta = 0.0;   // fluidity control (SPH), β ≥ 0
-  double gamma = 0.0;  // volume control (internal gas pressure), γ ≥ 0
-  double delta = 1.0;  // gravity, δ ≥ 0
+struct Weights {         // eq. 3.1
+  double alpha = 1.0;    // body control (mass-spring), α > 0
+  double beta = 0.0;     // fluidity control (SPH), β ≥ 0
+  double gamma = 0.0;    // volume control (internal gas pressure), γ ≥ 0
+  double delta = 1.0;    // gravity, δ ≥ 0
+  double epsilon = 1.0;  // the body's added force term (BodySpec::added_term), ε ≥ 0
 };
 
 struct BodySpec {
@@ -44,6 +45,8 @@ struct BodySpec {
   Vec3d velocity = Vec3d::Zero();  // initial velocity of every point
   double mass = 1.0;               // total mass in kg, shared equally by the points
   Weights weights;
+  // A force term a program registered (solver/forces/added_term.hpp), weighted by ε; "" for none.
+  std::string added_term;
   // Mass-spring (3.49–3.51): stiffness in N/m per spring, damping in N·s/m.
   double ks = 100.0;
   double kd = 0.1;

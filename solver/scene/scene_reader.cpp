@@ -5,6 +5,7 @@
 #include "solver/scene/scene_reader.hpp"
 
 #include "core/limits.hpp"
+#include "solver/forces/added_term.hpp"
 #include "solver/scene/schema_keys.hpp"
 
 namespace softlab::inline solver {
@@ -45,11 +46,12 @@ schema::Value read_value(const Fields& f, const toml::node* n, std::string_view 
   return v;
 }
 
-// A generator's name, which stays a name in MeshSource; the integrator and the backend are
-// looked up as they are stored (their fields hold the table entry).
+// A generator's or an added force term's name, which stays a name; the integrator and the backend
+// are looked up as they are stored (their fields hold the table entry).
 void check_name(const Fields& f, const toml::node* n, std::string_view key, Check check, const std::string& name) {
   try {
     if (check == Check::generator && !name.empty()) (void)find_generator(name);
+    if (check == Check::force_term && !name.empty()) (void)find_added_term(name);
   } catch (const InputError& e) {
     f.fail(n, key, e.what());
   }

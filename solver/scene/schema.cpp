@@ -3,6 +3,7 @@
 #include "solver/scene/schema.hpp"
 
 #include "neighbors/neighbor_search.hpp"
+#include "solver/forces/added_term.hpp"
 #include "solver/integrators/table.hpp"
 #include "solver/scene/schema_keys.hpp"
 
@@ -23,6 +24,8 @@ std::string table_names(Check check) {
       return joined_names(neighbors::backends(), " | ");
     case Check::generator:
       return joined_names(generators(), " | ");
+    case Check::force_term:
+      return joined_names(added_terms(), " | ");
     default:
       return {};
   }

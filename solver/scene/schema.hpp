@@ -14,7 +14,17 @@ namespace softlab::inline solver {
 enum class KeyType { table, number, integer, text, choice, vec3, boolean, counts };
 
 // The check a value must pass, given or default; names from a table are checked against it.
-enum class Check { none, positive, non_negative, unit_interval, at_least_one, integrator, backend, generator };
+enum class Check {
+  none,
+  positive,
+  non_negative,
+  unit_interval,
+  at_least_one,
+  integrator,
+  backend,
+  generator,
+  force_term
+};
 
 struct KeyInfo {
   std::string path;             // "body.spring.ks"; a table: "body.spring"

@@ -211,6 +211,8 @@ inline constexpr std::array kBodyKeys{
     key<&BodySpec::scale>("scale", "", "", C::positive, "scales the mesh"),
     key<&BodySpec::velocity>("velocity", "", "m/s", C::none, "initial velocity of every point"),
     key<&BodySpec::mass>("mass", "mass", "kg", C::positive, "total, shared equally by the points"),
+    key<&BodySpec::added_term>("added_term", "added_term", "", C::force_term,
+                               "a force term the program registered (RegisterForceTerm), weighted by epsilon"),
 };
 inline constexpr std::array kMeshKeys{
     key<&MeshSource::generator>("generator", "", "", C::generator, "a generated mesh (or give file)"),
@@ -228,6 +230,7 @@ inline constexpr std::array kWeightKeys{
     key<&Weights::beta>("beta", "beta", "", C::non_negative, "fluidity control (SPH), eq. 3.1"),
     key<&Weights::gamma>("gamma", "gamma", "", C::non_negative, "volume control (gas pressure), eq. 3.1"),
     key<&Weights::delta>("delta", "delta", "", C::non_negative, "gravity, eq. 3.1"),
+    key<&Weights::epsilon>("epsilon", "epsilon", "", C::non_negative, "the body's added_term, eq. 3.1 extended"),
 };
 inline constexpr std::array kSpringKeys{
     key<&BodySpec::ks>("ks", "ks", "N/m", C::non_negative, "stiffness per spring"),

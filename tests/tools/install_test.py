@@ -6,9 +6,9 @@
     removed from there is missed, by its path there);
   * examples/bring_your_own, its own CMake project, configures against the moved prefix with
     find_package(softlab) and builds its lab (softlab_add_lab) with warnings as errors. Its own
-    backend and integrator, registered from its code, join softlab's tables: `my_lab list` shows
-    them; `my_lab run default` gives softlab's state hash, also with --backend my_grid, and runs
-    with its integrator; my_lab_tests passes the harness's suites on them, and a pair my_grid is
+    backend, integrator and force term, registered from its code, join softlab's tables: `my_lab
+    list` shows them; `my_lab run default` gives softlab's state hash, also with --backend
+    my_grid, runs with its integrator, and its drag term changes the run (not at epsilon = 0); my_lab_tests passes the harness's suites on them, and a pair my_grid is
     made to miss fails the exactness suite on my_grid alone; my_lab_bench times my_grid beside grid;
   * examples/pkg_config_consumer.cpp builds from `pkg-config --cflags --libs softlab` alone;
   * every installed header compiles on its own, warnings as errors (Eigen as a system header).
@@ -76,7 +76,7 @@ def main():
     run("cmake", "--build", example, env=env)
     lab = os.path.join(example, "my_lab")
     listed = run(lab, "list", env=env).stdout
-    for name in ("my_grid", "velocity_verlet"):
+    for name in ("my_grid", "velocity_verlet", "drag"):
         if not re.search(rf"^\s*{name}\b", listed, re.M):
             fail(f"the example's {name} is not in my_lab list:\n{listed}")
     for settings in ([], ["--backend", "my_grid"]):
@@ -87,6 +87,10 @@ def main():
                  cwd=work).stdout
     if state_hash(verlet) == installed:
         fail("my_lab run --integrator velocity_verlet gives the built-in integrator's state hash:\n" + verlet)
+    dragged = [run(lab, "run", "default", "--frames", "5", "--no-csv", "--set", "added_term=drag", "--set",
+                   f"epsilon={e}", env=env, cwd=work).stdout for e in (1, 0)]
+    if state_hash(dragged[0]) == installed or state_hash(dragged[1]) != installed:
+        fail("the example's force term drag does not act with epsilon=1, or acts with epsilon=0")
     run(lab, "run", "wine_glass", "--frames", "1", "--no-csv", env=env, cwd=work)  # a mesh file from the prefix
 
     # The exported suites on the example's entries (and on grid, beside them), then with a pair
@@ -107,7 +111,7 @@ def main():
         if not re.search(rf"^neighbors/{name}/points:500/threads:1\b", bench, re.M):
             fail(f"my_lab_bench has no row for {name}:\n" + bench)
     print(f"find_package(softlab), softlab_add_lab: my_lab runs softlab's scenes (state hash {installed}, also on "
-          f"my_grid); my_lab_tests passes {counted.group(1)} tests and fails {len(failed)} on a missed pair, all my_grid's; "
+          f"my_grid, changed by the drag term); my_lab_tests passes {counted.group(1)} tests and fails {len(failed)} on a missed pair, all my_grid's; "
           "my_lab_bench times my_grid beside grid")
 
     # One file and pkg-config.

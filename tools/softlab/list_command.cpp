@@ -50,6 +50,9 @@ int list_all() {
                 std::string(p.section).c_str(), p.weights.alpha, p.weights.beta, p.weights.gamma, p.weights.delta,
                 std::string(p.scene).c_str(), std::string(p.model).c_str());
   list_table("force terms (eq. 3.1, in order; --force-budget measures each)", kForceTerms);
+  if (added_terms().size() > 0)
+    list_table("added force terms (registered by this program; a body's added_term, weighted by epsilon)",
+               added_terms());
   list_table("integrators", integrators());
   list_table("neighbour-search backends", neighbors::backends());
   list_table("mesh generators", generators());
