@@ -40,11 +40,14 @@ softlab_test(poisoned_heap_tests solver/poisoned_heap_test.cpp)  # its own binar
 softlab_test(run_tests run/vtk_test.cpp run/budget_table_test.cpp run/frame_table_test.cpp)
 softlab_test(lab_tests lab/accuracy_test.cpp lab/sweep_test.cpp)
 target_link_libraries(lab_tests PRIVATE softlab_lab)
-# The seed's findings: minutes of simulation, so not under the sanitizers (label experiments).
-add_executable(experiments_tests experiments/findings_test.cpp experiments/fluid_map_test.cpp)
-target_link_libraries(experiments_tests PRIVATE softlab_lab softlab_harness GTest::gtest GTest::gtest_main)
-target_include_directories(experiments_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-gtest_discover_tests(experiments_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS experiments)
+# The seed's findings: minutes of simulation, so not under the sanitizers (label experiments),
+# which do not build them either (SOFTLAB_SANITIZE: the CI time they would cost buys nothing).
+if(NOT SOFTLAB_SANITIZE)
+  add_executable(experiments_tests experiments/findings_test.cpp experiments/fluid_map_test.cpp)
+  target_link_libraries(experiments_tests PRIVATE softlab_lab softlab_harness GTest::gtest GTest::gtest_main)
+  target_include_directories(experiments_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  gtest_discover_tests(experiments_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS experiments)
+endif()
 
 # The structure (README "Layout"): no include crosses a layer the wrong way, no file over 400
 # lines or function over 80 without a reason; the checker finds planted violations of both.

@@ -2,7 +2,7 @@
 # Builds the libFuzzer targets (clang-14, ASan + UBSan), seeds each with a corpus made from the
 # repository's test data, meshes and scenes, and runs each for SECONDS (default 600). -max_len
 # is 128 KiB: past every depth limit (a 61.6 KB dotted key once overflowed toml++'s stack).
-#   tools/fuzz.sh [SECONDS] [TARGET...]      e.g.  tools/fuzz.sh 30    (what CI runs)
+#   tools/fuzz.sh [SECONDS] [TARGET...]      e.g.  tools/fuzz.sh 20    (what CI runs)
 # A crash, hang or sanitizer report stops that target, leaves the input in
 # build/fuzz/artifacts/TARGET/, and makes the script exit non-zero.
 set -euo pipefail
