@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
+#include <map>
 #include <memory>
 #include <optional>
 #include <ostream>
@@ -138,6 +139,18 @@ void describe(std::ostream& log, const Scene& scene, const World<Real>& world, i
   log << "softlab: scene '" << scene.name << "': " << world.bodies().size() << " body(ies), " << points << " points, "
       << frames << " frames of " << scene.substeps << " x " << scene.dt << " s, integrator " << scene.integrator
       << ", backend " << scene.backend << ", " << (single ? "float" : "double") << "\n";
+  std::map<std::string_view, std::size_t> sharing;  // copies of a body (a lattice) share one report
+  for (const auto& b : world.bodies()) ++sharing[b.settings->mesh_report];
+  for (const auto& b : world.bodies()) {  // solver/mesh/mesh_report.hpp
+    const std::string& report = b.settings->mesh_report;
+    const auto it = sharing.find(report);
+    if (report.empty() || it->second == 0) continue;
+    log << "softlab: body '" << b.spec().name << "' mesh ("
+        << (b.spec().mesh.file.empty() ? "generator " + b.spec().mesh.generator : b.spec().mesh.file.string())
+        << (it->second > 1 ? "; the same for " + std::to_string(it->second - 1) + " more body(ies)" : "") << "):\n"
+        << report;
+    it->second = 0;
+  }
   for (const auto& b : world.bodies())  // solver/forces/fluid_strength.hpp
     if (b.spec().weights.beta > 0)
       log << "softlab: body '" << b.spec().name << "': fluid strength S = " << b.fluid_strength()

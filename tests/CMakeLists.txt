@@ -12,7 +12,7 @@ function(softlab_test name)
 endfunction()
 
 softlab_test(core_tests core/files_test.cpp)
-softlab_test(mesh_tests mesh/mesh_test.cpp mesh/mesh_io_test.cpp mesh/point_order_test.cpp)
+softlab_test(mesh_tests mesh/mesh_test.cpp mesh/mesh_io_test.cpp mesh/point_order_test.cpp mesh/mesh_report_test.cpp)
 softlab_test(scene_tests scene/scene_test.cpp scene/hostile_scene_test.cpp)
 softlab_test(neighbors_tests neighbors/backends_test.cpp neighbors/estimate_test.cpp neighbors/kernels_test.cpp
   neighbors/registration_test.cpp)

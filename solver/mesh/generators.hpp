@@ -22,6 +22,10 @@ struct MeshSource {
   int divisions = 10;
   double radius = 0.5;
   double size = 1.0;
+  // Repairs a scene may ask for before the mesh becomes a body (solver/mesh/mesh_report.hpp).
+  bool weld = false;         // merge coincident points, so the triangles share their edges
+  bool orient = false;       // wind every triangle one way, closed parts outward
+  bool close_holes = false;  // an open mesh with gas: cap each boundary loop with a fan
 };
 
 // The generators, by name: {name, builder, one-line doc}. Adding one is its function and one

@@ -73,6 +73,9 @@ struct BodySettings {
   // Fluid strength S of the rest shape at spec.sph_k (solver/forces/fluid_strength.hpp); NaN when β = 0.
   double fluid_strength = std::numeric_limits<double>::quiet_NaN();
   std::vector<V3> x0;  // rest positions (the shape-change measure)
+  // The mesh as loaded (solver/mesh/mesh_report.hpp, describe) and what was repaired; "" for a
+  // body of springs alone.
+  std::string mesh_report;
 };
 
 template <class Real>

@@ -224,6 +224,10 @@ inline constexpr std::array kMeshKeys{
     key<&MeshSource::divisions>("divisions", "", "", C::none, "floor: quads per side"),
     key<&MeshSource::radius>("radius", "", "m", C::positive, "uv_sphere, icosphere, lung: radius"),
     key<&MeshSource::size>("size", "", "m", C::positive, "floor: edge length"),
+    key<&MeshSource::weld>("weld", "", "", C::none, "merge coincident points (an unwelded mesh is refused)"),
+    key<&MeshSource::orient>("orient", "", "", C::none, "wind the triangles one way, closed parts outward"),
+    key<&MeshSource::close_holes>("close_holes", "", "", C::none,
+                                  "with gas: cap each boundary loop of an open mesh with a fan"),
 };
 inline constexpr std::array kWeightKeys{
     key<&Weights::alpha>("alpha", "alpha", "", C::positive, "body control (mass-spring), eq. 3.1"),

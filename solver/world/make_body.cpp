@@ -7,6 +7,7 @@
 #include "solver/forces/sph_force.hpp"
 #include "solver/mesh/generators.hpp"
 #include "solver/mesh/mesh_io.hpp"
+#include "solver/mesh/mesh_report.hpp"
 #include "solver/mesh/point_order.hpp"
 
 #include <cmath>
@@ -37,9 +38,11 @@ namespace {
 // already reads them, is measured at rest; frozen once this returns (no one else holds `s`).
 template <class Real>
 void init_body(SoftBody<Real>& b, const BodySpec& spec, const std::vector<Vec3d>& points,
-               neighbors::BackendChoice backend, const neighbors::BackendOptions& options) {
+               neighbors::BackendChoice backend, const neighbors::BackendOptions& options,
+               std::string mesh_report = {}) {
   const auto s = std::make_shared<BodySettings<Real>>();
   s->spec = spec;
+  s->mesh_report = std::move(mesh_report);
   s->sph = SphKernels<Real>(static_cast<Real>(spec.sph_h));
   s->backend = backend;
   s->search_options = options;
@@ -78,6 +81,47 @@ void init_body(SoftBody<Real>& b, const BodySpec& spec, const std::vector<Vec3d>
   }
 }
 
+bool has_gas(const BodySpec& spec) {
+  return spec.weights.gamma > 0 && (spec.pressure_n > 0 || spec.lung.on || spec.breathing.period > 0);
+}
+
+// The mesh's report, and the repairs the scene asked for (mesh.weld, mesh.orient); refuses what a
+// soft body cannot be made of, naming the body, the file and the fix. Returns the report's text.
+std::string check_and_repair(Mesh& mesh, const BodySpec& spec, const std::string& who) {
+  MeshReport r = report_mesh(mesh);
+  std::string repairs;
+  if (r.unwelded()) {
+    if (!spec.mesh.weld)
+      throw InputError(who + ": the mesh is not welded: " + std::to_string(r.duplicate_points) + " of " +
+                       std::to_string(r.points) + " points coincide with another, so the triangles there share no " +
+                       "spring (" + std::to_string(r.edges) + " edges, " + std::to_string(r.welded_edges) +
+                       " once welded); set mesh.weld = true to merge them");
+    repairs += "welded " + std::to_string(weld(mesh, r.weld_tolerance)) + " point(s); ";
+    r = report_mesh(mesh);
+  }
+  if (spec.mesh.orient && r.orientable) {
+    if (const std::size_t flipped = orient(mesh)) repairs += "flipped " + std::to_string(flipped) + " triangle(s); ";
+    r = report_mesh(mesh);
+  }
+  if (!r.orientable) throw InputError(who + ": the mesh cannot be wound one way (a one-sided surface)");
+  if (r.miswound)
+    throw InputError(who + ": " + std::to_string(r.miswound) + " triangle(s) are wound against their neighbours: " +
+                     miswound_list(r) + " (counting from 0); set mesh.orient = true to wind them one way");
+  if (has_gas(spec) && !r.closed && !spec.mesh.close_holes) {
+    std::string loops;
+    for (std::size_t n : r.loops) loops += (loops.empty() ? "" : ", ") + std::to_string(n);
+    throw InputError(who + ": the mesh is open (" +
+                     (r.loops.empty() ? std::to_string(r.nonmanifold_edges) + " non-manifold edge(s)"
+                                      : std::to_string(r.loops.size()) + " boundary loop(s) of " + loops + " edges") +
+                     ") and the body has gas (gamma > 0); set mesh.close_holes = true to cap each loop with a fan "
+                     "around its centre, or give it no gas");
+  }
+  if (has_gas(spec) && !r.closed) repairs += "capped " + std::to_string(r.loops.size()) + " boundary loop(s); ";
+  std::string text = describe(r, "  ");
+  if (!repairs.empty()) text += "  repaired: " + repairs.substr(0, repairs.size() - 2) + "\n";
+  return text;
+}
+
 }  // namespace
 
 template <class Real>
@@ -96,6 +140,7 @@ SoftBody<Real> make_soft_body(const BodySpec& spec, const Mesh& mesh_in, neighbo
   // Points no triangle uses would be free particles without springs; they are dropped.
   remove_unreferenced_points(mesh);
   if (mesh.points.empty()) throw InputError(who + ": the mesh has no triangles (empty body)");
+  std::string report = check_and_repair(mesh, spec, who);
 
   SoftBody<Real> b;
   // Checked in the user's numbering, so an error names the mesh's own triangles and points.
@@ -104,7 +149,8 @@ SoftBody<Real> make_soft_body(const BodySpec& spec, const Mesh& mesh_in, neighbo
     throw InputError(who + ": triangles are not consistently wound: " + orientation_fault(mesh));
   if (spec.weights.gamma > 0 && spec.pressure_n > 0 && user_topology.closed() && signed_volume(mesh) <= 0) {
     const std::string fault = orientation_fault(mesh);
-    throw InputError(who + (fault.empty() ? ": the closed mesh is wound inward (negative volume); flip its faces"
+    throw InputError(who + (fault.empty() ? ": the closed mesh is wound inward (negative volume); flip its faces "
+                                            "or set mesh.orient = true"
                                           : ": the closed mesh encloses no volume: " + fault));
   }
   // Stored so that a point's springs and triangles lie near it in memory (solver/mesh/point_order.hpp).
@@ -114,9 +160,8 @@ SoftBody<Real> make_soft_body(const BodySpec& spec, const Mesh& mesh_in, neighbo
   if (!topology.closed()) caps = boundary_loops(stored.mesh);
   b.shape = share_topology(stored.mesh.triangles, std::move(topology), std::move(caps), std::move(stored.point_from),
                            std::move(stored.triangle_from));
-  init_body(b, spec, stored.mesh.points, backend, options);
-  if (spec.weights.gamma > 0 && (spec.pressure_n > 0 || spec.lung.on || spec.breathing.period > 0) &&
-      !b.caps().empty() && !(b.rest_volume() > 0)) {
+  init_body(b, spec, stored.mesh.points, backend, options, std::move(report));
+  if (has_gas(spec) && !b.caps().empty() && !(b.rest_volume() > 0)) {
     std::ostringstream msg;
     msg << who << ": the mesh, closed by its boundary caps, is flat or wound inward (volume "
         << static_cast<double>(b.rest_volume()) << " m^3); flip its faces or give it no gas";

@@ -142,8 +142,9 @@ TEST(Extremes, CoincidentPointsAndZeroLengthSprings) {
 }
 
 TEST(Extremes, AFlatBodyWithPressureIsRefusedWithItsMessage) {
-  // An open sheet closed by its boundary cap encloses nothing: P = N / V is undefined from the
-  // start, so the scene is refused before it runs, naming the body.
+  // An open sheet with gas is refused as open; closed by its boundary cap (close_holes) it
+  // encloses nothing: P = N / V is undefined from the start, so the scene is refused before it
+  // runs, naming the body.
   BodySpec spec = springs_only(10, 0.1, 1);
   spec.name = "sheet";
   spec.weights.gamma = 1;
@@ -152,6 +153,8 @@ TEST(Extremes, AFlatBodyWithPressureIsRefusedWithItsMessage) {
   spec.mesh.divisions = 4;
   Scene s;
   s.bodies.push_back(spec);
+  test::expect_input_error([&] { World<double> w(s); }, {"body 'sheet'", "open", "mesh.close_holes = true"});
+  s.bodies[0].mesh.close_holes = true;
   test::expect_input_error([&] { World<double> w(s); }, {"body 'sheet'", "flat", "volume 0"});
   // A body that goes flat while running stops with the message, keeping its rows.
   Scene squashed = blob(50, 5e-4, "symplectic_euler");

@@ -99,6 +99,7 @@ TEST(OpenMeshCaps, CloseTheVolumeAndKeepForcesBalancedAndConservative) {
   BodySpec spec = springs_only(10, 0, 1);
   spec.weights.gamma = 1;
   spec.pressure_n = 2;
+  spec.mesh.close_holes = true;
   const Mesh m = open_sphere();
   SoftBody<double> b = make_soft_body<double>(spec, m, "brute");
   ASSERT_EQ(b.caps().size(), 1u);

@@ -164,7 +164,7 @@ def case_messages():
     d = fresh("messages")
     tet = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
     for name, faces, text in (("dup.obj", "f 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\nf 1 4 3\n", "repeats the corners"),
-                              ("flip.obj", "f 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 3 4\n", "both run along edge")):
+                              ("flip.obj", "f 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 3 4\n", "wound against their neighbours")):
         write(os.path.join(d, name), tet + faces)
         scene = write(os.path.join(d, name + ".toml"), TINY.replace(
             'mesh = { generator = "icosphere", subdivisions = 1, radius = 0.1 }', f'mesh = {{ file = "{name}" }}'))
