@@ -10,7 +10,9 @@
 #include "solver/mesh/mesh_report.hpp"
 #include "solver/mesh/point_order.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -32,6 +34,39 @@ SoftBody<Real> make_soft_body(const BodySpec& spec, neighbors::BackendChoice bac
 }
 
 namespace {
+
+// SPH neighbours a point at rest beyond these: a warning with the h that gives about 30, and a
+// refusal (the search and the pair forces grow with the square of the count).
+constexpr double kSphNeighboursWarn = 60, kSphNeighboursRefuse = 500;
+
+// The SPH neighbours at rest, for the mesh report; refuses a body whose h makes the count absurd.
+std::string sph_neighbour_check(const BodySpec& spec, const Csr& lists) {
+  const std::size_t n = lists.rows();
+  std::size_t most = 0;
+  for (std::size_t i = 0; i < n; ++i) most = std::max(most, lists.row(i).size());
+  const double mean = n ? static_cast<double>(lists.items.size()) / static_cast<double>(n) : 0;
+  // On a surface the count grows as h^2: h sqrt(30 / mean) gives about 30.
+  const double h30 = mean > 0 ? spec.sph_h * std::sqrt(30.0 / mean) : spec.sph_h;
+  char line[256];
+  std::snprintf(line, sizeof line, "  SPH at h = %.4g m: %.1f neighbours a point on average, %zu at most\n", spec.sph_h,
+                mean, most);
+  std::string text = line;
+  if (mean > kSphNeighboursRefuse) {
+    std::snprintf(line, sizeof line,
+                  "body '%s': SPH at h = %.4g m finds %.0f neighbours a point on average (more than %.0f); set "
+                  "body.sph.h to about %.3g m for 30",
+                  spec.name.c_str(), spec.sph_h, mean, kSphNeighboursRefuse, h30);
+    throw InputError(line);
+  }
+  if (mean > kSphNeighboursWarn) {
+    std::snprintf(line, sizeof line,
+                  "  warning: more than %.0f SPH neighbours a point cost time for little accuracy; h = %.3g m gives "
+                  "about 30\n",
+                  kSphNeighboursWarn, h30);
+    text += line;
+  }
+  return text;
+}
 
 // State, masses, rest lengths and rest densities of a body whose topology is set.
 // The settings are filled here, the one place they change: through `s` while the body, which
@@ -67,6 +102,7 @@ void init_body(SoftBody<Real>& b, const BodySpec& spec, const std::vector<Vec3d>
     b.search = backend->make<Real>(options);
     s->rest_density.assign(n, spec.sph_rho0 ? static_cast<Real>(*spec.sph_rho0) : Real(0));
     find_sph_neighbors<Real>(b, b.x);
+    s->mesh_report += sph_neighbour_check(spec, b.neighbors);
     if (spec.sph_strength) {  // k from S, resolved once, before the pressures use it
       s->spec.sph_k = gas_constant_for_strength(b, *spec.sph_strength);
       s->fluid_strength = *spec.sph_strength;

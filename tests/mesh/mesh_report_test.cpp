@@ -134,5 +134,23 @@ TEST(MeshReport, AMoebiusBandCannotBeWoundOneWay) {
   test::expect_input_error([&] { (void)body_of(band, spec); }, {"cannot be wound one way"});
 }
 
+TEST(MeshReport, CrowdedSphNeighboursWarnAndAnAbsurdCountIsRefused) {
+  BodySpec spec = springs_only(100.0, 0.1, 1.0);
+  spec.name = "small";
+  spec.weights.beta = 1.0;
+  const Mesh m = icosphere(3, 0.1);  // 642 points, about 0.016 m apart
+  spec.sph_h = 0.02;
+  const std::string fine = body_of(m, spec).settings->mesh_report;
+  EXPECT_NE(fine.find("SPH at h = 0.02 m"), std::string::npos) << fine;
+  EXPECT_EQ(fine.find("warning"), std::string::npos) << fine;
+  spec.sph_h = 0.08;  // the default sphere's h on a body a sixth of its size
+  const std::string crowded = body_of(m, spec).settings->mesh_report;
+  EXPECT_NE(crowded.find("warning: more than 60 SPH neighbours"), std::string::npos) << crowded;
+  EXPECT_NE(crowded.find("gives about 30"), std::string::npos) << crowded;
+  spec.sph_h = 0.3;  // the whole body inside every point's radius: 641 neighbours each
+  test::expect_input_error([&] { (void)body_of(m, spec); },
+                           {"body 'small'", "641 neighbours a point", "more than 500", "body.sph.h to about"});
+}
+
 }  // namespace
 }  // namespace softlab
