@@ -23,6 +23,24 @@ void write_run_summary(const files::Output& file, const Scene& scene, const RunR
   j["error"] = r.error;
   for (const RunResult::Fluid& f : r.fluid)  // solver/forces/fluid_strength.hpp
     j["fluid"].push_back({{"body", f.body}, {"strength", f.strength}, {"k", f.k}});
+  for (const auto& [body, m] : r.meshes) {  // solver/mesh/mesh_report.hpp
+    nlohmann::ordered_json e{{"body", body},
+                             {"points", m.points},
+                             {"edges", m.edges},
+                             {"triangles", m.triangles},
+                             {"components", m.components},
+                             {"closed", m.closed},
+                             {"boundary_loops", m.loops},
+                             {"nonmanifold_edges", m.nonmanifold_edges},
+                             {"degenerate_triangles", m.degenerate_triangles},
+                             {"duplicate_points", m.duplicate_points},
+                             {"miswound_triangles", m.miswound},
+                             {"volume", m.volume},
+                             {"mean_edge", m.mean_edge},
+                             {"repairs", m.repairs}};
+    if (m.has_sph) e["sph"] = {{"h", m.sph_h}, {"mean_neighbours", m.sph_mean}, {"max_neighbours", m.sph_max}};
+    j["meshes"].push_back(std::move(e));
+  }
   const BuildInfo& b = build_info();
   j["build"] = {{"version", b.version},
                 {"commit", b.commit},

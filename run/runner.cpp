@@ -139,16 +139,17 @@ void describe(std::ostream& log, const Scene& scene, const World<Real>& world, i
   log << "softlab: scene '" << scene.name << "': " << world.bodies().size() << " body(ies), " << points << " points, "
       << frames << " frames of " << scene.substeps << " x " << scene.dt << " s, integrator " << scene.integrator
       << ", backend " << scene.backend << ", " << (single ? "float" : "double") << "\n";
-  std::map<std::string_view, std::size_t> sharing;  // copies of a body (a lattice) share one report
-  for (const auto& b : world.bodies()) ++sharing[b.settings->mesh_report];
+  std::map<std::string, std::size_t> sharing;  // copies of a body (a lattice) share one report
+  for (const auto& b : world.bodies())
+    if (b.settings->mesh.points) ++sharing[describe(b.settings->mesh, "  ")];
   for (const auto& b : world.bodies()) {  // solver/mesh/mesh_report.hpp
-    const std::string& report = b.settings->mesh_report;
-    const auto it = sharing.find(report);
-    if (report.empty() || it->second == 0) continue;
+    if (!b.settings->mesh.points) continue;
+    const auto it = sharing.find(describe(b.settings->mesh, "  "));
+    if (it->second == 0) continue;
     log << "softlab: body '" << b.spec().name << "' mesh ("
         << (b.spec().mesh.file.empty() ? "generator " + b.spec().mesh.generator : b.spec().mesh.file.string())
         << (it->second > 1 ? "; the same for " + std::to_string(it->second - 1) + " more body(ies)" : "") << "):\n"
-        << report;
+        << it->first;
     it->second = 0;
   }
   for (const auto& b : world.bodies())  // solver/forces/fluid_strength.hpp
@@ -200,6 +201,8 @@ RunResult run(const Scene& scene, const RunOptions& o, std::ostream& log) {
   if (o.progress) sinks.push_back(std::make_unique<ProgressSink<Real>>(log, frames));
   for (const auto& b : world.bodies())
     if (b.spec().weights.beta > 0) result.fluid.push_back({b.spec().name, b.fluid_strength(), b.spec().sph_k});
+  for (const auto& b : world.bodies())
+    if (b.settings->mesh.points) result.meshes.emplace_back(b.spec().name, b.settings->mesh);
   for (auto& s : sinks) s->start(world, initial);
   result.measures.add(initial);
   describe(log, scene, world, frames, o.single_precision);

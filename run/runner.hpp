@@ -5,6 +5,7 @@
 #pragma once
 
 #include "run/frame_table.hpp"
+#include "solver/mesh/mesh_report.hpp"
 #include "solver/scene/scene.hpp"
 #include "solver/world/force_budget.hpp"
 
@@ -13,6 +14,7 @@
 #include <filesystem>
 #include <iosfwd>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace softlab::inline run {
@@ -51,6 +53,7 @@ struct RunResult {
     double strength, k;
   };
   std::vector<Fluid> fluid;
+  std::vector<std::pair<std::string, MeshReport>> meshes;  // per body made from a mesh: its report
 };
 
 // "completed", "interrupted" or "blew_up".

@@ -198,6 +198,10 @@ std::string miswound_list(const MeshReport& r) {
   return out;
 }
 
+double sph_h_for(const MeshReport& r, double want) {
+  return r.sph_mean > 0 ? r.sph_h * std::sqrt(want / r.sph_mean) : r.sph_h;
+}
+
 std::string describe(const MeshReport& r, const std::string& indent) {
   char line[256];
   std::string out;
@@ -218,6 +222,19 @@ std::string describe(const MeshReport& r, const std::string& indent) {
          (r.miswound ? std::to_string(r.miswound) + " triangle(s) wound against their neighbours: " + miswound_list(r)
                      : std::string(r.orientable ? "wound one way" : "not orientable")) +
          "\n";
+  if (r.has_sph) {
+    std::snprintf(line, sizeof line, "%sSPH at h = %.4g m: %.1f neighbours a point on average, %zu at most\n",
+                  indent.c_str(), r.sph_h, r.sph_mean, r.sph_max);
+    out += line;
+    if (r.sph_mean > kSphNeighboursWarn) {
+      std::snprintf(line, sizeof line,
+                    "%swarning: more than %.0f SPH neighbours a point cost time for little accuracy; h = %.3g m "
+                    "gives about 30\n",
+                    indent.c_str(), kSphNeighboursWarn, sph_h_for(r, 30));
+      out += line;
+    }
+  }
+  if (!r.repairs.empty()) out += indent + "repaired: " + r.repairs + "\n";
   return out;
 }
 

@@ -28,9 +28,21 @@ struct MeshReport {
   bool closed = false;
   double volume = 0;  // signed, by the divergence theorem (caps not included), m^3
   double mean_edge = 0;
+  std::string repairs;  // what mesh.weld, mesh.orient and mesh.close_holes did ("" for nothing)
+  // With SPH (β > 0): the neighbours a point has at its radius h at rest.
+  bool has_sph = false;
+  double sph_h = 0, sph_mean = 0;
+  std::size_t sph_max = 0;
 
   [[nodiscard]] bool unwelded() const { return duplicate_points > 0 && welded_edges != edges; }
 };
+
+// SPH neighbours a point at rest beyond these: the report warns with the h that gives about 30,
+// and the body builder refuses (the search and the pair forces grow with the square of the count).
+inline constexpr double kSphNeighboursWarn = 60, kSphNeighboursRefuse = 500;
+
+// On a surface the neighbour count grows as h²: the h that gives about `want` neighbours.
+[[nodiscard]] double sph_h_for(const MeshReport& report, double want);
 
 // Throws InputError for a triangle that names a missing point or repeats a corner.
 [[nodiscard]] MeshReport report_mesh(const Mesh& mesh);

@@ -6,6 +6,7 @@
 
 #include "neighbors/neighbor_search.hpp"
 #include "solver/mesh/mesh.hpp"
+#include "solver/mesh/mesh_report.hpp"
 #include "solver/model/sph_kernels.hpp"
 #include "solver/scene/scene.hpp"
 
@@ -73,9 +74,9 @@ struct BodySettings {
   // Fluid strength S of the rest shape at spec.sph_k (solver/forces/fluid_strength.hpp); NaN when β = 0.
   double fluid_strength = std::numeric_limits<double>::quiet_NaN();
   std::vector<V3> x0;  // rest positions (the shape-change measure)
-  // The mesh as loaded (solver/mesh/mesh_report.hpp, describe) and what was repaired; "" for a
-  // body of springs alone.
-  std::string mesh_report;
+  // The mesh as loaded and what was repaired (solver/mesh/mesh_report.hpp), with the SPH
+  // neighbours at rest; no points for a body of springs alone.
+  MeshReport mesh;
 };
 
 template <class Real>

@@ -35,37 +35,20 @@ SoftBody<Real> make_soft_body(const BodySpec& spec, neighbors::BackendChoice bac
 
 namespace {
 
-// SPH neighbours a point at rest beyond these: a warning with the h that gives about 30, and a
-// refusal (the search and the pair forces grow with the square of the count).
-constexpr double kSphNeighboursWarn = 60, kSphNeighboursRefuse = 500;
-
-// The SPH neighbours at rest, for the mesh report; refuses a body whose h makes the count absurd.
-std::string sph_neighbour_check(const BodySpec& spec, const Csr& lists) {
-  const std::size_t n = lists.rows();
-  std::size_t most = 0;
-  for (std::size_t i = 0; i < n; ++i) most = std::max(most, lists.row(i).size());
-  const double mean = n ? static_cast<double>(lists.items.size()) / static_cast<double>(n) : 0;
-  // On a surface the count grows as h^2: h sqrt(30 / mean) gives about 30.
-  const double h30 = mean > 0 ? spec.sph_h * std::sqrt(30.0 / mean) : spec.sph_h;
-  char line[256];
-  std::snprintf(line, sizeof line, "  SPH at h = %.4g m: %.1f neighbours a point on average, %zu at most\n", spec.sph_h,
-                mean, most);
-  std::string text = line;
-  if (mean > kSphNeighboursRefuse) {
+// The SPH neighbours at rest, into the mesh report; refuses a body whose h makes the count absurd.
+void count_sph_neighbours(MeshReport& r, const BodySpec& spec, const Csr& lists) {
+  r.has_sph = true;
+  r.sph_h = spec.sph_h;
+  for (std::size_t i = 0; i < lists.rows(); ++i) r.sph_max = std::max(r.sph_max, lists.row(i).size());
+  r.sph_mean = lists.rows() ? static_cast<double>(lists.items.size()) / static_cast<double>(lists.rows()) : 0;
+  if (r.sph_mean > kSphNeighboursRefuse) {
+    char line[256];
     std::snprintf(line, sizeof line,
                   "body '%s': SPH at h = %.4g m finds %.0f neighbours a point on average (more than %.0f); set "
                   "body.sph.h to about %.3g m for 30",
-                  spec.name.c_str(), spec.sph_h, mean, kSphNeighboursRefuse, h30);
+                  spec.name.c_str(), spec.sph_h, r.sph_mean, kSphNeighboursRefuse, sph_h_for(r, 30));
     throw InputError(line);
   }
-  if (mean > kSphNeighboursWarn) {
-    std::snprintf(line, sizeof line,
-                  "  warning: more than %.0f SPH neighbours a point cost time for little accuracy; h = %.3g m gives "
-                  "about 30\n",
-                  kSphNeighboursWarn, h30);
-    text += line;
-  }
-  return text;
 }
 
 // State, masses, rest lengths and rest densities of a body whose topology is set.
@@ -74,10 +57,10 @@ std::string sph_neighbour_check(const BodySpec& spec, const Csr& lists) {
 template <class Real>
 void init_body(SoftBody<Real>& b, const BodySpec& spec, const std::vector<Vec3d>& points,
                neighbors::BackendChoice backend, const neighbors::BackendOptions& options,
-               std::string mesh_report = {}) {
+               MeshReport mesh_report = {}) {
   const auto s = std::make_shared<BodySettings<Real>>();
   s->spec = spec;
-  s->mesh_report = std::move(mesh_report);
+  s->mesh = std::move(mesh_report);
   s->sph = SphKernels<Real>(static_cast<Real>(spec.sph_h));
   s->backend = backend;
   s->search_options = options;
@@ -102,7 +85,7 @@ void init_body(SoftBody<Real>& b, const BodySpec& spec, const std::vector<Vec3d>
     b.search = backend->make<Real>(options);
     s->rest_density.assign(n, spec.sph_rho0 ? static_cast<Real>(*spec.sph_rho0) : Real(0));
     find_sph_neighbors<Real>(b, b.x);
-    s->mesh_report += sph_neighbour_check(spec, b.neighbors);
+    count_sph_neighbours(s->mesh, spec, b.neighbors);
     if (spec.sph_strength) {  // k from S, resolved once, before the pressures use it
       s->spec.sph_k = gas_constant_for_strength(b, *spec.sph_strength);
       s->fluid_strength = *spec.sph_strength;
@@ -122,8 +105,8 @@ bool has_gas(const BodySpec& spec) {
 }
 
 // The mesh's report, and the repairs the scene asked for (mesh.weld, mesh.orient); refuses what a
-// soft body cannot be made of, naming the body, the file and the fix. Returns the report's text.
-std::string check_and_repair(Mesh& mesh, const BodySpec& spec, const std::string& who) {
+// soft body cannot be made of, naming the body, the file and the fix. Returns the report.
+MeshReport check_and_repair(Mesh& mesh, const BodySpec& spec, const std::string& who) {
   MeshReport r = report_mesh(mesh);
   std::string repairs;
   if (r.unwelded()) {
@@ -153,9 +136,8 @@ std::string check_and_repair(Mesh& mesh, const BodySpec& spec, const std::string
                      "around its centre, or give it no gas");
   }
   if (has_gas(spec) && !r.closed) repairs += "capped " + std::to_string(r.loops.size()) + " boundary loop(s); ";
-  std::string text = describe(r, "  ");
-  if (!repairs.empty()) text += "  repaired: " + repairs.substr(0, repairs.size() - 2) + "\n";
-  return text;
+  if (!repairs.empty()) r.repairs = repairs.substr(0, repairs.size() - 2);
+  return r;
 }
 
 }  // namespace
@@ -176,7 +158,7 @@ SoftBody<Real> make_soft_body(const BodySpec& spec, const Mesh& mesh_in, neighbo
   // Points no triangle uses would be free particles without springs; they are dropped.
   remove_unreferenced_points(mesh);
   if (mesh.points.empty()) throw InputError(who + ": the mesh has no triangles (empty body)");
-  std::string report = check_and_repair(mesh, spec, who);
+  MeshReport report = check_and_repair(mesh, spec, who);
 
   SoftBody<Real> b;
   // Checked in the user's numbering, so an error names the mesh's own triangles and points.

@@ -74,7 +74,7 @@ TEST(MeshReport, AnUnweldedMeshIsRefusedAndWeldsToTheIntactOne) {
   EXPECT_EQ(welded.size(), 162u);
   EXPECT_EQ(welded.topology().edges.size(), 480u);
   EXPECT_NEAR(welded.rest_volume(), reference.rest_volume(), 1e-15);
-  EXPECT_NE(welded.settings->mesh_report.find("welded 798 point(s)"), std::string::npos);
+  EXPECT_NE(welded.settings->mesh.repairs.find("welded 798 point(s)"), std::string::npos);
 }
 
 TEST(MeshReport, MiswoundTrianglesAreNamedAndOrientWindsThemBack) {
@@ -109,7 +109,7 @@ TEST(MeshReport, AnOpenMeshWithGasNeedsCloseHoles) {
   spec.mesh.close_holes = true;
   const SoftBody<double> capped = body_of(open, spec);
   EXPECT_EQ(capped.caps().size(), 1u);
-  EXPECT_NE(capped.settings->mesh_report.find("capped 1 boundary loop(s)"), std::string::npos);
+  EXPECT_NE(capped.settings->mesh.repairs.find("capped 1 boundary loop(s)"), std::string::npos);
 }
 
 TEST(MeshReport, AMoebiusBandCannotBeWoundOneWay) {
@@ -140,11 +140,11 @@ TEST(MeshReport, CrowdedSphNeighboursWarnAndAnAbsurdCountIsRefused) {
   spec.weights.beta = 1.0;
   const Mesh m = icosphere(3, 0.1);  // 642 points, about 0.016 m apart
   spec.sph_h = 0.02;
-  const std::string fine = body_of(m, spec).settings->mesh_report;
+  const std::string fine = describe(body_of(m, spec).settings->mesh, "");
   EXPECT_NE(fine.find("SPH at h = 0.02 m"), std::string::npos) << fine;
   EXPECT_EQ(fine.find("warning"), std::string::npos) << fine;
   spec.sph_h = 0.08;  // the default sphere's h on a body a sixth of its size
-  const std::string crowded = body_of(m, spec).settings->mesh_report;
+  const std::string crowded = describe(body_of(m, spec).settings->mesh, "");
   EXPECT_NE(crowded.find("warning: more than 60 SPH neighbours"), std::string::npos) << crowded;
   EXPECT_NE(crowded.find("gives about 30"), std::string::npos) << crowded;
   spec.sph_h = 0.3;  // the whole body inside every point's radius: 641 neighbours each

@@ -3,11 +3,14 @@
 #include "run/frame_table.hpp"
 #include "core/errors.hpp"
 #include "run/run_loop.hpp"
+#include "run/runner.hpp"
 #include "solver/scene/library.hpp"
+#include "test_util.hpp"
 
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <sstream>
 #include <string>
 
 namespace softlab {
@@ -40,6 +43,30 @@ TEST(RunLoop, AFrameWhoseMeasuresFailIsABlowUpAndNotCounted) {
   EXPECT_EQ(o.done, 3);
   EXPECT_EQ(seen, 3);
   EXPECT_EQ(o.error, "frame 4: the measure com_y is NaN");
+}
+
+}  // namespace
+}  // namespace softlab
+
+namespace softlab {
+namespace {
+
+// The summary carries each body's mesh report: a program reads what the run log prints.
+TEST(RunSummary, HoldsEachBodysMeshReport) {
+  const test::TempDir dir;
+  RunOptions o;
+  o.frames = 1;
+  o.progress = false;
+  o.summary = dir.path() / "summary.json";
+  std::ostringstream log;
+  const RunResult r = run_scene(load_scene("default"), o, log);
+  ASSERT_EQ(r.meshes.size(), 1u);
+  EXPECT_EQ(r.meshes[0].second.points, 1986u);
+  EXPECT_NE(log.str().find("1986 points, 5952 edges, 3968 triangles"), std::string::npos) << log.str();
+  const std::string json = test::read_text(o.summary);
+  for (const char* part : {"\"meshes\"", "\"body\": \"sphere\"", "\"points\": 1986", "\"edges\": 5952",
+                           "\"closed\": true", "\"boundary_loops\": []", "\"mean_neighbours\": 19."})
+    EXPECT_NE(json.find(part), std::string::npos) << part << " not in\n" << json;
 }
 
 }  // namespace
