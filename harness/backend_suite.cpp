@@ -6,6 +6,7 @@
 #include "harness/exactness.hpp"
 #include "harness/expect.hpp"
 #include "harness/suites.hpp"
+#include "harness/table_params.hpp"
 #include "run/thread_limit.hpp"
 #include "solver/mesh/generators.hpp"
 
@@ -13,7 +14,6 @@
 
 namespace softlab::harness {
 
-using neighbors::BackendInfo;
 using neighbors::backends;
 
 namespace {
@@ -164,14 +164,7 @@ TEST_P(Backend, NonFiniteOutsidePointsAreRefused) {
 
 // Every backend of the table, by name, read when the tests start: a backend added to
 // neighbors/backends.cpp, or registered by a project's own code (RegisterBackend), is tested here.
-std::vector<std::string_view> backend_names() {
-  std::vector<std::string_view> names;
-  for (const BackendInfo& b : backends()) names.push_back(b.name);
-  return names;
-}
-
-INSTANTIATE_TEST_SUITE_P(All, Backend, ::testing::ValuesIn(backend_names()),
-                         [](const ::testing::TestParamInfo<std::string_view>& p) { return std::string(p.param); });
+INSTANTIATE_TEST_SUITE_P(All, Backend, ::testing::ValuesIn(entry_names(backends())), entry_param_name);
 
 }  // namespace
 

@@ -12,6 +12,7 @@
 // The suite is instantiated over the table when the tests start (InitGoogleTest), so it sees the
 // integrators a program registers.
 #include "harness/suites.hpp"
+#include "harness/table_params.hpp"
 #include "run/thread_limit.hpp"
 #include "solver/forces/spring_force.hpp"
 #include "solver/integrators/integrator.hpp"
@@ -128,14 +129,7 @@ TEST_P(Integrator, OneAndTwoThreadsGiveTheSameState) {
 
 // Every integrator of the table, by name, read when the tests start: one added to the table, or
 // registered by a project's own code (RegisterIntegrator), is tested here.
-std::vector<std::string_view> integrator_names() {
-  std::vector<std::string_view> names;
-  for (const IntegratorInfo& i : integrators()) names.push_back(i.name);
-  return names;
-}
-
-INSTANTIATE_TEST_SUITE_P(All, Integrator, ::testing::ValuesIn(integrator_names()),
-                         [](const ::testing::TestParamInfo<std::string_view>& p) { return std::string(p.param); });
+INSTANTIATE_TEST_SUITE_P(All, Integrator, ::testing::ValuesIn(entry_names(integrators())), entry_param_name);
 
 }  // namespace
 
