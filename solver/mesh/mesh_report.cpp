@@ -31,21 +31,28 @@ double diagonal(const Mesh& mesh) {
   return (box.hi - box.lo).norm();
 }
 
-// Each point's representative among those within `tolerance` (itself when none): the points in
-// order of x, each compared with those after it while x is within the tolerance.
+// Each point's representative among those that round to the same point of a grid of spacing
+// `tolerance` (itself when none; exact equality when the tolerance is 0): the points sorted by
+// their grid point, so that a run of equal ones is a group. O(n log n) whatever the input: a
+// window along one axis was quadratic on a mesh flat across that axis, and on one of coincident
+// points. Two points a hair apart across a grid line are not merged: the grid is 1e-7 of the
+// mesh's size, and an unwelded file repeats its coordinates bit for bit.
 std::vector<Index> coincident(const Mesh& mesh, double tolerance) {
-  Union groups(mesh.points.size());
-  std::vector<std::pair<double, Index>> by_x(mesh.points.size());
-  for (std::size_t i = 0; i < by_x.size(); ++i) by_x[i] = {mesh.points[i].x(), static_cast<Index>(i)};
-  std::sort(by_x.begin(), by_x.end());
-  const double t2 = tolerance * tolerance;
-  for (std::size_t k = 0; k < by_x.size(); ++k) {
-    const Vec3d& p = mesh.points[by_x[k].second];
-    for (std::size_t j = k + 1; j < by_x.size() && by_x[j].first - by_x[k].first <= tolerance; ++j)
-      if ((mesh.points[by_x[j].second] - p).squaredNorm() <= t2) groups.unite(by_x[k].second, by_x[j].second);
+  struct Key {
+    std::array<double, 3> at;
+    Index point;
+    bool operator<(const Key& o) const { return at != o.at ? at < o.at : point < o.point; }
+  };
+  std::vector<Key> keys(mesh.points.size());
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const Vec3d& p = mesh.points[i];
+    keys[i].point = static_cast<Index>(i);
+    for (int a = 0; a < 3; ++a) keys[i].at[a] = tolerance > 0 ? std::round(p[a] / tolerance) : p[a];
   }
+  std::sort(keys.begin(), keys.end());
   std::vector<Index> rep(mesh.points.size());
-  for (std::size_t i = 0; i < rep.size(); ++i) rep[i] = groups.find(static_cast<Index>(i));
+  for (std::size_t k = 0; k < keys.size(); ++k)
+    rep[keys[k].point] = k > 0 && keys[k].at == keys[k - 1].at ? rep[keys[k - 1].point] : keys[k].point;
   return rep;
 }
 

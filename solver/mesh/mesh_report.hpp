@@ -15,7 +15,7 @@ namespace softlab::inline solver {
 struct MeshReport {
   std::size_t points = 0, edges = 0, triangles = 0;
   double weld_tolerance = 0;          // 1e-7 of the bounding box's diagonal, m
-  std::size_t duplicate_points = 0;   // within weld_tolerance of another, lower-numbered point
+  std::size_t duplicate_points = 0;   // on the grid point of weld_tolerance of a lower-numbered one
   std::size_t welded_edges = 0;       // the edge count once they are merged
   std::size_t components = 0;         // connected through shared points
   std::vector<std::size_t> loops;     // each boundary loop's length, in edges
@@ -53,7 +53,8 @@ inline constexpr double kSphNeighboursWarn = 60, kSphNeighboursRefuse = 500;
 // The first triangles of report.first_miswound, as "12, 40, 41 (and 5 more)".
 [[nodiscard]] std::string miswound_list(const MeshReport& report);
 
-// Merges points within `tolerance` of each other (each into the lowest-numbered of its group),
+// Merges points that round to the same point of a grid of spacing `tolerance` (each into the
+// lowest-numbered of its group),
 // drops the triangles that collapse and the points no triangle uses. Returns the points merged.
 std::size_t weld(Mesh& mesh, double tolerance);
 

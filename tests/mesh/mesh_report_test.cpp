@@ -154,3 +154,34 @@ TEST(MeshReport, CrowdedSphNeighboursWarnAndAnAbsurdCountIsRefused) {
 
 }  // namespace
 }  // namespace softlab
+
+namespace softlab {
+namespace {
+
+// A mesh flat across x (every point at x = 0): the coincidence test once compared every pair in
+// a window along x, so this 62,500-point sheet took of the order of 10^9 comparisons.
+TEST(MeshReport, ASheetFlatAcrossOneAxisIsReportedAndWelded) {
+  const int n = 250;
+  Mesh sheet;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) sheet.points.push_back({0.0, 0.01 * i, 0.01 * j});
+  const auto at = [n](int i, int j) { return static_cast<Index>(i * n + j); };
+  for (int i = 0; i + 1 < n; ++i)
+    for (int j = 0; j + 1 < n; ++j) {
+      sheet.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+      sheet.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+    }
+  const MeshReport r = report_mesh(sheet);
+  EXPECT_EQ(r.duplicate_points, 0u);
+  EXPECT_EQ(r.welded_edges, r.edges);
+  EXPECT_EQ(r.loops, (std::vector<std::size_t>{4u * (n - 1)}));
+  EXPECT_EQ(r.miswound, 0u);
+  // The same sheet with every triangle's corners its own: 371,004 points, welded back to 62,500.
+  Mesh loose = unwelded(sheet);
+  EXPECT_EQ(weld(loose, report_mesh(loose).weld_tolerance), 6u * (n - 1) * (n - 1) - sheet.points.size());
+  EXPECT_EQ(loose.points.size(), sheet.points.size());
+  EXPECT_EQ(report_mesh(loose).edges, r.edges);
+}
+
+}  // namespace
+}  // namespace softlab
